@@ -1,0 +1,1 @@
+tetfront_add_library(core SOURCES error.cpp DEPS fmt::fmt)

@@ -1,0 +1,33 @@
+#include "core/error.hpp"
+
+#include <fmt/format.h>
+
+namespace tetfront {
+
+std::string format_location(const InputLocation& where) {
+  std::string text = where.file.empty() ? std::string("<input>") : where.file;
+  if (where.line) {
+    text += fmt::format(":{}", *where.line);
+    if (where.column) text += fmt::format(":{}", *where.column);
+  } else if (where.byte_offset) {
+    text += fmt::format(": byte {}", *where.byte_offset);
+  }
+  if (where.element_id) text += fmt::format(": element {}", *where.element_id);
+  return text;
+}
+
+namespace {
+std::string compose(const InputLocation& where, const std::string& message, const std::string& hint) {
+  std::string text = format_location(where) + ": " + message;
+  if (!hint.empty()) text += " (" + hint + ")";
+  return text;
+}
+}  // namespace
+
+InputError::InputError(InputLocation where, std::string message, std::string hint)
+    : std::runtime_error(compose(where, message, hint)),
+      where_(std::move(where)),
+      message_(std::move(message)),
+      hint_(std::move(hint)) {}
+
+}  // namespace tetfront

@@ -1,0 +1,4 @@
+tetfront_add_library(geom SOURCES predicates.cpp intersect.cpp tet_measures.cpp)
+# The error bounds of the predicates' floating-point filters assume every product and sum is
+# rounded on its own: a fused multiply-add would invalidate them.
+set_source_files_properties(predicates.cpp intersect.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
