@@ -1,0 +1,6 @@
+tetfront_add_test(surface weld.cpp)
+# Reading the corpus files is lib/io's job; the tests use it only to load their inputs.
+if(TARGET tetfront_io)
+  target_link_libraries(test_surface PRIVATE tetfront_io)
+  target_compile_definitions(test_surface PRIVATE TETFRONT_HAVE_IO=1)
+endif()
