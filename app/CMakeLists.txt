@@ -1,0 +1,5 @@
+if(TARGET tetfront_pipeline)
+  add_executable(tetfront tetfront.cpp)
+  target_link_libraries(tetfront PRIVATE tetfront_pipeline CLI11::CLI11 spdlog::spdlog tetfront_warnings)
+  target_compile_definitions(tetfront PRIVATE TETFRONT_VERSION="${PROJECT_VERSION}")
+endif()

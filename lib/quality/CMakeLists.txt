@@ -1,0 +1,3 @@
+tetfront_add_library(quality
+  SOURCES quality_stats.cpp quality_report.cpp validate.cpp detail/overlap_check.cpp
+  DEPS tetfront_core tetfront_geom tetfront_mesh)

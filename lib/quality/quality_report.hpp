@@ -1,0 +1,25 @@
+// The quality report in the three forms a user reads it: a short table for the log, JSON for
+// scripts and golden regression, an SVG histogram of rho for a browser.
+#pragma once
+
+#include <string>
+
+#include "core/json_writer.hpp"
+#include "quality/quality_stats.hpp"
+
+namespace tetfront {
+
+// A few lines: counts, rho mean/min/p1/geometric mean, dihedral range, poor and sliver counts,
+// and the histogram as a bar chart in text.
+std::string format_quality_table(const QualityStats& stats);
+
+// Appends the statistics as one JSON object (the caller may embed it in a larger document).
+void write_quality_json(JsonWriter& json, const QualityStats& stats);
+
+// A standalone JSON document of the statistics.
+std::string quality_json(const QualityStats& stats);
+
+// A standalone SVG document: the histogram of rho, with the mean and the sliver count in the title.
+std::string quality_svg(const QualityStats& stats, const std::string& title);
+
+}  // namespace tetfront
