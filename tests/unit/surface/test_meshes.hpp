@@ -1,6 +1,8 @@
 // Small surfaces built in code for the surface tests: cubes (12 facets), soups made from them.
 #pragma once
 
+#include <cmath>
+
 #include "mesh/surface_mesh.hpp"
 
 namespace tetfront::test {
@@ -47,6 +49,31 @@ inline SurfaceMesh explode(const SurfaceMesh& m) {
 inline SurfaceMesh flipped(SurfaceMesh m) {
   for (TriangleIds& f : m.triangles) std::swap(f[1], f[2]);
   return m;
+}
+
+// A torus (major radius R, minor r, around the z axis) as an n x m grid of quads split into
+// triangles, outward. With `twist`, the seam at u = 0 is glued with v reversed: a Klein bottle
+// (immersed, so its coordinates self-intersect; only its topology matters to the tests).
+inline SurfaceMesh torus(double R, double r, int n, int m, bool twist = false) {
+  SurfaceMesh s;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const double u = 2 * pi * i / n, v = 2 * pi * j / m;
+      s.points.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+    }
+  auto id = [&](int i, int j) {
+    if (i == n && twist) return Index((m - j % m) % m);
+    return Index((i % n) * m + (j % m));
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const Index a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      s.triangles.push_back({a, b, c});
+      s.triangles.push_back({a, c, d});
+    }
+  s.tags.assign(s.triangles.size(), 1);
+  return s;
 }
 
 }  // namespace tetfront::test
