@@ -40,6 +40,12 @@ Orientation insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
 // in cyclic order ((y,z) for x, (z,x) for y, (x,y) for z).
 Orientation orient2d_projected(const Vec3& a, const Vec3& b, const Vec3& c, int drop_axis);
 
+// Exact sign of det[q - p, s - r, x - p]: the side of x relative to the plane through p spanned
+// by the directions of the segments pq and rs (Zero for every x when they are parallel). Used by
+// the separating-plane test of tetrahedra_overlap; a degree-3 polynomial like orient3d, with
+// the same filter and exact fallback.
+Orientation orient3d_edge_pair(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, const Vec3& x);
+
 // The plain double determinant det[b - a, c - a, d - a], no guarantee of sign: for benchmarks
 // and for magnitudes (6 x signed volume).
 double orient3d_fast(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
