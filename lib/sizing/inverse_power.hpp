@@ -1,0 +1,101 @@
+// Inverse-power interpolation of node spacing (paper section 3.1) over the enclosing-tetrahedron
+// selection of section 3.2.
+//
+//   f(p) = sum_i f_i d_i^-m / sum_i d_i^-m
+//
+// over four nodes chosen so that they surround p "evenly":
+//   1. the nearest node n1;
+//   2. the nearest n2 making an obtuse (or right) angle with n1 at p: r01 . r02 <= 0;
+//   3. the nearest n3 in the back-extension region of n1, n2: |a01 + a02 + a03| <= 1, where
+//      a0i are the unit vectors from p to the nodes (a floating-point test: it only steers
+//      the choice, the enclosure below is exact);
+//   4. the nearest n4 such that the tetrahedron n1 n2 n3 n4 is non-degenerate and encloses p
+//      (closed: p may lie on a face), decided with the exact orient3d.
+// The paper decides step 4 by "min(V1 V2, V1 V3, ..., V3 V4) >= 0" with V1 = PA.(PB x PC),
+// V2 = PA.(PD x PC), V3 = PA.(PB x PD), V4 = PB.(PD x PC). As printed, V2 and V3 have the
+// opposite orientation sense to V1 and V4 (at the centroid of the unit tetrahedron the signs
+// are -, +, +, -), so the printed test rejects the points it should accept. We use the
+// barycentric form instead: orient3d of (p,b,c,d), (a,p,c,d), (a,b,p,d), (a,b,c,p) each equal
+// to orient3d(a,b,c,d) or zero.
+// When p lies exactly on the plane of n1 n2 n3 (orient3d == 0), the paper perturbs p twice to
+// opposite sides of the plane and selects a fourth node on each side; the one giving the
+// smaller tetrahedron wins (ties: the nearer). Symbolically that is: among the candidates
+// strictly on each side, the nearest that encloses p in the closed sense.
+//
+// Candidates are the `candidates` nearest nodes (kd-tree), retried once with 4x as many. When
+// no enclosing set is found (p outside the hull of the nodes, near the boundary, or too few
+// nodes) the interpolation falls back to plain inverse-power weighting of the `points` nearest
+// nodes; callers count these fallbacks (design.md). A query at a node's exact position returns
+// that node's spacing (the smallest one if several nodes share the position).
+//
+// Cost per query: one kd-tree search plus O(K) predicate calls in the worst case (K =
+// candidates); typically a few microseconds.
+#pragma once
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "geom/vec3.hpp"
+#include "sizing/kd_tree.hpp"
+#include "sizing/spacing_nodes.hpp"
+
+namespace tetfront {
+
+struct InversePowerOptions {
+  int power = 2;        // m: exponent of the inverse-distance weights; range [1, 8]; paper: 2
+  int points = 4;       // n: nodes used by the fallback weighting; range [1, 64]; paper: 4
+  int candidates = 32;  // nearest nodes searched by the enclosing selection; range [4, 4096]
+};
+
+enum class SelectionOutcome {
+  Coincident,         // p is at a node's position
+  Enclosing,          // four nodes enclosing p, found by the rules 1-4
+  EnclosingCoplanar,  // as Enclosing, through the two-sided perturbation of rule 4
+  Fallback,           // no enclosing set among the candidates: the n nearest
+};
+
+struct NodeSelection {
+  SelectionOutcome outcome = SelectionOutcome::Fallback;
+  std::array<Index, 4> ids{kNoIndex, kNoIndex, kNoIndex, kNoIndex};  // node ids, rules 1..4
+  int count = 0;  // number of valid ids: 1 (Coincident), 4 (Enclosing*), 0 (Fallback)
+};
+
+// Rules 1-4 over a candidate list sorted nearest first (as PointKdTree::nearest gives it).
+// `positions[id]` is the position of node id. Returns Coincident when the first candidate is
+// at distance 0, Fallback when the rules find no enclosing set. Pure function, exact.
+NodeSelection select_enclosing_nodes(const Vec3& p,
+                                     std::span<const PointKdTree::Neighbour> candidates,
+                                     std::span<const Vec3> positions);
+
+class InversePowerInterpolator {
+ public:
+  // Throws std::invalid_argument when `nodes` is empty, a spacing is not finite and > 0, or an
+  // option is out of range.
+  InversePowerInterpolator(std::vector<SpacingNode> nodes, InversePowerOptions options);
+
+  // The interpolated spacing at p; `outcome`, when given, receives how the nodes were chosen.
+  // Always within [min, max] of the spacings of the nodes used. Const and thread-safe.
+  double evaluate(const Vec3& p, SelectionOutcome* outcome = nullptr) const;
+
+  // The selection for p, with the candidate escalation described above.
+  NodeSelection select(const Vec3& p) const;
+
+  std::size_t size() const { return spacing_.size(); }
+  double min_spacing() const { return min_spacing_; }
+  double max_spacing() const { return max_spacing_; }
+  const Box3& bounds() const { return bounds_; }
+
+ private:
+  NodeSelection select_with(const Vec3& p, std::vector<PointKdTree::Neighbour>& candidates) const;
+  double weighted_mean(const Vec3& p, std::span<const Index> ids) const;
+
+  InversePowerOptions options_;
+  std::vector<Vec3> positions_;
+  std::vector<double> spacing_;
+  PointKdTree tree_;
+  Box3 bounds_;
+  double min_spacing_ = 0.0, max_spacing_ = 0.0;
+};
+
+}  // namespace tetfront

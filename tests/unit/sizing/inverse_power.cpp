@@ -1,0 +1,185 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "geom/predicates.hpp"
+#include "sizing/inverse_power.hpp"
+
+using namespace tetfront;
+
+namespace {
+
+std::vector<PointKdTree::Neighbour> sorted_candidates(const Vec3& p, const std::vector<Vec3>& nodes) {
+  const PointKdTree tree(nodes);
+  std::vector<PointKdTree::Neighbour> out;
+  tree.nearest(p, nodes.size(), out);
+  return out;
+}
+
+std::vector<SpacingNode> random_nodes(std::mt19937& rng, int count, double lo_spacing, double hi_spacing) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), s(lo_spacing, hi_spacing);
+  std::vector<SpacingNode> nodes;
+  for (int i = 0; i < count; ++i) nodes.push_back({{u(rng), u(rng), u(rng)}, s(rng)});
+  return nodes;
+}
+
+// Barycentric coordinates of p in the tetrahedron t, by Cramer's rule (independent of the
+// predicates under test; used only on well-conditioned configurations).
+std::array<double, 4> barycentric(const Vec3& p, const std::array<Vec3, 4>& t) {
+  auto det = [](Vec3 a, Vec3 b, Vec3 c) { return dot(a, cross(b, c)); };
+  const double v = det(t[1] - t[0], t[2] - t[0], t[3] - t[0]);
+  const double l1 = det(p - t[0], t[2] - t[0], t[3] - t[0]) / v;
+  const double l2 = det(t[1] - t[0], p - t[0], t[3] - t[0]) / v;
+  const double l3 = det(t[1] - t[0], t[2] - t[0], p - t[0]) / v;
+  return {1.0 - l1 - l2 - l3, l1, l2, l3};
+}
+
+}  // namespace
+
+TEST_CASE("inverse power: a constant field is reproduced exactly everywhere", "[sizing]") {
+  std::mt19937 rng(11);
+  std::vector<SpacingNode> nodes = random_nodes(rng, 400, 0.3, 0.3);
+  for (auto& n : nodes) n.spacing = 0.37;
+  const InversePowerInterpolator f(nodes, {});
+  std::uniform_real_distribution<double> u(-2.0, 2.0);  // inside and outside the node hull
+  for (int i = 0; i < 2000; ++i) CHECK(f.evaluate({u(rng), u(rng), u(rng)}) == 0.37);
+}
+
+TEST_CASE("inverse power: values stay within the range of the nodes used", "[sizing]") {
+  std::mt19937 rng(12);
+  const std::vector<SpacingNode> nodes = random_nodes(rng, 500, 0.1, 0.5);
+  const InversePowerInterpolator f(nodes, {});
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::size_t enclosing = 0, deep_inside = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const bool deep = std::fabs(p.x) < 0.8 && std::fabs(p.y) < 0.8 && std::fabs(p.z) < 0.8;
+    deep_inside += deep;
+    SelectionOutcome outcome{};
+    const double value = f.evaluate(p, &outcome);
+    CHECK(value >= f.min_spacing());
+    CHECK(value <= f.max_spacing());
+    const NodeSelection s = f.select(p);
+    if (s.outcome == SelectionOutcome::Enclosing) {
+      enclosing += deep;
+      double lo = HUGE_VAL, hi = 0.0;
+      for (Index id : s.ids) lo = std::min(lo, nodes[id].spacing), hi = std::max(hi, nodes[id].spacing);
+      CHECK(value >= lo);
+      CHECK(value <= hi);
+    }
+  }
+  // Well inside the nodes' hull nearly every point finds an enclosing tetrahedron.
+  CHECK(static_cast<double>(enclosing) > 0.9 * static_cast<double>(deep_inside));
+}
+
+TEST_CASE("inverse power: the selected tetrahedron encloses the point", "[sizing]") {
+  std::mt19937 rng(13);
+  const std::vector<SpacingNode> nodes = random_nodes(rng, 300, 0.1, 0.5);
+  const InversePowerInterpolator f(nodes, {});
+  std::uniform_real_distribution<double> u(-0.7, 0.7);
+  for (int i = 0; i < 1000; ++i) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const NodeSelection s = f.select(p);
+    if (s.outcome != SelectionOutcome::Enclosing) continue;
+    const auto l = barycentric(p, {nodes[s.ids[0]].position, nodes[s.ids[1]].position,
+                                   nodes[s.ids[2]].position, nodes[s.ids[3]].position});
+    for (double li : l) CHECK(li >= -1e-12);
+  }
+}
+
+TEST_CASE("inverse power: a query at a node returns that node's spacing", "[sizing]") {
+  std::mt19937 rng(14);
+  const std::vector<SpacingNode> nodes = random_nodes(rng, 100, 0.1, 0.5);
+  const InversePowerInterpolator f(nodes, {});
+  for (const SpacingNode& n : nodes) {
+    SelectionOutcome outcome{};
+    CHECK(f.evaluate(n.position, &outcome) == n.spacing);
+    CHECK(outcome == SelectionOutcome::Coincident);
+  }
+}
+
+TEST_CASE("select_enclosing_nodes: rules 1-4 on a hand-built configuration", "[sizing]") {
+  const Vec3 p{0, 0, 0};
+  const std::vector<Vec3> nodes = {
+      {1.0, 0.0, 0.0},     // 0 A: nearest (rule 1)
+      {0.6, 0.85, 0.1},    // 1 B: second nearest, but acute with A: not rule 2, outside region 3
+      {-1.1, 0.2, 0.1},    // 2 C: nearest with r01.r02 <= 0 (rule 2)
+      {0.1, 1.2, 0.0},     // 3 D: nearer than E but |a1 + a2 + a3| > 1
+      {0.05, -1.25, 0.1},  // 4 E: in the back-extension region (rule 3)
+      {0.1, 0.1, 1.3},     // 5 F: nearer than G but on the same side of ACE as p's far side
+      {0.0, 0.0, -1.4},    // 6 G: closes a tetrahedron around p (rule 4)
+  };
+  const auto candidates = sorted_candidates(p, nodes);
+  const NodeSelection s = select_enclosing_nodes(p, candidates, nodes);
+  REQUIRE(s.outcome == SelectionOutcome::Enclosing);
+  CHECK(s.ids == std::array<Index, 4>{0, 2, 4, 6});
+  const auto l = barycentric(p, {nodes[0], nodes[2], nodes[4], nodes[6]});
+  for (double li : l) CHECK(li > 0.0);
+  // Rule 2 alone: dot products as documented.
+  CHECK(dot(nodes[0] - p, nodes[1] - p) > 0.0);
+  CHECK(dot(nodes[0] - p, nodes[2] - p) <= 0.0);
+  // Rule 3 alone.
+  const Vec3 a12 = normalized(nodes[0]) + normalized(nodes[2]);
+  CHECK(norm(a12 + normalized(nodes[3])) > 1.0);
+  CHECK(norm(a12 + normalized(nodes[4])) <= 1.0);
+}
+
+TEST_CASE("select_enclosing_nodes: coplanar point, the two-sided perturbation keeps the smaller tet",
+          "[sizing]") {
+  const Vec3 p{0, 0, 0};
+  const std::vector<Vec3> nodes = {
+      {1.0, 0.0, 0.0},     // 0 A
+      {0.6, 0.85, 0.0},    // 1 B (acute with A)
+      {-1.1, 0.2, 0.0},    // 2 C
+      {0.05, -1.25, 0.0},  // 3 E: p lies on the plane z = 0 of A, C, E
+      {0.0, 0.0, -1.4},    // 4 G: nearest below, height 1.4
+      {0.9, 0.0, 1.2},     // 5 F: farther, above, height 1.2: the smaller tetrahedron
+  };
+  const auto candidates = sorted_candidates(p, nodes);
+  REQUIRE(candidates[4].id == 4);  // G is nearer than F
+  const NodeSelection s = select_enclosing_nodes(p, candidates, nodes);
+  REQUIRE(s.outcome == SelectionOutcome::EnclosingCoplanar);
+  CHECK(s.ids == std::array<Index, 4>{0, 2, 3, 5});
+
+  // Only one side available: that side is taken.
+  std::vector<Vec3> below(nodes.begin(), nodes.end() - 1);
+  const NodeSelection t = select_enclosing_nodes(p, sorted_candidates(p, below), below);
+  REQUIRE(t.outcome == SelectionOutcome::EnclosingCoplanar);
+  CHECK(t.ids == std::array<Index, 4>{0, 2, 3, 4});
+}
+
+TEST_CASE("select_enclosing_nodes: no enclosing set gives Fallback", "[sizing]") {
+  // All nodes on one side of p: rule 2 finds nothing.
+  const std::vector<Vec3> nodes = {{1, 0, 0}, {1, 1, 0}, {1, 0, 1}, {2, 1, 1}, {3, 0, 0}};
+  const Vec3 p{0, 0, 0};
+  CHECK(select_enclosing_nodes(p, sorted_candidates(p, nodes), nodes).outcome == SelectionOutcome::Fallback);
+  // A coplanar point outside the triangle of the first three: no tetrahedron can enclose it.
+  const std::vector<Vec3> flat = {{1, 0, 0}, {-1, 0.1, 0}, {-0.2, -2, 0}, {0, 0, 3}, {0, 0, -3}};
+  const Vec3 q{0, 0.5, 0};
+  CHECK(select_enclosing_nodes(q, sorted_candidates(q, flat), flat).outcome == SelectionOutcome::Fallback);
+}
+
+TEST_CASE("inverse power: the fallback is plain inverse-square weighting of the n nearest", "[sizing]") {
+  const std::vector<SpacingNode> nodes = {
+      {{1, 0, 0}, 1.0}, {{1, 1, 0}, 2.0}, {{1, 0, 1}, 3.0}, {{2, 1, 1}, 4.0}, {{3, 0, 0}, 5.0}};
+  InversePowerOptions options;
+  options.points = 4;
+  options.candidates = 4;
+  const InversePowerInterpolator f(nodes, options);
+  SelectionOutcome outcome{};
+  const double value = f.evaluate({0, 0, 0}, &outcome);
+  CHECK(outcome == SelectionOutcome::Fallback);
+  // Squared distances 1, 2, 2, 6 -> weights 1, 1/2, 1/2, 1/6.
+  const double expected = (1.0 + 2.0 / 2 + 3.0 / 2 + 4.0 / 6) / (1.0 + 0.5 + 0.5 + 1.0 / 6);
+  CHECK(value == Approx(expected).epsilon(1e-14));
+}
+
+TEST_CASE("InversePowerInterpolator: invalid input is rejected", "[sizing]") {
+  CHECK_THROWS_AS(InversePowerInterpolator({}, {}), std::invalid_argument);
+  CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 0.0}}, {}), std::invalid_argument);
+  InversePowerOptions bad;
+  bad.power = 0;
+  CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 1.0}}, bad), std::invalid_argument);
+}

@@ -1,0 +1,174 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "sizing/courant.hpp"
+#include "sizing/sizing_field.hpp"
+
+using namespace tetfront;
+
+namespace {
+
+// The closed surface of the box [lo, hi] with each face split into n x n squares, two
+// triangles each, outward normals.
+SurfaceMesh box_surface(Vec3 lo, Vec3 hi, int n) {
+  SurfaceMesh s;
+  auto add_face = [&](int axis, bool upper) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const Index base = static_cast<Index>(s.points.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        Vec3 p;
+        p[axis] = upper ? hi[axis] : lo[axis];
+        p[u] = lo[u] + (hi[u] - lo[u]) * i / n;
+        p[v] = lo[v] + (hi[v] - lo[v]) * j / n;
+        s.points.push_back(p);
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const Index a = base + static_cast<Index>(j * (n + 1) + i), b = a + 1,
+                    c = a + static_cast<Index>(n + 1), d = c + 1;
+        if (upper) {
+          s.triangles.push_back({a, b, d});
+          s.triangles.push_back({a, d, c});
+        } else {
+          s.triangles.push_back({a, d, b});
+          s.triangles.push_back({a, c, d});
+        }
+        s.tags.push_back(1);
+        s.tags.push_back(1);
+      }
+  };
+  for (int axis = 0; axis < 3; ++axis) add_face(axis, false), add_face(axis, true);
+  return s;  // duplicate points along the box edges are harmless for the sizing
+}
+
+}  // namespace
+
+TEST_CASE("SizingField::uniform: the same spacing everywhere", "[sizing]") {
+  const SizingField f = SizingField::uniform(0.25);
+  CHECK(f.spacing_at({0, 0, 0}) == 0.25);
+  CHECK(f.spacing_at({1e6, -3, 2}) == 0.25);
+  CHECK(f.minimum() == 0.25);
+  CHECK(f.maximum() == 0.25);
+  CHECK_THROWS_AS(SizingField::uniform(0.0), std::invalid_argument);
+  CHECK_THROWS_AS(SizingField::uniform(-1.0), std::invalid_argument);
+}
+
+TEST_CASE("surface_spacing_nodes: mean length of the incident edges, each edge once", "[sizing]") {
+  SurfaceMesh tet;
+  tet.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {5, 5, 5}};  // point 4 unused
+  tet.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  tet.tags = {1, 1, 1, 1};
+  const auto nodes = surface_spacing_nodes(tet);
+  REQUIRE(nodes.size() == 4);
+  CHECK(nodes[0].spacing == Approx(1.0));
+  const double other = (1.0 + 2.0 * std::sqrt(2.0)) / 3.0;
+  CHECK(nodes[1].spacing == Approx(other));
+  CHECK(nodes[2].spacing == Approx(other));
+  CHECK(nodes[3].spacing == Approx(other));
+}
+
+TEST_CASE("SizingField: a constant node field gives that constant everywhere, also outside", "[sizing]") {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<SpacingNode> nodes;
+  for (int i = 0; i < 300; ++i) nodes.push_back({{u(rng), u(rng), u(rng)}, 0.2});
+  StageReport report;
+  const SizingField f = SizingField::from_nodes(nodes, {}, {}, report);
+  std::uniform_real_distribution<double> w(-3.0, 3.0);
+  for (int i = 0; i < 1000; ++i) CHECK(f.spacing_at({w(rng), w(rng), w(rng)}) == 0.2);
+  CHECK(f.stats().lattice_points > 1000);
+  CHECK(report.figure("lattice points") == static_cast<double>(f.stats().lattice_points));
+}
+
+TEST_CASE("SizingField: values stay within the nodes' range; lattice points match the direct pass",
+          "[sizing]") {
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), s(0.1, 0.4);
+  std::vector<SpacingNode> nodes;
+  for (int i = 0; i < 300; ++i) nodes.push_back({{u(rng), u(rng), u(rng)}, s(rng)});
+  StageReport report;
+  SizingOptions options;
+  options.coarse_interval = 0.1;
+  const SizingField f = SizingField::from_nodes(nodes, {}, options, report);
+  const InversePowerInterpolator direct(nodes, {});
+  std::uniform_real_distribution<double> w(-1.5, 1.5);
+  for (int i = 0; i < 2000; ++i) {
+    const double v = f.spacing_at({w(rng), w(rng), w(rng)});
+    CHECK(v >= direct.min_spacing());
+    CHECK(v <= direct.max_spacing());
+    CHECK(v >= f.minimum());
+    CHECK(v <= f.maximum());
+  }
+  // At a lattice point the trilinear pass returns the coarse pass's value.
+  const Vec3 origin = direct.bounds().lo;
+  const double h = f.stats().coarse_interval;
+  CHECK(h == 0.1);
+  for (int i = 0; i < 50; ++i) {
+    const Vec3 p{origin.x + (i % 7) * h, origin.y + (i % 5) * h, origin.z + (i % 11) * h};
+    CHECK(f.spacing_at(p) == Approx(direct.evaluate(p)).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("SizingField: clamps and refinement regions", "[sizing]") {
+  const std::vector<SpacingNode> nodes = {
+      {{0, 0, 0}, 0.1}, {{1, 0, 0}, 0.5}, {{0, 1, 0}, 0.5}, {{0, 0, 1}, 0.5}, {{1, 1, 1}, 0.9}};
+  StageReport report;
+  SizingOptions options;
+  options.min_spacing = 0.2;
+  options.max_spacing = 0.6;
+  const std::vector<RefinementRegion> regions = {
+      RefinementRegion::box({0.6, 0.6, 0.6}, {1, 1, 1}, 0.3),
+      RefinementRegion::sphere({0.5, 0, 0}, 0.1, 0.05),  // below the clamp: the clamp wins
+  };
+  const SizingField f = SizingField::from_nodes(nodes, regions, options, report);
+  CHECK(f.spacing_at({0, 0, 0}) == 0.2);     // node 0.1 raised to the lower clamp
+  CHECK(f.spacing_at({1, 1, 1}) <= 0.3);     // node 0.9, then box 0.3
+  CHECK(f.spacing_at({0.5, 0, 0}) == 0.2);   // sphere 0.05, raised to the clamp
+  CHECK(f.spacing_at({0.9, 0.95, 0.95}) == 0.3);
+  const SizingField unbounded = SizingField::from_nodes(nodes, {}, {}, report);
+  CHECK(unbounded.spacing_at({1, 1, 1}) == 0.9);
+  CHECK(unbounded.spacing_at({0, 0, 0}) == 0.1);
+  for (double t = 0.0; t <= 1.0; t += 0.05) {
+    const double v = f.spacing_at({t, 1 - t, t * t});
+    CHECK(v >= 0.2);
+    CHECK(v <= 0.6);
+  }
+}
+
+TEST_CASE("SizingField::build: a Courant clustering node sets the spacing near it", "[sizing]") {
+  const SurfaceMesh box = box_surface({0, 0, 0}, {400, 400, 400}, 8);  // facets 50 m x 50 m
+  const double target = courant_spacing(1.0, 9.81, 10.0, 1.0);          // 9.90 m
+  const std::vector<SpacingNode> clustering = {{{200, 200, 200}, target}};
+  StageReport report;
+  const SizingField f = SizingField::build(box, clustering, {}, {}, report);
+  CHECK(report.figure("clustering nodes") == 1.0);
+  CHECK(report.figure("surface nodes") == static_cast<double>(box.points.size()));
+  CHECK(std::fabs(f.spacing_at({200, 200, 200}) / target - 1.0) < 0.10);
+  CHECK(std::fabs(f.spacing_at({205, 197, 208}) / target - 1.0) < 0.10);
+  // Far from it the surface's 50 m (the mean incident edge is a bit above 50 m) dominates.
+  CHECK(f.spacing_at({20, 20, 20}) > 40.0);
+}
+
+TEST_CASE("SizingField::build: clustering_growth keeps a clustering node in charge of a thin layer",
+          "[sizing]") {
+  // 20 m of water under 50 m facets: the seabed and free-surface nodes lie 10 m from the node.
+  const SurfaceMesh basin = box_surface({0, 0, -20}, {400, 400, 0}, 8);
+  const double target = courant_spacing(1.0, 9.81, 10.0, 1.0);
+  const std::vector<SpacingNode> clustering = {{{200, 200, -10}, target}};
+  StageReport report;
+  const SizingField pure = SizingField::build(basin, clustering, {}, {}, report);
+  SizingOptions options;
+  options.clustering_growth = 0.2;
+  const SizingField graded = SizingField::build(basin, clustering, {}, options, report);
+  const Vec3 near{205, 197, -8};
+  CHECK(pure.spacing_at(near) > 1.5 * target);  // the interpolation alone: surface dominates
+  CHECK(std::fabs(graded.spacing_at({200, 200, -10}) / target - 1.0) < 0.10);
+  // 6.2 m away the cap is target + 0.2 x 6.2 m (12 % above), blurred by the lattice.
+  CHECK(graded.spacing_at(near) < 1.25 * target);
+  SizingOptions bad;
+  bad.clustering_growth = -1.0;
+  CHECK_THROWS_AS(SizingField::build(basin, clustering, {}, bad, report), std::invalid_argument);
+}
