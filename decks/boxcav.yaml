@@ -1,0 +1,15 @@
+# The corpus box with two spherical cavities, as one STL holding three shells. STL has no
+# groups, so every face gets the same tag; the ordering stage orients the inner shells.
+tetfront: 1
+name: boxcav
+
+domain:
+  surfaces:
+    - {file: data/boxcav.stl, tag: walls}
+  weld_tolerance: 1.0e-9   # relative to the bounding-box diagonal
+
+sizing:
+  default: 0.08            # the facets' edge length
+
+repair: {min_dihedral_deg: 10}
+output: [boxcav.msh, {file: boxcav.mesh, format: medit}]

@@ -1,0 +1,241 @@
+// Deck: the typed, validated content of a tetfront YAML deck, one options struct per stage.
+// load_deck() reads and checks a file; every problem is an InputError naming the deck file, the
+// 1-based line and column, and a hint. After a successful load, every value is in range, every
+// referenced file exists (paths are absolute), and cross-key rules hold (min <= max, exactly
+// one of shapes/surfaces/coastal, ...): the stages can use the values without re-checking.
+//
+// What the deck does NOT know: geometry. It does not read surface files, so it cannot tell
+// whether a clustering node lies inside the domain or whether a shape nests inside another;
+// those checks belong to the stages, which can point back at the deck with Deck::locate().
+//
+// The reference for every key (type, unit, default, range, meaning) is docs/deck.md, kept in
+// step with the schema table in deck/schema.cpp; the defaults below equal the schema's.
+// Lengths are in the deck's `units` ("length" below).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace tetfront {
+
+using DeckPoint = std::array<double, 3>;  // x, y, z in the deck's length unit
+
+// Where a deck item sits in the deck file (1-based; 0 = unknown, e.g. a Deck built in code).
+struct DeckMark {
+  int line = 0;
+  int column = 0;
+};
+
+// An InputLocation naming only a file (line and column unknown).
+inline InputLocation location_in(std::string file) {
+  InputLocation where;
+  where.file = std::move(file);
+  return where;
+}
+
+// ---------------------------------------------------------------------------------------------
+// domain: the volume to mesh
+
+struct BoxShape {
+  DeckPoint min{};  // lowest corner
+  DeckPoint max{};  // highest corner; max[i] > min[i] for every i
+};
+struct SphereShape {
+  DeckPoint center{};
+  double radius = 1.0;  // length, > 0
+};
+struct CylinderShape {
+  DeckPoint base{};  // centre of the bottom cap
+  DeckPoint axis{};  // base -> top cap centre (direction and length); non-zero
+  double radius = 1.0;  // length, > 0
+};
+
+// One analytic closed shape. A shape lying inside another shape is a cavity (a hole in the
+// volume); the surface stage decides nesting from the geometry, not from the list order.
+struct ShapeSpec {
+  std::variant<BoxShape, SphereShape, CylinderShape> geometry;
+  std::string tag;                // boundary tag of its faces; required
+  std::optional<double> spacing;  // length > 0; triangle size on its surface; default sizing.default
+  DeckMark where;
+};
+
+// One closed triangulated surface file. Inner shells are cavities.
+struct SurfaceSpec {
+  std::filesystem::path file;  // absolute (resolved against the deck's directory), exists
+  std::string tag;             // boundary tag of its faces; required
+  DeckMark where;
+};
+
+enum class BathymetryValues { Depth, Elevation };  // depth: positive down; elevation: positive up
+
+// A sea between a free surface and a seabed, inside a shoreline outline. Parsed and checked
+// here; built by the coastal part of the surface stage.
+struct CoastalOptions {
+  std::filesystem::path bathymetry_file;  // absolute, exists: ESRI ASCII grid or x y z points
+  BathymetryValues bathymetry_values = BathymetryValues::Depth;  // required in the deck
+  std::filesystem::path outline_file;     // absolute, exists: x,y,tag per vertex
+  double free_surface = 0.0;    // length; z of the still water level
+  double min_depth = 1.0;       // length > 0; required in the deck: seabed at least this deep
+  double vertical_scale = 1.0;  // (0, 1000]; z stretch while meshing, mapped back on output
+  std::string top_tag = "free_surface";  // tag of the free-surface faces
+  std::string bottom_tag = "seabed";     // tag of the seabed faces
+  DeckMark where;
+};
+
+struct DomainOptions {
+  // Exactly one source of boundary surfaces.
+  std::variant<std::vector<ShapeSpec>, std::vector<SurfaceSpec>, CoastalOptions> source;
+  double weld_tolerance_rel = 1e-9;  // fraction of the bbox diagonal, [0, 1e-3]; vertex merging
+
+  bool is_shapes() const { return source.index() == 0; }
+  bool is_surfaces() const { return source.index() == 1; }
+  bool is_coastal() const { return source.index() == 2; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// sizing: the spacing (target edge length) field
+
+// Spacing from the shallow-water Courant condition C = sqrt(g h) dt / dl, so
+// dl = sqrt(g h) dt / C. (The paper prints dl = dt / (C sqrt(g h)), which is dimensionally wrong.)
+struct CourantSpec {
+  double courant_number = 1.0;  // C, > 0
+  double time_step_s = 1.0;     // dt in seconds, > 0
+  double gravity = 9.81;        // g in length/s^2, > 0; default 9.81 m/s^2 in the deck's units
+  std::optional<double> depth;  // h in length, > 0; absent: from the bathymetry (coastal only)
+};
+
+// dl = sqrt(g h) dt / C. Preconditions: all arguments > 0.
+double courant_spacing(const CourantSpec& courant, double depth);
+
+// A phantom node: sets the spacing around it, never appears in the mesh.
+struct ClusterNode {
+  DeckPoint at{};
+  std::variant<double, CourantSpec> control;  // a spacing (length, > 0) or a Courant rule
+  DeckMark where;
+};
+
+struct InterpolationOptions {
+  int power = 2;   // m in weights d^-m, [1, 8]
+  int points = 4;  // n spacing nodes per interpolation, [1, 64]
+};
+
+struct RefineBox {
+  DeckPoint min{};
+  DeckPoint max{};  // max[i] > min[i]
+};
+struct RefineRegion {
+  std::variant<RefineBox, SphereShape> region;
+  double spacing = 1.0;  // length > 0; the spacing inside is at most this
+  DeckMark where;
+};
+
+struct SizingOptions {
+  std::optional<double> default_spacing;  // length > 0; nullopt = from_surface (the default)
+  std::optional<double> min_spacing;      // length > 0; nullopt = no lower clamp
+  std::optional<double> max_spacing;      // length > 0, >= min; nullopt = no upper clamp
+  double growth = 1.3;                    // (1, 10]; max ratio of neighbouring spacings
+  std::vector<ClusterNode> clustering;
+  InterpolationOptions interpolation;
+  std::vector<RefineRegion> refine;
+
+  bool from_surface() const { return !default_spacing.has_value(); }
+};
+
+// ---------------------------------------------------------------------------------------------
+// seeding, front, repair, smooth
+
+struct SeedOptions {
+  // Interrogation interval delta (length > 0). nullopt: the seed stage derives it as
+  // kDefaultIntervalFraction times the smallest spacing of the sizing field, and logs it.
+  std::optional<double> interval;
+  // Coarse-pass interval (length > 0, >= interval). nullopt: kDefaultCoarseFactor * interval.
+  std::optional<double> coarse_interval;
+  double boundary_clearance = 0.5;  // fraction of the local spacing, [0, 2]
+
+  static constexpr double kDefaultIntervalFraction = 0.25;
+  static constexpr double kDefaultCoarseFactor = 8.0;
+};
+
+struct FrontOptions {
+  int max_candidates = 32;             // [4, 1024]; nearest candidate nodes tried per face
+  int max_deferrals = 3;               // [0, 100]; requeues of a face below the threshold
+  double defer_below_quality = 0.05;   // [0, 1]; gamma = rho0 rho1 rho2 rho3 threshold
+  int regeneration_attempts = 8;       // [0, 100]; cavity remesh tries per unclosed gap
+  bool allow_steiner = true;           // last resort: new nodes to close a gap (reported)
+};
+
+struct RepairOptions {
+  bool enabled = true;
+  double min_dihedral_deg = 10.0;  // [0, 60]; sliver: a dihedral < this or > 180 - this
+};
+
+struct SmoothOptions {
+  int iterations = 10;  // [0, 1000]; 0 = off
+};
+
+// ---------------------------------------------------------------------------------------------
+// output
+
+enum class MeshFormat { Msh22, Msh41, Vtu, Medit, TetGen };
+
+struct OutputSpec {
+  // Relative to the output directory chosen on the command line (absolute paths are used as
+  // they are). For TetGen, the name's stem is the base of the .node/.ele/.face files.
+  std::filesystem::path file;
+  MeshFormat format = MeshFormat::Msh22;
+  DeckMark where;
+};
+
+// "msh22", "msh41", "vtu", "medit", "tetgen".
+std::string_view format_name(MeshFormat format);
+// Every word the deck accepts for `format`, and what each means: msh2/msh22, msh4/msh41, ...
+std::optional<MeshFormat> format_from_name(std::string_view name);
+// .msh -> Msh22, .vtu, .mesh -> Medit, .node/.ele -> TetGen; nullopt for anything else.
+std::optional<MeshFormat> format_from_extension(const std::filesystem::path& file);
+
+// ---------------------------------------------------------------------------------------------
+
+struct Deck {
+  int format_version = 1;  // key `tetfront`, required; this build reads 1
+  std::string name;        // default: the deck file's stem
+  std::string units = "m"; // m, km, cm, mm or ft
+  std::filesystem::path deck_file;  // absolute
+  std::filesystem::path base_dir;   // deck_file's directory: relative deck paths start here
+  DomainOptions domain;
+  SizingOptions sizing;
+  SeedOptions seeding;
+  FrontOptions front;
+  RepairOptions repair;
+  SmoothOptions smooth;
+  std::vector<OutputSpec> output;  // default: <name>.msh (msh22) and <name>.vtu
+  std::optional<std::filesystem::path> report;  // default <name>.quality.json; `false` = none
+  std::uint64_t seed = 1;          // the RNG seed
+
+  // An InputLocation in the deck file, for stages that find a problem with a deck item.
+  InputLocation locate(DeckMark mark) const;
+};
+
+inline constexpr int kDeckFormatVersion = 1;
+
+// Metres per deck length unit ("m" -> 1, "ft" -> 0.3048); throws InternalError for other units.
+double metres_per_unit(std::string_view units);
+
+// Reads and validates a deck file. Throws InputError (file, line, column, hint) for any problem,
+// including a missing or unreadable file.
+Deck load_deck(const std::filesystem::path& file);
+
+// The same from text; `pretend_file` names the deck in messages and anchors relative paths.
+Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend_file);
+
+// A short multi-line summary of the deck for the log (no trailing newline).
+std::string describe_deck(const Deck& deck);
+
+}  // namespace tetfront

@@ -1,0 +1,85 @@
+// describe_deck: the few lines the pipeline logs at start, so a log says what was asked for.
+#include <fmt/format.h>
+
+#include "deck/deck.hpp"
+
+namespace tetfront {
+namespace {
+
+std::string point_text(const DeckPoint& p) { return fmt::format("[{:g}, {:g}, {:g}]", p[0], p[1], p[2]); }
+
+std::string optional_text(const std::optional<double>& value, std::string_view absent) {
+  return value ? fmt::format("{:g}", *value) : std::string(absent);
+}
+
+std::string shape_text(const ShapeSpec& shape) {
+  std::string text;
+  if (const auto* box = std::get_if<BoxShape>(&shape.geometry))
+    text = fmt::format("box {}..{}", point_text(box->min), point_text(box->max));
+  else if (const auto* sphere = std::get_if<SphereShape>(&shape.geometry))
+    text = fmt::format("sphere at {} r {:g}", point_text(sphere->center), sphere->radius);
+  else if (const auto* cylinder = std::get_if<CylinderShape>(&shape.geometry))
+    text = fmt::format("cylinder from {} along {} r {:g}", point_text(cylinder->base),
+                       point_text(cylinder->axis), cylinder->radius);
+  text += fmt::format(" -> {}", shape.tag);
+  if (shape.spacing) text += fmt::format(" (spacing {:g})", *shape.spacing);
+  return text;
+}
+
+std::string domain_text(const DomainOptions& domain) {
+  std::string text;
+  if (const auto* shapes = std::get_if<std::vector<ShapeSpec>>(&domain.source)) {
+    text = fmt::format("{} shape(s)", shapes->size());
+    for (const ShapeSpec& shape : *shapes) text += "; " + shape_text(shape);
+  } else if (const auto* surfaces = std::get_if<std::vector<SurfaceSpec>>(&domain.source)) {
+    text = fmt::format("{} surface(s)", surfaces->size());
+    for (const SurfaceSpec& surface : *surfaces)
+      text += fmt::format("; {} -> {}", surface.file.filename().string(), surface.tag);
+  } else {
+    const auto& coastal = std::get<CoastalOptions>(domain.source);
+    text = fmt::format("coastal; bathymetry {} ({}), outline {}, free surface z {:g}, min depth {:g}, "
+                       "vertical scale {:g}, tags {}/{}",
+                       coastal.bathymetry_file.filename().string(),
+                       coastal.bathymetry_values == BathymetryValues::Depth ? "depth" : "elevation",
+                       coastal.outline_file.filename().string(), coastal.free_surface,
+                       coastal.min_depth, coastal.vertical_scale, coastal.top_tag, coastal.bottom_tag);
+  }
+  return text + fmt::format("; weld tolerance {:g} of the bbox diagonal", domain.weld_tolerance_rel);
+}
+
+}  // namespace
+
+std::string describe_deck(const Deck& deck) {
+  const SizingOptions& sizing = deck.sizing;
+  const SeedOptions& seeding = deck.seeding;
+  const FrontOptions& front = deck.front;
+  std::string outputs;
+  for (const OutputSpec& spec : deck.output)
+    outputs += fmt::format("{}{} ({})", outputs.empty() ? "" : ", ", spec.file.string(), format_name(spec.format));
+
+  std::string text = fmt::format("deck '{}' ({}): format {}, units {}, seed {}\n", deck.name,
+                                 deck.deck_file.string(), deck.format_version, deck.units, deck.seed);
+  text += fmt::format("  domain: {}\n", domain_text(deck.domain));
+  text += fmt::format(
+      "  sizing: default {}, min {}, max {}, growth {:g}, {} clustering node(s), interpolation "
+      "power {} points {}, {} refine region(s)\n",
+      optional_text(sizing.default_spacing, "from_surface"), optional_text(sizing.min_spacing, "none"),
+      optional_text(sizing.max_spacing, "none"), sizing.growth, sizing.clustering.size(),
+      sizing.interpolation.power, sizing.interpolation.points, sizing.refine.size());
+  text += fmt::format("  seeding: interval {}, coarse interval {}, boundary clearance {:g}\n",
+                      optional_text(seeding.interval, "derived"),
+                      optional_text(seeding.coarse_interval, "derived"), seeding.boundary_clearance);
+  text += fmt::format(
+      "  front: {} candidates, {} deferrals below quality {:g}, {} regeneration attempts, "
+      "Steiner points {}\n",
+      front.max_candidates, front.max_deferrals, front.defer_below_quality,
+      front.regeneration_attempts, front.allow_steiner ? "allowed" : "forbidden");
+  text += fmt::format("  repair: {}, min dihedral {:g} deg; smooth: {} iteration(s)\n",
+                      deck.repair.enabled ? "on" : "off", deck.repair.min_dihedral_deg,
+                      deck.smooth.iterations);
+  text += fmt::format("  output: {}; report: {}", outputs,
+                      deck.report ? deck.report->string() : std::string("none"));
+  return text;
+}
+
+}  // namespace tetfront

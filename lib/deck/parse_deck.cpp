@@ -1,0 +1,148 @@
+// load_deck / parse_deck: YAML text -> validated Deck. The order of checks is chosen for the
+// most useful first message: YAML syntax, then the format version (so a deck from a newer
+// tetfront says so instead of listing its new keys as unknown), then unknown and duplicate keys,
+// then each section in deck order, with cross-key rules where the second key is read.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "deck/detail/parse_sections.hpp"
+
+namespace tetfront {
+namespace {
+
+using deck::detail::Entry;
+using deck::detail::Reader;
+using deck::detail::Section;
+
+// Loads exactly one YAML document; syntax errors become InputErrors at yaml-cpp's mark.
+YAML::Node load_single_document(std::string_view text, const std::string& label) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& error) {
+    InputLocation where = location_in(label);
+    if (error.mark.line >= 0) {
+      where.line = error.mark.line + 1;
+      where.column = error.mark.column + 1;
+    }
+    throw InputError(std::move(where), "YAML syntax error: " + error.msg,
+                     "check indentation (spaces, not tabs), brackets and colons");
+  }
+  if (documents.size() > 1) {
+    const YAML::Mark second = documents[1].Mark();
+    InputLocation where = location_in(label);
+    if (second.line >= 0) {
+      where.line = second.line + 1;
+      where.column = second.column + 1;
+    }
+    throw InputError(std::move(where),
+                     fmt::format("the deck holds {} YAML documents; it must hold one", documents.size()),
+                     "remove the '---' separators, one deck per file");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+// The format version is checked before the keys, straight on the YAML map.
+void check_format_version(const Reader& reader, const YAML::Node& document) {
+  const std::string hint = "add `tetfront: 1` (the deck format version) as the deck's first line";
+  if (!document.IsMap()) return;  // Reader::root() reports an empty or non-map deck
+  for (auto it = document.begin(); it != document.end(); ++it) {
+    if (!it->first.IsScalar() || it->first.Scalar() != "tetfront") continue;
+    const YAML::Node value = it->second;
+    const YAML::Mark mark = value.IsNull() ? it->first.Mark() : value.Mark();
+    if (!value.IsScalar())
+      reader.fail(mark, fmt::format("expected an integer for tetfront, got {}",
+                                    deck::detail::describe_value(value)), hint);
+    if (value.Scalar() != std::to_string(kDeckFormatVersion))
+      reader.fail(mark, fmt::format("unsupported deck format version '{}'", value.Scalar()),
+                  fmt::format("this tetfront reads deck format {}", kDeckFormatVersion));
+    return;
+  }
+  reader.fail(document.Mark(), "missing required key 'tetfront' in the deck", hint);
+}
+
+std::string parse_name(const Reader& reader, const Section& root, const std::filesystem::path& file) {
+  const auto entry = root.find("name");
+  if (!entry) return file.stem().string();
+  std::string name = reader.string(*entry);
+  if (name.find_first_of("/\\") != std::string::npos || name == "." || name == "..")
+    reader.fail(*entry, fmt::format("name '{}' must not be a path", name),
+                "the name is used for the default output file names");
+  return name;
+}
+
+std::optional<std::filesystem::path> parse_report(const Reader& reader, const Section& root,
+                                                  const std::string& name) {
+  const auto entry = root.find("report");
+  if (!entry) return std::filesystem::path(name + ".quality.json");
+  bool flag = false;
+  if (entry->value.IsScalar() && YAML::convert<bool>::decode(entry->value, flag)) {
+    if (!flag) return std::nullopt;
+    reader.fail(*entry, "report: true is not a file name", "give a file name, or false for no report");
+  }
+  return std::filesystem::path(reader.string(*entry));
+}
+
+// A section that may be absent: absent and empty both mean "all defaults".
+template <typename Options, typename Parse>
+Options parse_optional_section(const Reader& reader, const Section& root, std::string_view key,
+                               Parse parse) {
+  const auto entry = root.find(key);
+  if (!entry) return parse(reader, Section(reader, YAML::Node(), root.mark(), std::string(key), std::string(key)));
+  return parse(reader, reader.section(*entry));
+}
+
+}  // namespace
+
+Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend_file) {
+  const std::string label = pretend_file.string();
+  Deck deck;
+  deck.deck_file = std::filesystem::absolute(pretend_file).lexically_normal();
+  deck.base_dir = deck.deck_file.parent_path();
+  const Reader reader(label, deck.base_dir);
+
+  const YAML::Node document = load_single_document(yaml_text, label);
+  check_format_version(reader, document);
+  const Section root = reader.root(document);  // unknown and duplicate top-level keys fail here
+  deck.format_version = reader.integer(root.require("tetfront"));
+
+  deck.name = parse_name(reader, root, pretend_file);
+  if (auto e = root.find("units")) deck.units = reader.choice(*e);
+  if (auto e = root.find("seed")) deck.seed = reader.unsigned64(*e);
+
+  deck.domain = deck::detail::parse_domain(reader, reader.section(root.require("domain")));
+  const auto sizing_entry = root.find("sizing");
+  const Section sizing = sizing_entry ? reader.section(*sizing_entry)
+                                      : Section(reader, YAML::Node(), root.mark(), "sizing", "sizing");
+  deck.sizing = deck::detail::parse_sizing(reader, sizing, deck.domain, deck.units);
+  deck.seeding = parse_optional_section<SeedOptions>(reader, root, "seeding", deck::detail::parse_seeding);
+  deck.front = parse_optional_section<FrontOptions>(reader, root, "front", deck::detail::parse_front);
+  deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", deck::detail::parse_repair);
+  deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", deck::detail::parse_smooth);
+  deck.output = deck::detail::parse_output(reader, root.find("output"), deck.name);
+  deck.report = parse_report(reader, root, deck.name);
+  return deck;
+}
+
+Deck load_deck(const std::filesystem::path& file) {
+  const std::string label = file.string();
+  std::error_code error;
+  const auto status = std::filesystem::status(file, error);
+  const std::string looked = std::filesystem::absolute(file, error).lexically_normal().string();
+  if (!std::filesystem::exists(status))
+    throw InputError(location_in(label), "deck file not found", "looked in " + looked);
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(location_in(label), "the deck is not a regular file", "looked in " + looked);
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream.is_open())
+    throw InputError(location_in(label), "cannot open the deck file", "check its permissions");
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (stream.bad())
+    throw InputError(location_in(label), "cannot read the deck file", "looked in " + looked);
+  return parse_deck(text.str(), file);
+}
+
+}  // namespace tetfront

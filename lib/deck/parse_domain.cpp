@@ -1,0 +1,121 @@
+// The `domain` section: exactly one of shapes, surfaces or coastal, plus the weld tolerance.
+// Files are resolved against the deck's directory and must exist; their content is read later
+// by the surface stage.
+#include <fmt/format.h>
+
+#include "deck/detail/parse_sections.hpp"
+
+namespace tetfront::deck::detail {
+namespace {
+
+// max must exceed min in every coordinate; fails at `max_entry` naming the first bad axis.
+void check_box_corners(const Reader& reader, const Entry& max_entry, const DeckPoint& min,
+                       const DeckPoint& max) {
+  static constexpr char kAxis[] = {'x', 'y', 'z'};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(max[i] > min[i]))
+      reader.fail(max_entry,
+                  fmt::format("{} must exceed min in every coordinate; {}: max {} <= min {}",
+                              max_entry.display_path, kAxis[i], max[i], min[i]));
+  }
+}
+
+ShapeSpec parse_shape(const Reader& reader, const Section& item) {
+  ShapeSpec shape;
+  shape.where = item.deck_mark();
+  const std::string kind = item.exactly_one_of({"box", "sphere", "cylinder"});
+  const Section body = reader.section(item.require(kind));
+  if (kind == "box") {
+    BoxShape box;
+    box.min = reader.point(body.require("min"));
+    const Entry max_entry = body.require("max");
+    box.max = reader.point(max_entry);
+    check_box_corners(reader, max_entry, box.min, box.max);
+    shape.geometry = box;
+  } else if (kind == "sphere") {
+    SphereShape sphere;
+    sphere.center = reader.point(body.require("center"));
+    sphere.radius = reader.number(body.require("radius"));
+    shape.geometry = sphere;
+  } else {
+    CylinderShape cylinder;
+    cylinder.base = reader.point(body.require("base"));
+    const Entry axis_entry = body.require("axis");
+    cylinder.axis = reader.point(axis_entry);
+    if (cylinder.axis == DeckPoint{0.0, 0.0, 0.0})
+      reader.fail(axis_entry, fmt::format("{} must not be zero", axis_entry.display_path),
+                  "axis is the vector from the bottom cap's centre to the top cap's centre");
+    cylinder.radius = reader.number(body.require("radius"));
+    shape.geometry = cylinder;
+  }
+  shape.tag = reader.tag(item.require("tag"));
+  if (auto spacing = item.find("spacing")) shape.spacing = reader.number(*spacing);
+  return shape;
+}
+
+std::vector<ShapeSpec> parse_shapes(const Reader& reader, const Entry& entry) {
+  std::vector<ShapeSpec> shapes;
+  for (const Section& item : reader.list_of_maps(entry)) shapes.push_back(parse_shape(reader, item));
+  if (shapes.empty())
+    reader.fail(entry, "domain.shapes is empty", "list at least one box, sphere or cylinder");
+  return shapes;
+}
+
+std::vector<SurfaceSpec> parse_surfaces(const Reader& reader, const Entry& entry) {
+  std::vector<SurfaceSpec> surfaces;
+  for (const Section& item : reader.list_of_maps(entry)) {
+    SurfaceSpec surface;
+    surface.where = item.deck_mark();
+    surface.file = reader.existing_file(item.require("file"));
+    surface.tag = reader.tag(item.require("tag"));
+    surfaces.push_back(std::move(surface));
+  }
+  if (surfaces.empty())
+    reader.fail(entry, "domain.surfaces is empty", "list at least one {file, tag}");
+  return surfaces;
+}
+
+CoastalOptions parse_coastal(const Reader& reader, const Section& coastal) {
+  CoastalOptions options;
+  options.where = coastal.deck_mark();
+
+  const Section bathymetry = reader.section(coastal.require("bathymetry"));
+  options.bathymetry_file = reader.existing_file(bathymetry.require("file"));
+  options.bathymetry_values = reader.choice(bathymetry.require("values")) == "depth"
+                                  ? BathymetryValues::Depth
+                                  : BathymetryValues::Elevation;
+
+  const Section outline = reader.section(coastal.require("outline"));
+  options.outline_file = reader.existing_file(outline.require("file"));
+
+  if (auto e = coastal.find("free_surface")) options.free_surface = reader.number(*e);
+  options.min_depth = reader.number(coastal.require("min_depth"));
+  if (auto e = coastal.find("vertical_scale")) options.vertical_scale = reader.number(*e);
+  if (auto e = coastal.find("tags")) {
+    const Section tags = reader.section(*e);
+    if (auto top = tags.find("top")) options.top_tag = reader.tag(*top);
+    if (auto bottom = tags.find("bottom")) options.bottom_tag = reader.tag(*bottom);
+    if (options.top_tag == options.bottom_tag)
+      reader.fail(tags.mark(), fmt::format("{}.top and .bottom are both '{}'", tags.display_path(),
+                                           options.top_tag),
+                  "the free surface and the seabed need different tags");
+  }
+  return options;
+}
+
+}  // namespace
+
+DomainOptions parse_domain(const Reader& reader, const Section& domain) {
+  DomainOptions options;
+  const std::string kind = domain.exactly_one_of({"shapes", "surfaces", "coastal"});
+  if (kind == "shapes")
+    options.source = parse_shapes(reader, domain.require("shapes"));
+  else if (kind == "surfaces")
+    options.source = parse_surfaces(reader, domain.require("surfaces"));
+  else
+    options.source = parse_coastal(reader, reader.section(domain.require("coastal")));
+  if (auto e = domain.find("weld_tolerance")) options.weld_tolerance_rel = reader.number(*e);
+  return options;
+}
+
+}  // namespace tetfront::deck::detail

@@ -1,0 +1,243 @@
+// The deck schema table (see schema.hpp). Edit this table and docs/deck.md together: the test
+// tests/unit/deck/docs_in_step.cpp fails when they disagree on the set of key paths.
+#include "deck/schema.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace tetfront::deck {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+constexpr NumericRange any() { return {}; }
+constexpr NumericRange positive() { return {0.0, kInf, false, true}; }
+constexpr NumericRange at_least(double low) { return {low, kInf, true, true}; }
+constexpr NumericRange closed(double low, double high) { return {low, high, true, true}; }
+constexpr NumericRange open_closed(double low, double high) { return {low, high, false, true}; }
+
+
+using enum KeyType;
+
+// clang-format off
+const KeyInfo kSchema[] = {
+  {"tetfront", Integer, "-", "required", closed(1, 1), "",
+   "deck format version; this tetfront reads format 1"},
+  {"name", String, "-", "the deck file's name without extension", any(), "",
+   "name of the case; the default output files are <name>.msh, <name>.vtu and <name>.quality.json"},
+  {"units", Choice, "-", "m", any(), "m|km|cm|mm|ft",
+   "length unit of every coordinate and spacing in the deck (it sets the default of g)"},
+  {"seed", Integer, "-", "1", at_least(0), "",
+   "seed of the one random number generator (gap-repair perturbations); same deck, same mesh"},
+
+  {"domain", Map, "-", "required", any(), "",
+   "the volume to mesh: exactly one of shapes, surfaces or coastal"},
+  {"domain.shapes", ListOfMaps, "-", "none", any(), "",
+   "analytic closed shapes; a shape inside another one is a cavity (a hole in the volume)"},
+  {"domain.shapes[].box", Map, "-", "none", any(), "",
+   "an axis-aligned box (each item has exactly one of box, sphere, cylinder)"},
+  {"domain.shapes[].box.min", Point, "length", "required", any(), "",
+   "lowest corner [x, y, z]"},
+  {"domain.shapes[].box.max", Point, "length", "required", any(), "",
+   "highest corner [x, y, z]; every coordinate greater than min's"},
+  {"domain.shapes[].sphere", Map, "-", "none", any(), "", "a sphere"},
+  {"domain.shapes[].sphere.center", Point, "length", "required", any(), "", "centre [x, y, z]"},
+  {"domain.shapes[].sphere.radius", Number, "length", "required", positive(), "", "radius"},
+  {"domain.shapes[].cylinder", Map, "-", "none", any(), "", "a circular cylinder with flat caps"},
+  {"domain.shapes[].cylinder.base", Point, "length", "required", any(), "",
+   "centre of the bottom cap [x, y, z]"},
+  {"domain.shapes[].cylinder.axis", Point, "length", "required", any(), "",
+   "vector from the bottom cap's centre to the top cap's centre (direction and length)"},
+  {"domain.shapes[].cylinder.radius", Number, "length", "required", positive(), "", "radius"},
+  {"domain.shapes[].tag", Tag, "-", "required", any(), "",
+   "boundary tag of the shape's faces in the output"},
+  {"domain.shapes[].spacing", Number, "length", "sizing.default", positive(), "",
+   "edge length of the triangles on this shape's surface"},
+  {"domain.surfaces", ListOfMaps, "-", "none", any(), "",
+   "closed triangulated surfaces (STL, OBJ, OFF, PLY, .mesh, .msh); inner shells are cavities"},
+  {"domain.surfaces[].file", File, "-", "required", any(), "",
+   "surface file, relative to the deck's directory"},
+  {"domain.surfaces[].tag", Tag, "-", "required", any(), "",
+   "boundary tag of this surface's faces in the output"},
+  {"domain.coastal", Map, "-", "none", any(), "",
+   "a sea volume between a free surface and a seabed from bathymetry, inside a shoreline outline"},
+  {"domain.coastal.bathymetry", Map, "-", "required", any(), "", "the seabed"},
+  {"domain.coastal.bathymetry.file", File, "-", "required", any(), "",
+   "ESRI ASCII grid (.asc) or x y z soundings, relative to the deck's directory"},
+  {"domain.coastal.bathymetry.values", Choice, "-", "required", any(), "depth|elevation",
+   "sign convention of the file: depth is positive down, elevation positive up"},
+  {"domain.coastal.outline", Map, "-", "required", any(), "", "the shoreline in plan"},
+  {"domain.coastal.outline.file", File, "-", "required", any(), "",
+   "closed polygons, one vertex a line as x,y,tag (the tag names the segment starting there)"},
+  {"domain.coastal.free_surface", Number, "length", "0", any(), "", "z of the still water level"},
+  {"domain.coastal.min_depth", Number, "length", "required", positive(), "",
+   "the seabed lies at least this far below the free surface, so the shore is a wall"},
+  {"domain.coastal.vertical_scale", Number, "-", "1", open_closed(0, 1000), "",
+   "z is stretched by this factor while meshing thin seas, then mapped back"},
+  {"domain.coastal.tags", Map, "-", "see top, bottom", any(), "",
+   "tags of the horizontal faces; lateral faces take their outline segment's tag"},
+  {"domain.coastal.tags.top", Tag, "-", "free_surface", any(), "", "tag of the free-surface faces"},
+  {"domain.coastal.tags.bottom", Tag, "-", "seabed", any(), "", "tag of the seabed faces"},
+  {"domain.weld_tolerance", Number, "fraction of the bounding-box diagonal", "1e-9",
+   closed(0, 1e-3), "", "surface vertices closer than this are merged into one"},
+
+  {"sizing", Map, "-", "all defaults", any(), "", "the spacing (target edge length) field"},
+  {"sizing.default", SpacingOrWord, "length", "from_surface", positive(), "",
+   "spacing where nothing else applies; from_surface interpolates the bounding facets' sizes"},
+  {"sizing.min", Number, "length", "none (no lower clamp)", positive(), "",
+   "the spacing is never below this"},
+  {"sizing.max", Number, "length", "none (no upper clamp)", positive(), "",
+   "the spacing is never above this; at least sizing.min"},
+  {"sizing.growth", Number, "-", "1.3", open_closed(1, 10), "",
+   "largest ratio between the spacings at two neighbouring points (grading limit)"},
+  {"sizing.clustering", ListOfMaps, "-", "none", any(), "",
+   "phantom nodes that set the spacing around them; they never appear in the mesh"},
+  {"sizing.clustering[].at", Point, "length", "required", any(), "", "position [x, y, z]"},
+  {"sizing.clustering[].spacing", Number, "length", "none", positive(), "",
+   "spacing at the node (each item has exactly one of spacing, courant)"},
+  {"sizing.clustering[].courant", Map, "-", "none", any(), "",
+   "spacing from the Courant condition: spacing = sqrt(g h) dt / C"},
+  {"sizing.clustering[].courant.C", Number, "-", "required", positive(), "", "Courant number"},
+  {"sizing.clustering[].courant.dt", Number, "s", "required", positive(), "", "time step"},
+  {"sizing.clustering[].courant.g", Number, "length/s^2", "9.81 m/s^2 in the deck's units",
+   positive(), "", "gravitational acceleration"},
+  {"sizing.clustering[].courant.h", Number, "length", "depth from the bathymetry", positive(), "",
+   "still-water depth at the node; required unless the domain is coastal"},
+  {"sizing.interpolation", Map, "-", "see power, points", any(), "",
+   "inverse-power interpolation of spacing between spacing nodes"},
+  {"sizing.interpolation.power", Integer, "-", "2", closed(1, 8), "",
+   "m: weights fall as distance^-m; larger m gives sharper transitions"},
+  {"sizing.interpolation.points", Integer, "-", "4", closed(1, 64), "",
+   "n: the number of spacing nodes each interpolation uses"},
+  {"sizing.refine", ListOfMaps, "-", "none", any(), "",
+   "regions inside which the spacing is at most the given value"},
+  {"sizing.refine[].box", Box, "length", "none", any(), "",
+   "[[xmin, ymin, zmin], [xmax, ymax, zmax]] (each item has exactly one of box, sphere)"},
+  {"sizing.refine[].sphere", Map, "-", "none", any(), "", "a spherical region"},
+  {"sizing.refine[].sphere.center", Point, "length", "required", any(), "", "centre [x, y, z]"},
+  {"sizing.refine[].sphere.radius", Number, "length", "required", positive(), "", "radius"},
+  {"sizing.refine[].spacing", Number, "length", "required", positive(), "",
+   "spacing cap inside the region"},
+
+  {"seeding", Map, "-", "all defaults", any(), "",
+   "interior nodes placed on the interrogation grid (paper section 3)"},
+  {"seeding.interval", Number, "length", "1/4 of the smallest spacing (set by the seed stage)",
+   positive(), "", "interrogation interval: grid step of the fine pass"},
+  {"seeding.coarse_interval", Number, "length", "8 x seeding.interval", positive(), "",
+   "grid step of the first (coarse) spacing pass; at least seeding.interval"},
+  {"seeding.boundary_clearance", Number, "fraction of the local spacing", "0.5", closed(0, 2), "",
+   "interior nodes stay at least this fraction of the local spacing away from the boundary"},
+
+  {"front", Map, "-", "all defaults", any(), "", "the advancing-front tetrahedrization"},
+  {"front.max_candidates", Integer, "-", "32", closed(4, 1024), "",
+   "candidate nodes examined per front face, nearest first"},
+  {"front.max_deferrals", Integer, "-", "3", closed(0, 100), "",
+   "times a face whose best candidate is below defer_below_quality is put back in the queue"},
+  {"front.defer_below_quality", Number, "-", "0.05", closed(0, 1), "",
+   "quality gamma = rho0 rho1 rho2 rho3 under which a face is deferred"},
+  {"front.regeneration_attempts", Integer, "-", "8", closed(0, 100), "",
+   "tries to dig out and remesh an unclosed gap, each with a larger cavity and new perturbation"},
+  {"front.allow_steiner", Boolean, "-", "true", any(), "",
+   "as a last resort, insert new nodes to close a gap (counted in the report)"},
+
+  {"repair", Map, "-", "all defaults", any(), "", "sliver removal after tetrahedrization"},
+  {"repair.enabled", Boolean, "-", "true", any(), "", "run the repair stage"},
+  {"repair.min_dihedral_deg", Number, "deg", "10", closed(0, 60), "",
+   "a tet with a dihedral angle below this, or above 180 minus this, is a sliver to remove"},
+
+  {"smooth", Map, "-", "all defaults", any(), "", "Laplacian smoothing, kept only where quality improves"},
+  {"smooth.iterations", Integer, "-", "10", closed(0, 1000), "",
+   "at most this many passes (0 = off); stops early when the geometric mean quality stalls"},
+
+  {"output", OutputList, "-", "<name>.msh and <name>.vtu", any(), "",
+   "mesh files to write, relative to the output directory given on the command line"},
+  {"output[].file", String, "-", "required", any(), "",
+   "file name, relative to the output directory"},
+  {"output[].format", Choice, "-", "from the file's extension", any(),
+   "msh2|msh22|msh4|msh41|vtu|medit|tetgen", "file format (msh2 = msh22, msh4 = msh41)"},
+  {"report", ReportPath, "-", "<name>.quality.json", any(), "",
+   "JSON quality report, relative to the output directory; false writes none"},
+};
+// clang-format on
+
+std::string_view last_component(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+std::string_view parent_of(std::string_view path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string_view::npos ? std::string_view{} : path.substr(0, dot);
+}
+
+std::string number_text(double value) { return fmt::format("{:g}", value); }
+
+}  // namespace
+
+bool NumericRange::contains(double value) const {
+  const bool above = low_inclusive ? value >= low : value > low;
+  const bool below = high_inclusive ? value <= high : value < high;
+  return above && below;
+}
+
+bool NumericRange::is_unbounded() const { return std::isinf(low) && std::isinf(high); }
+
+std::span<const KeyInfo> deck_schema() { return kSchema; }
+
+const KeyInfo* find_key(std::string_view path) {
+  for (const KeyInfo& key : kSchema)
+    if (key.path == path) return &key;
+  return nullptr;
+}
+
+std::vector<std::string_view> child_keys(std::string_view parent) {
+  std::vector<std::string_view> names;
+  for (const KeyInfo& key : kSchema)
+    if (parent_of(key.path) == parent) names.push_back(last_component(key.path));
+  return names;
+}
+
+std::vector<std::string_view> paths_ending_with(std::string_view name) {
+  std::vector<std::string_view> paths;
+  for (const KeyInfo& key : kSchema)
+    if (last_component(key.path) == name) paths.push_back(key.path);
+  return paths;
+}
+
+std::string type_name(const KeyInfo& key) {
+  switch (key.type) {
+    case KeyType::Map: return "map";
+    case KeyType::ListOfMaps: return "list of maps";
+    case KeyType::Integer: return "integer";
+    case KeyType::Number: return "number";
+    case KeyType::Boolean: return "boolean";
+    case KeyType::String: return "string";
+    case KeyType::Tag: return "tag name";
+    case KeyType::File: return "file path";
+    case KeyType::Point: return "[x, y, z]";
+    case KeyType::Box: return "[[x, y, z], [x, y, z]]";
+    case KeyType::Choice: {
+      std::string words(key.choices);
+      for (std::size_t bar = words.find('|'); bar != std::string::npos; bar = words.find('|'))
+        words.replace(bar, 1, ", ");
+      return "one of: " + words;
+    }
+    case KeyType::SpacingOrWord: return "number or from_surface";
+    case KeyType::OutputList: return "list of file names or {file, format} maps";
+    case KeyType::ReportPath: return "file name or false";
+  }
+  return "?";
+}
+
+std::string range_text(const NumericRange& range) {
+  if (range.is_unbounded()) return {};
+  if (std::isinf(range.high))
+    return fmt::format("{} {}", range.low_inclusive ? ">=" : ">", number_text(range.low));
+  if (std::isinf(range.low))
+    return fmt::format("{} {}", range.high_inclusive ? "<=" : "<", number_text(range.high));
+  if (range.low == range.high) return fmt::format("= {}", number_text(range.low));
+  return fmt::format("{}{}, {}{}", range.low_inclusive ? '[' : '(', number_text(range.low),
+                     number_text(range.high), range.high_inclusive ? ']' : ')');
+}
+
+}  // namespace tetfront::deck
