@@ -1,0 +1,130 @@
+#include "io/atomic_file.hpp"
+
+#include "io/detail/text_cursor.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <fmt/format.h>
+
+namespace tetfront {
+
+namespace {
+
+constexpr std::size_t kBufferBytes = std::size_t{1} << 20;
+constexpr int kMaxNameAttempts = 1000;
+
+std::string system_reason(int error_number) { return std::strerror(error_number); }
+
+}  // namespace
+
+WriteError::WriteError(const std::filesystem::path& target, std::string message)
+    : InputError(io_detail::file_location(target.string()), std::move(message)) {}
+
+AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  if (target_.filename().empty()) throw WriteError(target_, "cannot write: the path names a folder, not a file");
+  std::error_code error;
+  if (std::filesystem::is_directory(target_, error)) throw WriteError(target_, "cannot write: a folder of that name exists");
+  const std::filesystem::path folder = target_.parent_path();
+  const std::string stem = fmt::format(".{}.tmp.{}", target_.filename().string(), ::getpid());
+  // Two writers of the same target in one process get ".1", ".2"... appended (O_EXCL).
+  for (int attempt = 0; attempt < kMaxNameAttempts; ++attempt) {
+    const std::string name = attempt == 0 ? stem : fmt::format("{}.{}", stem, attempt);
+    temporary_ = folder.empty() ? std::filesystem::path(name) : folder / name;
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ >= 0) break;
+    if (errno != EEXIST) {
+      const int error_number = errno;
+      if (error_number == ENOENT)
+        throw WriteError(target_, fmt::format("cannot write: folder '{}' does not exist", folder.string()));
+      throw WriteError(target_, "cannot write: " + system_reason(error_number));
+    }
+  }
+  if (fd_ < 0) throw WriteError(target_, "cannot write: no free temporary file name");
+  buffer_.reserve(kBufferBytes);
+}
+
+AtomicFile::~AtomicFile() {
+  if (!published_) discard();
+}
+
+void AtomicFile::discard() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (finished_) throw InternalError("AtomicFile::write after finish: " + target_.string());
+  if (buffer_.size() + bytes.size() > kBufferBytes) flush_buffer();
+  if (bytes.size() >= kBufferBytes) {
+    write_all(bytes.data(), bytes.size());  // a large block bypasses the buffer
+    return;
+  }
+  buffer_.append(bytes);
+}
+
+void AtomicFile::flush_buffer() {
+  write_all(buffer_.data(), buffer_.size());
+  buffer_.clear();
+}
+
+void AtomicFile::write_all(const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t written = ::write(fd_, data, size);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      const int error_number = errno;
+      discard();
+      throw WriteError(target_, "cannot write: " + system_reason(error_number));
+    }
+    data += written;
+    size -= static_cast<std::size_t>(written);
+  }
+}
+
+void AtomicFile::finish() {
+  if (finished_) return;
+  flush_buffer();
+  // fsync before rename: after a crash the target holds either the old or the new content.
+  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) {
+    const int error_number = errno;
+    discard();
+    throw WriteError(target_, "cannot write: " + system_reason(error_number));
+  }
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const int error_number = errno;
+    discard();
+    throw WriteError(target_, "cannot write: " + system_reason(error_number));
+  }
+  finished_ = true;
+}
+
+void AtomicFile::publish() {
+  if (!finished_) throw InternalError("AtomicFile::publish before finish: " + target_.string());
+  if (published_) return;
+  if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    const int error_number = errno;
+    discard();
+    throw WriteError(target_, "cannot replace the file: " + system_reason(error_number));
+  }
+  published_ = true;
+}
+
+void AtomicFile::commit() {
+  finish();
+  publish();
+}
+
+void commit_all(std::span<AtomicFile* const> files) {
+  for (AtomicFile* file : files) file->finish();
+  for (AtomicFile* file : files) file->publish();
+}
+
+}  // namespace tetfront

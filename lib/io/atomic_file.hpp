@@ -1,0 +1,75 @@
+// AtomicFile: write a file so that the target either keeps its old content or gets the complete
+// new content, never a partial file.
+//
+// The bytes go to a temporary file in the target's own folder (".<name>.tmp.<pid>", so that the
+// final rename stays on one file system and is atomic), which is flushed, fsync'ed, closed and
+// renamed over the target by commit(). If the object is destroyed without commit (an exception
+// in the writer, an early return) the temporary file is removed and the target is untouched.
+//
+// Writes are buffered (1 MiB) and issued with write(2); every failure (missing folder, no
+// permission, disk full, I/O error) throws WriteError naming the target file and the system's
+// reason. Several files that belong together (TetGen .node/.ele/.face) are written each to its
+// own AtomicFile and published with commit_all(): all are finished (flushed and closed, where a
+// full disk shows) before the first rename, so a failed write publishes none of them.
+// Not thread-safe: one AtomicFile is used by one thread.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "core/error.hpp"
+
+namespace tetfront {
+
+// A file could not be written. It is an InputError (exit code 2: the user must fix the path,
+// the permissions or the free space) whose location names the target file.
+class WriteError : public InputError {
+ public:
+  WriteError(const std::filesystem::path& target, std::string message);
+};
+
+class AtomicFile {
+ public:
+  // Creates the temporary file next to `target`. Throws WriteError if it cannot.
+  explicit AtomicFile(std::filesystem::path target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void write(std::string_view bytes);
+  void write(const void* data, std::size_t size) {
+    write(std::string_view(static_cast<const char*>(data), size));
+  }
+
+  // Flushes, fsyncs and closes the temporary file (where a full disk is detected), then renames
+  // it over the target. Throws WriteError on failure; the temporary file is then removed.
+  void commit();
+
+  // commit() split in two, for commit_all(): finish() flushes and closes, publish() renames.
+  void finish();
+  void publish();
+
+  const std::filesystem::path& target() const { return target_; }
+  const std::filesystem::path& temporary() const { return temporary_; }
+
+ private:
+  void flush_buffer();
+  void write_all(const char* data, std::size_t size);
+  void discard() noexcept;
+
+  std::filesystem::path target_;
+  std::filesystem::path temporary_;
+  std::string buffer_;
+  int fd_ = -1;
+  bool finished_ = false;
+  bool published_ = false;
+};
+
+// Finishes every file, then publishes them in order: either all targets are replaced or (if
+// any write fails) none is. A rename failure after the first (practically only a vanished
+// folder) can leave the earlier targets replaced; the error says which.
+void commit_all(std::span<AtomicFile* const> files);
+
+}  // namespace tetfront

@@ -1,0 +1,139 @@
+// Format choice, precondition checks and dispatch for the writers (write_mesh.hpp).
+#include "io/write_mesh.hpp"
+
+#include <algorithm>
+
+#include <spdlog/spdlog.h>
+
+#include "io/detail/mesh_view.hpp"
+#include "io/detail/text_cursor.hpp"
+
+namespace tetfront {
+
+namespace io_detail {
+
+void check_view(const MeshView& mesh, const std::filesystem::path& path) {
+  auto bug = [&](const std::string& what) {
+    throw InternalError(fmt::format("writing {}: {} (a bug upstream of the writer: please report it with the deck)",
+                                    path.string(), what));
+  };
+  if (mesh.tets.size() != mesh.regions.size()) bug(fmt::format("{} tets but {} region tags", mesh.tets.size(), mesh.regions.size()));
+  if (mesh.triangles.size() != mesh.triangle_tags.size())
+    bug(fmt::format("{} triangles but {} boundary tags", mesh.triangles.size(), mesh.triangle_tags.size()));
+  const std::size_t n = mesh.points.size();
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    for (Index v : mesh.tets[t])
+      if (v >= n) bug(fmt::format("tet {} refers to point {} of {}", t, v, n));
+    if (mesh.regions[t] < 1) bug(fmt::format("tet {} has region tag {} (tags must be >= 1)", t, mesh.regions[t]));
+  }
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (Index v : mesh.triangles[t])
+      if (v >= n) bug(fmt::format("triangle {} refers to point {} of {}", t, v, n));
+    if (mesh.triangle_tags[t] < 1) bug(fmt::format("triangle {} has tag {} (tags must be >= 1)", t, mesh.triangle_tags[t]));
+  }
+}
+
+std::vector<Tag> used_tags(std::span<const Tag> tags, const TagNames* names) {
+  std::vector<Tag> used(tags.begin(), tags.end());
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  if (names != nullptr) {
+    for (const auto& [tag, name] : *names)
+      if (tag >= 1 && !std::binary_search(used.begin(), used.end(), tag)) used.insert(std::lower_bound(used.begin(), used.end(), tag), tag);
+  }
+  return used;
+}
+
+std::string clean_name(const std::string& name) {
+  std::string out = name;
+  for (char& c : out) {
+    if (c == '"') c = '\'';
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return out;
+}
+
+void write_name_comments(TextSink& out, std::string_view kind, const std::vector<Tag>& tags, const TagNames* names) {
+  for (Tag t : tags) {
+    const auto it = names->find(t);
+    if (it != names->end()) out.print("# tetfront {} {} {}\n", kind, t, clean_name(it->second));
+  }
+}
+
+}  // namespace io_detail
+
+MeshFormat format_from_path(const std::filesystem::path& path, std::string_view explicit_format) {
+  if (!explicit_format.empty()) {
+    std::string name(explicit_format);
+    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (name == "msh" || name == "msh2" || name == "msh22") return MeshFormat::Msh22;
+    if (name == "msh4" || name == "msh41") return MeshFormat::Msh41;
+    if (name == "vtu") return MeshFormat::Vtu;
+    if (name == "medit" || name == "mesh") return MeshFormat::Medit;
+    if (name == "tetgen") return MeshFormat::TetGen;
+    throw InputError(io_detail::file_location(path.string()), fmt::format("unknown mesh format '{}'", explicit_format),
+                     "known formats: msh (= msh22), msh22, msh41, vtu, medit, tetgen");
+  }
+  const std::string ext = io_detail::lower_extension(path);
+  if (ext == ".msh") return MeshFormat::Msh22;
+  if (ext == ".vtu") return MeshFormat::Vtu;
+  if (ext == ".mesh") return MeshFormat::Medit;
+  if (ext == ".node" || ext == ".ele" || ext == ".face") return MeshFormat::TetGen;
+  throw InputError(io_detail::file_location(path.string()),
+                   ext.empty() ? std::string("the output file has no extension") : fmt::format("unknown mesh file extension '{}'", ext),
+                   "known extensions: .msh (Gmsh 2.2; format msh41 for 4.1), .vtu, .mesh, .node/.ele/.face (TetGen)");
+}
+
+std::string_view format_extension(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Msh22:
+    case MeshFormat::Msh41: return ".msh";
+    case MeshFormat::Vtu: return ".vtu";
+    case MeshFormat::Medit: return ".mesh";
+    case MeshFormat::TetGen: return ".node";
+  }
+  return "";
+}
+
+namespace {
+
+void write_view(const io_detail::MeshView& view, const std::filesystem::path& path, MeshFormat format) {
+  using namespace io_detail;
+  check_view(view, path);
+  if (format == MeshFormat::TetGen) {
+    std::filesystem::path base = path;
+    const std::string ext = lower_extension(path);
+    if (ext == ".node" || ext == ".ele" || ext == ".face") base.replace_extension();
+    write_tetgen(view, base);
+  } else {
+    AtomicFile file(path);
+    switch (format) {
+      case MeshFormat::Msh22: write_msh22(view, file); break;
+      case MeshFormat::Msh41: write_msh41(view, file); break;
+      case MeshFormat::Vtu: write_vtu(view, file); break;
+      case MeshFormat::Medit: write_medit(view, file); break;
+      case MeshFormat::TetGen: break;
+    }
+    file.commit();
+  }
+  spdlog::debug("wrote {}: {} points, {} tets, {} triangles", path.string(), view.points.size(), view.tets.size(),
+                view.triangles.size());
+}
+
+}  // namespace
+
+void write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format) {
+  write_view({mesh.points, mesh.tets, mesh.tet_regions, mesh.boundary, mesh.boundary_tags, &mesh.region_names,
+              &mesh.boundary_names},
+             path, format);
+}
+
+void write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path, MeshFormat format) {
+  if (format == MeshFormat::TetGen)
+    throw InputError(io_detail::file_location(path.string()), "TetGen files hold tet meshes, not surfaces",
+                     "write the surface as .msh, .vtu or .mesh");
+  const TagNames no_regions;
+  write_view({surface.points, {}, {}, surface.triangles, surface.tags, &no_regions, &surface.tag_names}, path, format);
+}
+
+}  // namespace tetfront

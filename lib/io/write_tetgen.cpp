@@ -1,0 +1,51 @@
+// TetGen .node/.ele/.face writer (layout in write_mesh.hpp): 1-based, like tetgen without -z.
+// The three files are written to temporaries and published together (commit_all).
+// Cost O(mesh size).
+#include "io/detail/mesh_view.hpp"
+
+namespace tetfront::io_detail {
+
+void write_tetgen(const MeshView& mesh, const std::filesystem::path& base) {
+  auto with_extension = [&](const char* ext) {
+    std::filesystem::path p = base;
+    p += ext;
+    return p;
+  };
+  AtomicFile node_file(with_extension(".node"));
+  AtomicFile ele_file(with_extension(".ele"));
+  AtomicFile face_file(with_extension(".face"));
+  {
+    TextSink out(node_file);
+    out.print("{} 3 0 0\n", mesh.points.size());
+    for (std::size_t i = 0; i < mesh.points.size(); ++i) {
+      const Vec3& p = mesh.points[i];
+      out.print("{} {:.17g} {:.17g} {:.17g}\n", i + 1, p.x, p.y, p.z);
+    }
+    out.flush();
+  }
+  {
+    TextSink out(ele_file);
+    // Comments first: meshio's reader allows '#' lines only before the header.
+    write_name_comments(out, "region", used_tags(mesh.regions, mesh.region_names), mesh.region_names);
+    out.print("{} 4 1\n", mesh.tets.size());
+    for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+      const TetIds& e = mesh.tets[i];
+      out.print("{} {} {} {} {} {}\n", i + 1, e[0] + 1, e[1] + 1, e[2] + 1, e[3] + 1, mesh.regions[i]);
+    }
+    out.flush();
+  }
+  {
+    TextSink out(face_file);
+    write_name_comments(out, "boundary", used_tags(mesh.triangle_tags, mesh.boundary_names), mesh.boundary_names);
+    out.print("{} 1\n", mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      const TriangleIds& f = mesh.triangles[i];
+      out.print("{} {} {} {} {}\n", i + 1, f[0] + 1, f[1] + 1, f[2] + 1, mesh.triangle_tags[i]);
+    }
+    out.flush();
+  }
+  AtomicFile* files[] = {&node_file, &ele_file, &face_file};
+  commit_all(files);
+}
+
+}  // namespace tetfront::io_detail

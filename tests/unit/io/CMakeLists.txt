@@ -1,0 +1,1 @@
+tetfront_add_test(io atomic_file.cpp read_surface.cpp round_trip.cpp malformed.cpp)

@@ -1,0 +1,117 @@
+#include "io/atomic_file.hpp"
+
+#include <catch2/catch.hpp>
+#include <csignal>
+#include <sys/resource.h>
+#include <fstream>
+#include <sstream>
+
+#include "io/write_mesh.hpp"
+#include "test_meshes.hpp"
+
+using namespace tetfront;
+
+namespace {
+std::string content(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("AtomicFile: commit replaces the target, no temporary left", "[io]") {
+  test::TempFolder dir("atomic_commit");
+  const auto target = dir / "out.txt";
+  std::ofstream(target) << "old";
+  {
+    AtomicFile file(target);
+    file.write("new content");
+    CHECK(content(target) == "old");  // not visible before commit
+    CHECK(std::filesystem::exists(file.temporary()));
+    CHECK(file.temporary().parent_path() == target.parent_path());
+    CHECK(file.temporary().filename().string().rfind(".out.txt.tmp.", 0) == 0);
+    file.commit();
+  }
+  CHECK(content(target) == "new content");
+  CHECK(dir.entries() == std::vector<std::string>{"out.txt"});
+}
+
+TEST_CASE("AtomicFile: a writer that throws leaves the old target and no temporary", "[io]") {
+  test::TempFolder dir("atomic_throw");
+  const auto target = dir / "out.txt";
+  std::ofstream(target) << "old";
+  auto failing_writer = [&] {
+    AtomicFile file(target);
+    file.write(std::string(3 << 20, 'x'));  // more than the buffer: some bytes reach the disk
+    throw std::runtime_error("writer failed half way");
+  };
+  CHECK_THROWS_WITH(failing_writer(), "writer failed half way");
+  CHECK(content(target) == "old");
+  CHECK(dir.entries() == std::vector<std::string>{"out.txt"});
+
+  // Without an existing target: no file at all afterwards.
+  const auto fresh = dir / "fresh.txt";
+  {
+    AtomicFile file(fresh);
+    file.write("abandoned");
+  }
+  CHECK_FALSE(std::filesystem::exists(fresh));
+  CHECK(dir.entries() == std::vector<std::string>{"out.txt"});
+}
+
+TEST_CASE("AtomicFile: a missing folder is a WriteError naming the file", "[io]") {
+  test::TempFolder dir("atomic_missing");
+  const auto target = dir / "no_such_folder" / "out.msh";
+  try {
+    AtomicFile file(target);
+    FAIL("expected WriteError");
+  } catch (const WriteError& e) {
+    CHECK(e.where().file == target.string());
+    CHECK_THAT(e.what(), Catch::Contains("does not exist"));
+  }
+  // Through a writer: the same error type, an InputError.
+  CHECK_THROWS_AS(write_tet_mesh(test::make_box_mesh(1, 1, 1), target, MeshFormat::Msh22), InputError);
+}
+
+TEST_CASE("AtomicFile: a full disk is a WriteError and leaves nothing behind", "[io]") {
+  // A file size limit (RLIMIT_FSIZE) makes write(2) fail with EFBIG, as a full disk fails
+  // with ENOSPC: the same code path. SIGXFSZ is ignored meanwhile so the process survives.
+  test::TempFolder dir("atomic_full");
+  const auto target = dir / "out.txt";
+  std::ofstream(target) << "old";
+  rlimit saved{};
+  REQUIRE(::getrlimit(RLIMIT_FSIZE, &saved) == 0);
+  auto* previous_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = 1 << 20;
+  REQUIRE(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+  bool threw = false;
+  std::string message;
+  try {
+    AtomicFile file(target);
+    for (int k = 0; k < 4; ++k) file.write(std::string(1 << 20, 'x'));
+    file.commit();
+  } catch (const WriteError& e) {
+    threw = true;
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous_handler);
+  CHECK(threw);
+  CHECK_THAT(message, Catch::Contains(target.string()) && Catch::Contains("cannot write"));
+  CHECK(content(target) == "old");
+  CHECK(dir.entries() == std::vector<std::string>{"out.txt"});
+}
+
+TEST_CASE("commit_all: TetGen's three files appear together or not at all", "[io]") {
+  test::TempFolder dir("atomic_group");
+  const TetMesh mesh = test::make_box_mesh(2, 1, 1);
+  write_tet_mesh(mesh, dir / "box", MeshFormat::TetGen);
+  CHECK(dir.entries() == std::vector<std::string>{"box.ele", "box.face", "box.node"});
+  // A second writer whose .face cannot be created (a folder of that name): no file changes.
+  test::TempFolder dir2("atomic_group2");
+  std::filesystem::create_directory(dir2 / "box.face");
+  CHECK_THROWS_AS(write_tet_mesh(mesh, dir2 / "box.node", MeshFormat::TetGen), WriteError);
+  CHECK(dir2.entries() == std::vector<std::string>{"box.face"});
+}
