@@ -74,7 +74,7 @@ std::string quality_svg(const QualityStats& s, const std::string& title) {
   const std::size_t peak = s.histogram.empty() ? 0 : *std::max_element(s.histogram.begin(), s.histogram.end());
   const double bar_w = plot_w / static_cast<double>(bins);
   std::string svg;
-  svg += fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}">)", kWidth,
+  svg += fmt::format(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}">)svg", kWidth,
                      kHeight, kWidth, kHeight);
   svg += "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   std::string escaped;
@@ -85,28 +85,28 @@ std::string quality_svg(const QualityStats& s, const std::string& title) {
     else escaped += ch;
   }
   svg += fmt::format(
-      R"(<text x="{}" y="22" font-family="sans-serif" font-size="15">{}: {} tets, mean rho {:.3f}, min {:.3f}, {} slivers</text>)",
+      R"svg(<text x="{}" y="22" font-family="sans-serif" font-size="15">{}: {} tets, mean rho {:.3f}, min {:.3f}, {} slivers</text>)svg",
       kLeft, escaped, s.tet_count, s.rho_mean, s.rho_min, s.sliver_count);
   svg += "\n";
   for (std::size_t b = 0; b < s.histogram.size(); ++b) {
     const double h = peak == 0 ? 0.0 : plot_h * static_cast<double>(s.histogram[b]) / static_cast<double>(peak);
-    svg += fmt::format(R"(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="#3b7dd8"><title>{}</title></rect>)",
+    svg += fmt::format(R"svg(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="#3b7dd8"><title>{}</title></rect>)svg",
                        kLeft + bar_w * static_cast<double>(b) + 1, kTop + plot_h - h, bar_w - 2, h, s.histogram[b]);
     svg += "\n";
   }
-  svg += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="black"/>)", kLeft, kTop + plot_h, kLeft + plot_w,
+  svg += fmt::format(R"svg(<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="black"/>)svg", kLeft, kTop + plot_h, kLeft + plot_w,
                      kTop + plot_h);
   svg += "\n";
   for (int tick = 0; tick <= 10; tick += 2) {
     const double x = kLeft + plot_w * tick / 10.0;
-    svg += fmt::format(R"(<text x="{:.1f}" y="{}" font-family="sans-serif" font-size="12" text-anchor="middle">{:.1f}</text>)",
+    svg += fmt::format(R"svg(<text x="{:.1f}" y="{}" font-family="sans-serif" font-size="12" text-anchor="middle">{:.1f}</text>)svg",
                        x, kTop + plot_h + 18, tick / 10.0);
     svg += "\n";
   }
   svg += fmt::format(
-      R"(<text x="{}" y="{}" font-family="sans-serif" font-size="12" text-anchor="middle">radius ratio 3 r_in / R_circ (1 = regular)</text>)",
+      R"svg(<text x="{}" y="{}" font-family="sans-serif" font-size="12" text-anchor="middle">radius ratio 3 r_in / R_circ (1 = regular)</text>)svg",
       kLeft + plot_w / 2, kHeight - 10);
-  svg += fmt::format(R"(<text x="14" y="{}" font-family="sans-serif" font-size="12" transform="rotate(-90 14 {})" text-anchor="middle">tets (peak {})</text>)",
+  svg += fmt::format(R"svg(<text x="14" y="{}" font-family="sans-serif" font-size="12" transform="rotate(-90 14 {})" text-anchor="middle">tets (peak {})</text>)svg",
                      kTop + plot_h / 2, kTop + plot_h / 2, peak);
   svg += "\n</svg>\n";
   return svg;

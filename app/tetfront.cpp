@@ -1,0 +1,187 @@
+// tetfront: the command line. Parses arguments (CLI11), sets up logging, calls the library,
+// and turns exceptions into the documented exit codes. No meshing logic lives here.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "pipeline/commands.hpp"
+#include "pipeline/run.hpp"
+
+namespace fs = std::filesystem;
+using namespace tetfront;
+
+namespace {
+
+constexpr const char* kExamples = R"(
+Examples:
+  tetfront run decks/sphere.yaml -o out/sphere --check
+  tetfront run decks/basin.yaml --until order --dump-stages -o out/basin
+  tetfront validate decks/*.yaml
+  tetfront check out/sphere/sphere.msh --surface decks/data/sphere.stl
+  tetfront quality out/sphere/sphere.vtu --json q.json --svg q.svg
+  tetfront convert out/sphere/sphere.msh out/sphere/sphere.mesh
+
+Exit codes: 0 success, 2 bad input (deck or file), 3 meshing failed (no file written),
+4 internal error (a bug: please report it with the deck), 5 stage not implemented yet,
+6 check found the mesh invalid.
+)";
+
+// Draws one progress line on a terminal, or logs every quarter when stderr is not one.
+class ProgressDisplay {
+ public:
+  explicit ProgressDisplay(bool enabled) : enabled_(enabled), terminal_(isatty(STDERR_FILENO) != 0) {}
+  void update(Stage stage, double fraction) {
+    if (!enabled_) return;
+    if (terminal_) {
+      const int width = 30;
+      const int filled = static_cast<int>(fraction * width + 0.5);
+      std::fprintf(stderr, "\r%-7s [%s%s] %3d%%", std::string(stage_name(stage)).c_str(),
+                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                   std::string(static_cast<std::size_t>(width - filled), ' ').c_str(),
+                   static_cast<int>(fraction * 100 + 0.5));
+      if (fraction >= 1.0) std::fprintf(stderr, "\r%*s\r", width + 16, "");
+      std::fflush(stderr);
+    } else {
+      const int quarter = static_cast<int>(fraction * 4);
+      if (stage != last_stage_) last_quarter_ = 0;
+      last_stage_ = stage;
+      if (quarter > last_quarter_ && quarter < 4) spdlog::info("{}: {}% done", stage_name(stage), quarter * 25);
+      last_quarter_ = quarter;
+    }
+  }
+
+ private:
+  bool enabled_;
+  bool terminal_;
+  Stage last_stage_ = Stage::Surface;
+  int last_quarter_ = 0;
+};
+
+void set_up_logging(bool quiet, int verbosity) {
+  auto logger = spdlog::stderr_color_mt("tetfront");
+  logger->set_pattern("%^[%l]%$ %v");
+  spdlog::set_default_logger(logger);
+  if (quiet) {
+    spdlog::set_level(spdlog::level::warn);
+  } else if (verbosity >= 2) {
+    spdlog::set_level(spdlog::level::trace);
+  } else if (verbosity == 1) {
+    spdlog::set_level(spdlog::level::debug);
+  } else {
+    spdlog::set_level(spdlog::level::info);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tetfront: tetrahedral meshes for coastal and river hydrodynamics, by the advancing front method"};
+  app.footer(kExamples);
+  app.set_version_flag("--version", std::string("tetfront ") + TETFRONT_VERSION);
+  app.require_subcommand(1);
+  bool quiet = false;
+  int verbosity = 0;
+  app.add_flag("-q,--quiet", quiet, "Only warnings and errors");
+  app.add_flag("-v,--verbose", verbosity, "More detail (-vv: trace)");
+
+  std::vector<std::string> decks;
+  RunOptions run_options;
+  std::string output_dir = ".";
+  std::string until;
+  auto* run = app.add_subcommand("run", "Mesh one or more decks");
+  run->add_option("deck", decks, "Deck files (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("-o,--output", output_dir, "Output folder (created if missing); default: current folder");
+  run->add_option("--until", until, "Stop after this stage: surface, order, size, seed, front, repair, smooth, write")
+      ->check(CLI::IsMember({"surface", "order", "size", "seed", "front", "repair", "smooth", "write"}));
+  run->add_flag("--dump-stages", run_options.dump_stages, "Write each stage's result into OUTDIR/stages/");
+  run->add_flag("--check", run_options.check, "Run the full mesh validator after every mesh stage");
+  run->add_option("--threads", run_options.threads, "Threads (the stages are serial in this version)")
+      ->check(CLI::Range(1, 1024));
+  run->footer("With several decks, each runs in turn; their output names come from their decks.");
+
+  std::vector<std::string> validate_decks;
+  auto* validate = app.add_subcommand("validate", "Parse and check decks (files exist, values in range); write nothing");
+  validate->add_option("deck", validate_decks, "Deck files (YAML)")->required();
+
+  std::string mesh_file, surface_file;
+  auto* check = app.add_subcommand("check", "Validate a tet mesh: orientation, conformity, boundary, volume, overlaps");
+  check->add_option("mesh", mesh_file, "Mesh file (.msh, .vtu, .mesh, .node/.ele)")->required();
+  check->add_option("--surface", surface_file, "The surface the mesh must be bounded by, exactly");
+  bool skip_overlaps = false;
+  check->add_flag("--no-overlaps", skip_overlaps, "Skip the pairwise overlap test (implied by the others)");
+
+  std::string json_file, svg_file;
+  auto* quality = app.add_subcommand("quality", "Quality statistics (radius ratio, dihedral angles) and a histogram");
+  quality->add_option("mesh", mesh_file, "Mesh file")->required();
+  quality->add_option("--json", json_file, "Write the statistics as JSON to this file");
+  quality->add_option("--svg", svg_file, "Write the histogram of the radius ratio as SVG to this file");
+
+  std::string in_file, out_file, format;
+  auto* convert = app.add_subcommand("convert", "Convert a tet mesh between formats, tags kept");
+  convert->add_option("in", in_file, "Input mesh file")->required();
+  convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
+  convert->add_option("--format", format, "msh22 (default for .msh), msh41, vtu, medit, tetgen");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
+  }
+  set_up_logging(quiet, verbosity);
+
+  try {
+    if (*run) {
+      ProgressDisplay progress(!quiet);
+      run_options.output_dir = output_dir;
+      if (!until.empty()) run_options.until = stage_from_name(until);
+      run_options.progress = [&](Stage stage, double fraction) { progress.update(stage, fraction); };
+      for (const std::string& deck_file : decks) {
+        const Deck deck = load_deck(deck_file);
+        run_deck(deck, run_options);
+      }
+      return 0;
+    }
+    if (*validate) {
+      for (const std::string& deck_file : validate_decks) {
+        const Deck deck = load_deck(deck_file);
+        std::printf("%s: ok\n%s\n", deck_file.c_str(), describe_deck(deck).c_str());
+      }
+      return 0;
+    }
+    if (*check) {
+      const CheckOutcome outcome = check_mesh_file(mesh_file, surface_file, !skip_overlaps);
+      std::fputs(outcome.text.c_str(), stdout);
+      return outcome.valid ? 0 : static_cast<int>(ExitCode::CheckFailed);
+    }
+    if (*quality) {
+      std::fputs(quality_of_mesh_file(mesh_file, json_file, svg_file).c_str(), stdout);
+      return 0;
+    }
+    if (*convert) {
+      std::fputs(convert_mesh_file(in_file, out_file, format).c_str(), stdout);
+      return 0;
+    }
+  } catch (const InputError& e) {
+    spdlog::error("{}", e.what());
+    return static_cast<int>(ExitCode::BadInput);
+  } catch (const MeshingError& e) {
+    spdlog::error("meshing failed: {}", e.what());
+    return static_cast<int>(ExitCode::MeshingFailed);
+  } catch (const NotImplementedError& e) {
+    spdlog::error("{}", e.what());
+    return static_cast<int>(ExitCode::NotImplemented);
+  } catch (const std::exception& e) {
+    spdlog::error("internal error: {}. This is a bug in tetfront: please report it with the deck and this message.",
+                  e.what());
+    return static_cast<int>(ExitCode::InternalError);
+  }
+  return 0;
+}

@@ -1,0 +1,4 @@
+tetfront: 1
+domain:
+  surfaces:
+    - {file: no_such_surface.stl, tag: wall}

@@ -1,0 +1,7 @@
+tetfront: 1
+domain:
+  shapes:
+    - {sphere: {center: [0, 0, 0], radius: 1.0}, tag: wall}
+sizing:
+  default: 0.2
+  mni: 0.1
