@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace tetfront {
+namespace tetfront::deck {
 
 std::string_view format_name(MeshFormat format) {
   switch (format) {
@@ -59,4 +59,4 @@ InputLocation Deck::locate(DeckMark mark) const {
   return where;
 }
 
-}  // namespace tetfront
+}  // namespace tetfront::deck

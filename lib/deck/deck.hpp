@@ -24,7 +24,7 @@
 
 #include "core/error.hpp"
 
-namespace tetfront {
+namespace tetfront::deck {
 
 using DeckPoint = std::array<double, 3>;  // x, y, z in the deck's length unit
 
@@ -238,4 +238,4 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
 // A short multi-line summary of the deck for the log (no trailing newline).
 std::string describe_deck(const Deck& deck);
 
-}  // namespace tetfront
+}  // namespace tetfront::deck

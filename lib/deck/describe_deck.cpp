@@ -3,7 +3,7 @@
 
 #include "deck/deck.hpp"
 
-namespace tetfront {
+namespace tetfront::deck {
 namespace {
 
 std::string point_text(const DeckPoint& p) { return fmt::format("[{:g}, {:g}, {:g}]", p[0], p[1], p[2]); }
@@ -82,4 +82,4 @@ std::string describe_deck(const Deck& deck) {
   return text;
 }
 
-}  // namespace tetfront
+}  // namespace tetfront::deck

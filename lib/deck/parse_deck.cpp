@@ -9,12 +9,12 @@
 
 #include "deck/detail/parse_sections.hpp"
 
-namespace tetfront {
+namespace tetfront::deck {
 namespace {
 
-using deck::detail::Entry;
-using deck::detail::Reader;
-using deck::detail::Section;
+using detail::Entry;
+using detail::Reader;
+using detail::Section;
 
 // Loads exactly one YAML document; syntax errors become InputErrors at yaml-cpp's mark.
 YAML::Node load_single_document(std::string_view text, const std::string& label) {
@@ -54,7 +54,7 @@ void check_format_version(const Reader& reader, const YAML::Node& document) {
     const YAML::Mark mark = value.IsNull() ? it->first.Mark() : value.Mark();
     if (!value.IsScalar())
       reader.fail(mark, fmt::format("expected an integer for tetfront, got {}",
-                                    deck::detail::describe_value(value)), hint);
+                                    detail::describe_value(value)), hint);
     if (value.Scalar() != std::to_string(kDeckFormatVersion))
       reader.fail(mark, fmt::format("unsupported deck format version '{}'", value.Scalar()),
                   fmt::format("this tetfront reads deck format {}", kDeckFormatVersion));
@@ -112,16 +112,16 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
   if (auto e = root.find("units")) deck.units = reader.choice(*e);
   if (auto e = root.find("seed")) deck.seed = reader.unsigned64(*e);
 
-  deck.domain = deck::detail::parse_domain(reader, reader.section(root.require("domain")));
+  deck.domain = detail::parse_domain(reader, reader.section(root.require("domain")));
   const auto sizing_entry = root.find("sizing");
   const Section sizing = sizing_entry ? reader.section(*sizing_entry)
                                       : Section(reader, YAML::Node(), root.mark(), "sizing", "sizing");
-  deck.sizing = deck::detail::parse_sizing(reader, sizing, deck.domain, deck.units);
-  deck.seeding = parse_optional_section<SeedOptions>(reader, root, "seeding", deck::detail::parse_seeding);
-  deck.front = parse_optional_section<FrontOptions>(reader, root, "front", deck::detail::parse_front);
-  deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", deck::detail::parse_repair);
-  deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", deck::detail::parse_smooth);
-  deck.output = deck::detail::parse_output(reader, root.find("output"), deck.name);
+  deck.sizing = detail::parse_sizing(reader, sizing, deck.domain, deck.units);
+  deck.seeding = parse_optional_section<SeedOptions>(reader, root, "seeding", detail::parse_seeding);
+  deck.front = parse_optional_section<FrontOptions>(reader, root, "front", detail::parse_front);
+  deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);
+  deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", detail::parse_smooth);
+  deck.output = detail::parse_output(reader, root.find("output"), deck.name);
   deck.report = parse_report(reader, root, deck.name);
   return deck;
 }
@@ -145,4 +145,4 @@ Deck load_deck(const std::filesystem::path& file) {
   return parse_deck(text.str(), file);
 }
 
-}  // namespace tetfront
+}  // namespace tetfront::deck

@@ -16,7 +16,7 @@ inline std::filesystem::path deck_data_dir() { return std::filesystem::path(TETF
 // Inline decks pretend to live in tests/data/decks/, so `files/box.stl` exists.
 inline std::filesystem::path inline_deck_path() { return deck_data_dir() / "inline.yaml"; }
 
-inline Deck parse_text(std::string_view text) { return parse_deck(text, inline_deck_path()); }
+inline deck::Deck parse_text(std::string_view text) { return deck::parse_deck(text, inline_deck_path()); }
 
 // The InputError that parsing `text` throws; a deck that parses is a test failure.
 inline InputError parse_error(std::string_view text) {

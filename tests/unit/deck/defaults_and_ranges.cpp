@@ -13,6 +13,7 @@
 #include "deck_test_support.hpp"
 
 using namespace tetfront;
+using namespace tetfront::deck;
 using tetfront::test::kSphereDomain;
 using tetfront::test::parse_text;
 

@@ -308,7 +308,7 @@ TEST_CASE("parse_deck: output names and formats", "[deck]") {
 TEST_CASE("load_deck: a missing deck file is an InputError without a line", "[deck]") {
   const auto missing = tetfront::test::deck_data_dir() / "no-such-deck.yaml";
   try {
-    tetfront::load_deck(missing);
+    tetfront::deck::load_deck(missing);
     FAIL("load_deck accepted a missing file");
   } catch (const InputError& error) {
     CHECK(error.where().file == missing.string());
@@ -316,13 +316,13 @@ TEST_CASE("load_deck: a missing deck file is an InputError without a line", "[de
     CHECK(error.message() == "deck file not found");
     CHECK(error.hint() == "looked in " + missing.lexically_normal().string());
   }
-  CHECK_THROWS_AS(tetfront::load_deck(tetfront::test::deck_data_dir()), InputError);
+  CHECK_THROWS_AS(tetfront::deck::load_deck(tetfront::test::deck_data_dir()), InputError);
 }
 
 TEST_CASE("load_deck: errors in a deck file carry its name and position", "[deck]") {
   const auto file = tetfront::test::deck_data_dir() / "bad-typo.yaml";
   try {
-    tetfront::load_deck(file);
+    tetfront::deck::load_deck(file);
     FAIL("load_deck accepted a deck with a misspelt key");
   } catch (const InputError& error) {
     CHECK(error.where().file == file.string());

@@ -8,6 +8,7 @@
 
 namespace fs = std::filesystem;
 using namespace tetfront;
+using namespace tetfront::deck;
 
 namespace {
 fs::path decks_dir() { return fs::path(TETFRONT_SOURCE_DIR) / "decks"; }

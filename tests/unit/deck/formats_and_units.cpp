@@ -6,6 +6,7 @@
 #include "deck/deck.hpp"
 
 using namespace tetfront;
+using namespace tetfront::deck;
 
 TEST_CASE("format_from_extension: .msh is MSH 2.2, TetGen from .node or .ele", "[deck]") {
   CHECK(format_from_extension("a.msh") == MeshFormat::Msh22);

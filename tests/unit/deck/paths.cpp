@@ -6,6 +6,7 @@
 
 namespace fs = std::filesystem;
 using namespace tetfront;
+using namespace tetfront::deck;
 using tetfront::test::deck_data_dir;
 
 TEST_CASE("load_deck: surface files resolve against the deck's directory", "[deck]") {
