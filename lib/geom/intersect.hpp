@@ -4,8 +4,22 @@
 // two elements of a conforming mesh may meet only in a shared vertex or a shared edge; every
 // other contact makes the mesh non-conforming.
 //
-// Shared vertices are recognised by equal coordinates (bit-identical doubles), which is how
-// mesh vertices shared by id look once their coordinates are fetched.
+// Shared vertices are recognised by equal coordinates (operator== on Vec3: identical values;
+// +0.0 and -0.0 count as equal, which is the same point), which is how mesh vertices shared by
+// id look once their coordinates are fetched.
+//
+// Precisely, with S, T the closed sets and relint their relative interiors (open segment, open
+// triangle): Disjoint if S n T is empty; SharedEdge if the segment (triangle) has two vertices
+// equal to two vertices of the triangle (and, for triangles, the common set is that edge);
+// SharedVertex if the common set is one point which is a vertex of both; Cutting /
+// CoplanarOverlap if relint S n relint T is not empty (non-coplanar / coplanar); otherwise
+// Touching. Two identical triangles are CoplanarOverlap.
+//
+// Degenerate input (not a mesh element, but never a crash): a segment with p == q is a point:
+// Disjoint, SharedVertex (it is a vertex of the triangle) or Touching (anywhere else on the
+// closed triangle). A zero-area triangle (collinear or coincident vertices) gets the
+// conservative answer Touching when the bounding boxes of the two elements meet and Disjoint
+// otherwise: it is reported as non-conforming unless it is certainly remote.
 #pragma once
 
 #include <array>
@@ -36,15 +50,17 @@ constexpr bool is_conforming(Contact c) {
 
 const char* to_string(Contact c);
 
-// Contact of a closed segment with a closed triangle. SharedEdge never occurs here: a segment
-// equal to an edge of the triangle is reported as SharedEdge too (it is the mesh-edge case).
+// Contact of a closed segment with a closed triangle. A segment equal to an edge of the
+// triangle is reported as SharedEdge (it is the mesh-edge case). A segment lying in the
+// triangle's plane across its interior is CoplanarOverlap; along (part of) an edge, Touching.
 Contact classify_segment_triangle(const Segment3& s, const Triangle3& t);
 
 // Contact of two closed triangles.
 Contact classify_triangles(const Triangle3& t, const Triangle3& u);
 
-// True when the open interiors of two tetrahedra share a point (they overlap in volume). Both
-// must be non-degenerate. Exact.
+// True when the open interiors of two tetrahedra share a point (they overlap in volume). Exact;
+// either orientation. Tets sharing a vertex, an edge or a face without overlapping give false;
+// a flat (zero-volume) tet has no interior and gives false.
 bool tetrahedra_overlap(const Tetrahedron3& a, const Tetrahedron3& b);
 
 }  // namespace tetfront

@@ -103,34 +103,26 @@ inline FilteredValue det3_with_permanent(double ux, double uy, double uz, double
   return {value, permanent};
 }
 
-// The sign of `value` if the bound certifies it, Zero meaning "undecided" otherwise.
-inline bool certified(double value, double bound, Orientation& out) {
-  if (value > bound) {
-    out = Orientation::Positive;
-    return true;
-  }
-  if (-value > bound) {
-    out = Orientation::Negative;
-    return true;
-  }
-  return false;
-}
+// The sign of `value` when the bound certifies it, 0 when it cannot. Branch-free on purpose:
+// on random input the sign is a coin flip, and a mispredicted branch per call would cost more
+// than the whole filter.
+inline int certified_sign(double value, double bound) { return int(value > bound) - int(value < -bound); }
 
 }  // namespace
 
 Orientation orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const FilteredValue f =
       det3_with_permanent(b.x - a.x, b.y - a.y, b.z - a.z, c.x - a.x, c.y - a.y, c.z - a.z, d.x - a.x, d.y - a.y, d.z - a.z);
-  Orientation o;
-  if (certified(f.value, kOrient3dBound * f.permanent, o)) return o;
+  const int s = certified_sign(f.value, kOrient3dBound * f.permanent);
+  if (s != 0) [[likely]] return static_cast<Orientation>(s);
   return orient3d_exact(a, b, c, d);
 }
 
 Orientation orient3d_edge_pair(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, const Vec3& x) {
   const FilteredValue f =
       det3_with_permanent(q.x - p.x, q.y - p.y, q.z - p.z, s.x - r.x, s.y - r.y, s.z - r.z, x.x - p.x, x.y - p.y, x.z - p.z);
-  Orientation o;
-  if (certified(f.value, kOrient3dBound * f.permanent, o)) return o;
+  const int sign = certified_sign(f.value, kOrient3dBound * f.permanent);
+  if (sign != 0) [[likely]] return static_cast<Orientation>(sign);
   return edge_pair_exact(p, q, r, s, x);
 }
 
@@ -139,8 +131,8 @@ Orientation orient2d_projected(const Vec3& a, const Vec3& b, const Vec3& c, int 
   const int j = (drop_axis + 2) % 3;
   const double left = (b[i] - a[i]) * (c[j] - a[j]);
   const double right = (b[j] - a[j]) * (c[i] - a[i]);
-  Orientation o;
-  if (certified(left - right, kOrient2dBound * (std::fabs(left) + std::fabs(right)), o)) return o;
+  const int s = certified_sign(left - right, kOrient2dBound * (std::fabs(left) + std::fabs(right)));
+  if (s != 0) [[likely]] return static_cast<Orientation>(s);
   return orient2d_exact(a[i], a[j], b[i], b[j], c[i], c[j]);
 }
 
@@ -180,8 +172,8 @@ Orientation insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
 
   const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
   const double permanent = dlift * abc_abs + clift * dab_abs + blift * cda_abs + alift * bcd_abs;
-  Orientation o;
-  if (certified(det, kInsphereBound * permanent, o)) return -o;
+  const int s = certified_sign(det, kInsphereBound * permanent);
+  if (s != 0) [[likely]] return static_cast<Orientation>(-s);
   return insphere_exact(a, b, c, d, e);
 }
 
