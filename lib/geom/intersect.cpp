@@ -167,7 +167,7 @@ Contact segment_triangle(const Vec3& p, const Vec3& q, const Triangle3& t, const
 // u lies on one closed side of the plane of t (sides[k] = orientation of u[k]), touching it
 // with one vertex or one edge: the contact is that of the vertex or edge with t.
 Contact touching_part_contact(const Triangle3& u, const int (&sides)[3], const Triangle3& t, const PlanarFrame& ft) {
-  int on[3], count = 0;
+  int on[3] = {0, 0, 0}, count = 0;
   for (int k = 0; k < 3; ++k)
     if (sides[k] == 0) on[count++] = k;
   if (count == 1) return contact_of_point(locate_in_plane(u[on[0]], t, ft));

@@ -5,69 +5,53 @@
 #include "geom/detail/expansion.hpp"
 
 #include <cmath>
-#include <cstddef>
-#include <utility>
 
 namespace tetfront::detail {
 namespace {
 
-// h = e + f. Merges the components by increasing magnitude, then runs one pass of two_sum
-// carrying the running approximation Q upwards; the roundoffs (non-zero ones only) are the
-// output components, Q is the last one.
-std::vector<double> fast_expansion_sum_zeroelim(const std::vector<double>& e, const std::vector<double>& f) {
-  if (e.empty()) return f;
-  if (f.empty()) return e;
-  std::vector<double> merged;
-  merged.reserve(e.size() + f.size());
-  std::size_t i = 0, j = 0;
-  while (i < e.size() && j < f.size()) {
-    // Ties go to e; any order of equal magnitudes is valid for the theorem.
-    if (std::fabs(f[j]) > std::fabs(e[i])) {
-      merged.push_back(e[i++]);
-    } else {
-      merged.push_back(f[j++]);
-    }
-  }
-  while (i < e.size()) merged.push_back(e[i++]);
-  while (j < f.size()) merged.push_back(f[j++]);
-
-  std::vector<double> h;
-  h.reserve(merged.size());
-  double q = merged[0];
+// h = e + f, h has room for n + m components; returns the length of h. The components of e
+// and f are taken in increasing order of magnitude (a merge) and added into a running
+// approximation q with two_sum; the non-zero roundoffs are the output, q is the last one.
+std::size_t fast_expansion_sum_zeroelim(const double* e, std::size_t n, const double* f, std::size_t m, double* h) {
+  std::size_t i = 0, j = 0, len = 0;
+  auto next = [&]() {
+    // Ties go to f; any order of equal magnitudes is valid for the theorem.
+    if (j >= m || (i < n && std::fabs(f[j]) > std::fabs(e[i]))) return e[i++];
+    return f[j++];
+  };
+  double q = next();
   double q_new, hh;
-  // The first step may use fast_two_sum: |merged[1]| >= |merged[0]|.
-  fast_two_sum(merged[1], q, q_new, hh);
+  // The first step may use fast_two_sum: the second component is at least as large.
+  fast_two_sum(next(), q, q_new, hh);
   q = q_new;
-  if (hh != 0.0) h.push_back(hh);
-  for (std::size_t k = 2; k < merged.size(); ++k) {
-    two_sum(q, merged[k], q_new, hh);
+  if (hh != 0.0) h[len++] = hh;
+  while (i < n || j < m) {
+    two_sum(q, next(), q_new, hh);
     q = q_new;
-    if (hh != 0.0) h.push_back(hh);
+    if (hh != 0.0) h[len++] = hh;
   }
-  if (q != 0.0) h.push_back(q);
-  return h;
+  if (q != 0.0) h[len++] = q;
+  return len;
 }
 
-// h = e * b.
-std::vector<double> scale_expansion_zeroelim(const std::vector<double>& e, double b) {
-  std::vector<double> h;
-  if (e.empty() || b == 0.0) return h;
-  h.reserve(2 * e.size());
+// h = e * b, h has room for 2 n components; returns the length of h.
+std::size_t scale_expansion_zeroelim(const double* e, std::size_t n, double b, double* h) {
   double b_hi, b_lo;
   split(b, b_hi, b_lo);
   double q, hh;
+  std::size_t len = 0;
   two_product_presplit(e[0], b, b_hi, b_lo, q, hh);
-  if (hh != 0.0) h.push_back(hh);
-  for (std::size_t i = 1; i < e.size(); ++i) {
+  if (hh != 0.0) h[len++] = hh;
+  for (std::size_t i = 1; i < n; ++i) {
     double product_hi, product_lo, sum;
     two_product_presplit(e[i], b, b_hi, b_lo, product_hi, product_lo);
     two_sum(q, product_lo, sum, hh);
-    if (hh != 0.0) h.push_back(hh);
+    if (hh != 0.0) h[len++] = hh;
     fast_two_sum(product_hi, sum, q, hh);
-    if (hh != 0.0) h.push_back(hh);
+    if (hh != 0.0) h[len++] = hh;
   }
-  if (q != 0.0) h.push_back(q);
-  return h;
+  if (q != 0.0) h[len++] = q;
+  return len;
 }
 
 }  // namespace
@@ -76,8 +60,8 @@ Expansion Expansion::difference(double a, double b) {
   Expansion r;
   double x, y;
   two_diff(a, b, x, y);
-  if (y != 0.0) r.terms_.push_back(y);
-  if (x != 0.0) r.terms_.push_back(x);
+  if (y != 0.0) r.inline_[r.size_++] = y;
+  if (x != 0.0) r.inline_[r.size_++] = x;
   return r;
 }
 
@@ -85,20 +69,24 @@ Expansion Expansion::product(double a, double b) {
   Expansion r;
   double x, y;
   two_product(a, b, x, y);
-  if (y != 0.0) r.terms_.push_back(y);
-  if (x != 0.0) r.terms_.push_back(x);
+  if (y != 0.0) r.inline_[r.size_++] = y;
+  if (x != 0.0) r.inline_[r.size_++] = x;
   return r;
 }
 
 Expansion operator+(const Expansion& e, const Expansion& f) {
+  if (e.size_ == 0) return f;
+  if (f.size_ == 0) return e;
   Expansion r;
-  r.terms_ = fast_expansion_sum_zeroelim(e.terms_, f.terms_);
+  double* h = r.storage(e.size_ + f.size_);
+  r.size_ = fast_expansion_sum_zeroelim(e.data(), e.size_, f.data(), f.size_, h);
   return r;
 }
 
 Expansion operator-(const Expansion& e) {
   Expansion r = e;
-  for (double& t : r.terms_) t = -t;
+  double* h = r.data();
+  for (std::size_t k = 0; k < r.size_; ++k) h[k] = -h[k];
   return r;
 }
 
@@ -106,30 +94,26 @@ Expansion operator-(const Expansion& e, const Expansion& f) { return e + (-f); }
 
 Expansion operator*(const Expansion& e, double b) {
   Expansion r;
-  r.terms_ = scale_expansion_zeroelim(e.terms_, b);
+  if (e.size_ == 0 || b == 0.0) return r;
+  double* h = r.storage(2 * e.size_);
+  r.size_ = scale_expansion_zeroelim(e.data(), e.size_, b, h);
   return r;
 }
 
-// Sum of e scaled by each component of f, added pairwise (a balanced tree keeps the sums short
-// while they are combined).
+// The sum of e scaled by each component of f, the shorter operand being the one split up.
 Expansion operator*(const Expansion& e, const Expansion& f) {
-  if (e.terms_.empty() || f.terms_.empty()) return Expansion{};
-  std::vector<Expansion> partial;
-  partial.reserve(f.terms_.size());
-  for (double b : f.terms_) partial.push_back(e * b);
-  while (partial.size() > 1) {
-    std::vector<Expansion> next;
-    next.reserve((partial.size() + 1) / 2);
-    for (std::size_t k = 0; k + 1 < partial.size(); k += 2) next.push_back(partial[k] + partial[k + 1]);
-    if (partial.size() % 2 == 1) next.push_back(partial.back());
-    partial = std::move(next);
-  }
-  return partial[0];
+  const Expansion& longer = e.size_ >= f.size_ ? e : f;
+  const Expansion& shorter = e.size_ >= f.size_ ? f : e;
+  Expansion sum;
+  const double* s = shorter.data();
+  for (std::size_t k = 0; k < shorter.size_; ++k) sum = sum + longer * s[k];
+  return sum;
 }
 
 double Expansion::estimate() const {
   double s = 0.0;
-  for (double t : terms_) s += t;
+  const double* h = data();
+  for (std::size_t k = 0; k < size_; ++k) s += h[k];
   return s;
 }
 

@@ -16,6 +16,7 @@
 // zero-eliminated, so inputs with few significant bits (integers, grid points) stay short.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace tetfront::detail {
@@ -74,13 +75,13 @@ inline void two_product(double a, double b, double& x, double& y) {
   two_product_presplit(a, b, b_hi, b_lo, x, y);
 }
 
-// An exact value as an expansion. Value semantics; small and simple rather than fast: it is
-// used only on the rare exact paths.
+// An exact value as an expansion. Value semantics. Components live in an inline buffer (no
+// allocation for the sizes that near-degenerate input produces) and spill to the heap beyond.
 class Expansion {
  public:
   Expansion() = default;
   explicit Expansion(double a) {
-    if (a != 0.0) terms_.push_back(a);
+    if (a != 0.0) inline_[size_++] = a;
   }
 
   static Expansion difference(double a, double b);  // exactly a - b
@@ -93,14 +94,27 @@ class Expansion {
   friend Expansion operator*(const Expansion& e, const Expansion& f);
 
   // -1, 0 or +1: the sign of the exact value.
-  int sign() const { return terms_.empty() ? 0 : (terms_.back() > 0.0 ? 1 : -1); }
-  // The components, smallest magnitude first (for tests).
-  const std::vector<double>& terms() const { return terms_; }
+  int sign() const { return size_ == 0 ? 0 : (data()[size_ - 1] > 0.0 ? 1 : -1); }
+  // The components, smallest magnitude first.
+  std::vector<double> terms() const { return {data(), data() + size_}; }
+  std::size_t size() const { return size_; }
   // A double approximation (the sum of the components, largest last).
   double estimate() const;
 
  private:
-  std::vector<double> terms_;
+  static constexpr std::size_t kInline = 40;
+
+  const double* data() const { return heap_.empty() ? inline_ : heap_.data(); }
+  double* data() { return heap_.empty() ? inline_ : heap_.data(); }
+  // Room for n components in a fresh expansion.
+  double* storage(std::size_t n) {
+    if (n > kInline) heap_.resize(n);
+    return data();
+  }
+
+  double inline_[kInline];
+  std::vector<double> heap_;
+  std::size_t size_ = 0;
 };
 
 }  // namespace tetfront::detail

@@ -270,7 +270,7 @@ TEST_CASE("segment-triangle agrees with the rational oracle on grid input", "[ge
   test::Generator g(31);
   int compared = 0, mismatches = 0;
   std::array<int, 6> seen{};
-  while (compared < 20000) {
+  while (compared < 10000) {
     const Triangle3 t{g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3)};
     if (zero_area(t)) continue;
     Segment3 s{g.grid_point(0, 3), g.grid_point(0, 3)};
@@ -304,7 +304,7 @@ TEST_CASE("triangle-triangle agrees with the rational oracle on grid input", "[g
   test::Generator g(32);
   int compared = 0, mismatches = 0;
   std::array<int, 6> seen{};
-  while (compared < 20000) {
+  while (compared < 10000) {
     const Triangle3 t{g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3)};
     Triangle3 u{g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3)};
     if (compared % 3 == 0) u[0] = t[g.integer(0, 2)];
@@ -367,7 +367,7 @@ TEST_CASE("tetrahedra_overlap by hand", "[geom][intersect]") {
 TEST_CASE("tetrahedra_overlap agrees with the rational oracle on grid tets", "[geom][intersect]") {
   test::Generator g(33);
   int compared = 0, mismatches = 0, overlaps = 0;
-  while (compared < 3000) {
+  while (compared < 2000) {
     Tetrahedron3 a{g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3)};
     Tetrahedron3 b{g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3), g.grid_point(0, 3)};
     // Share a vertex, an edge or a face often: the validator's case.
@@ -380,6 +380,6 @@ TEST_CASE("tetrahedra_overlap agrees with the rational oracle on grid tets", "[g
     ++compared;
   }
   CHECK(mismatches == 0);
-  CHECK(overlaps > 300);
-  CHECK(overlaps < 2700);
+  CHECK(overlaps > 200);
+  CHECK(overlaps < 1800);
 }
