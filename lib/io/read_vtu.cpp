@@ -8,6 +8,8 @@
 // Cost O(file size).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 #include <optional>
 
 #include <fmt/format.h>
@@ -212,24 +214,31 @@ struct VtuReader {
       in.fail(fmt::format("DataArray '{}' holds {} bytes, expected {} values of {} bytes", a.name, bytes, expected, width));
     in.require(bytes, fmt::format("the data of DataArray '{}'", a.name));
     const std::size_t n = bytes / width;
-    for (std::size_t k = 0; k < n; ++k) {
-      double real = 0.0;
-      std::int64_t integer = 0;
-      bool is_real = false;
-      if (a.type == "Float64") { real = in.read<double>("a value"); is_real = true; }
-      else if (a.type == "Float32") { real = in.read<float>("a value"); is_real = true; }
-      else if (a.type == "Int64") integer = in.read<std::int64_t>("a value");
-      else if (a.type == "UInt64") integer = static_cast<std::int64_t>(in.read<std::uint64_t>("a value"));
-      else if (a.type == "Int32") integer = in.read<std::int32_t>("a value");
-      else if (a.type == "UInt32") integer = in.read<std::uint32_t>("a value");
-      else if (a.type == "Int16") integer = in.read<std::int16_t>("a value");
-      else if (a.type == "UInt16") integer = in.read<std::uint16_t>("a value");
-      else if (a.type == "Int8") integer = in.read<std::int8_t>("a value");
-      else if (a.type == "UInt8") integer = in.read<std::uint8_t>("a value");
-      else fail_at(a.tag_position, fmt::format("DataArray '{}' has unknown type '{}'", a.name, a.type));
-      if (is_real && !std::isfinite(real)) in.fail(fmt::format("DataArray '{}' holds a non-finite value", a.name));
-      out.push_back(is_real ? static_cast<T>(real) : static_cast<T>(integer));
-    }
+    const char* data = text.data() + in.position();
+    // One type dispatch per array, then a plain copy loop.
+    auto convert = [&](auto sample) {
+      using Stored = decltype(sample);
+      for (std::size_t k = 0; k < n; ++k) {
+        Stored value;
+        std::memcpy(&value, data + k * sizeof(Stored), sizeof(Stored));
+        if constexpr (std::is_floating_point_v<Stored>) {
+          if (!std::isfinite(value))
+            BinaryCursor(text, file, in.position() + k * sizeof(Stored)).fail(fmt::format("DataArray '{}' holds a non-finite value", a.name));
+        }
+        out.push_back(static_cast<T>(value));
+      }
+    };
+    if (a.type == "Float64") convert(double{});
+    else if (a.type == "Float32") convert(float{});
+    else if (a.type == "Int64") convert(std::int64_t{});
+    else if (a.type == "UInt64") convert(std::uint64_t{});
+    else if (a.type == "Int32") convert(std::int32_t{});
+    else if (a.type == "UInt32") convert(std::uint32_t{});
+    else if (a.type == "Int16") convert(std::int16_t{});
+    else if (a.type == "UInt16") convert(std::uint16_t{});
+    else if (a.type == "Int8") convert(std::int8_t{});
+    else if (a.type == "UInt8") convert(std::uint8_t{});
+    else fail_at(a.tag_position, fmt::format("DataArray '{}' has unknown type '{}'", a.name, a.type));
     return out;
   }
 

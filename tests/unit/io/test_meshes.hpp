@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <map>
+#include <cmath>
+#include <vector>
 #include <string>
 #include <unistd.h>
 
@@ -42,26 +43,35 @@ inline TetMesh make_box_mesh(int nx, int ny, int nz, double h = 1.0 / 3.0) {
           mesh.tet_regions.push_back(2 * i < nx ? 1 : 2);
         }
       }
-  std::map<std::array<Index, 3>, std::pair<int, TriangleIds>> faces;  // sorted ids -> (uses, oriented)
+  // Boundary faces: those used by one tet (sorted vertex triples, counted after a sort).
+  struct Face {
+    std::array<Index, 3> key;
+    TriangleIds oriented;
+  };
+  std::vector<Face> faces;
+  faces.reserve(4 * mesh.tets.size());
   for (const TetIds& t : mesh.tets)
     for (int f = 0; f < 4; ++f) {
       const TriangleIds tri = tet_face(t, f);
       std::array<Index, 3> key = tri;
       std::sort(key.begin(), key.end());
-      auto& entry = faces[key];
-      ++entry.first;
-      entry.second = tri;
+      faces.push_back({key, tri});
     }
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.key < b.key; });
   const double top = nz * h;
-  for (const auto& [key, entry] : faces) {
-    if (entry.first != 1) continue;
-    const TriangleIds& f = entry.second;
-    const auto& p = mesh.points;
-    Tag tag = 3;
-    if (p[f[0]].z == 0 && p[f[1]].z == 0 && p[f[2]].z == 0) tag = 1;
-    if (p[f[0]].z == top && p[f[1]].z == top && p[f[2]].z == top) tag = 2;
-    mesh.boundary.push_back(f);
-    mesh.boundary_tags.push_back(tag);
+  for (std::size_t a = 0; a < faces.size();) {
+    std::size_t b = a + 1;
+    while (b < faces.size() && faces[b].key == faces[a].key) ++b;
+    if (b - a == 1) {
+      const TriangleIds& f = faces[a].oriented;
+      const auto& p = mesh.points;
+      Tag tag = 3;
+      if (p[f[0]].z == 0 && p[f[1]].z == 0 && p[f[2]].z == 0) tag = 1;
+      if (p[f[0]].z == top && p[f[1]].z == top && p[f[2]].z == top) tag = 2;
+      mesh.boundary.push_back(f);
+      mesh.boundary_tags.push_back(tag);
+    }
+    a = b;
   }
   mesh.boundary_names = {{1, "seabed"}, {2, "free surface"}, {3, "walls"}};
   mesh.region_names = {{1, "water"}, {2, "sponge layer"}};
