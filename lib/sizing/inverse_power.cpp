@@ -25,65 +25,154 @@ bool collinear(const Vec3& a, const Vec3& b, const Vec3& c) {
   return true;
 }
 
+// True unless the whole box lies strictly in {x : n . x > offset} by more than a rounding
+// margin: a conservative prune for the region n . x <= offset.
+bool box_meets_halfspace(const Box3& box, const Vec3& n, double offset) {
+  double lowest = 0.0, scale = std::fabs(offset);
+  for (int a = 0; a < 3; ++a) {
+    lowest += n[a] * (n[a] > 0.0 ? box.lo[a] : box.hi[a]);
+    scale += std::fabs(n[a]) * std::max(std::fabs(box.lo[a]), std::fabs(box.hi[a]));
+  }
+  return lowest <= offset + 1e-9 * scale;
+}
+
+// True unless the box lies entirely outside the circular cone with apex p, unit axis w and
+// half-angle theta (radians): conservative, through the box's bounding sphere.
+bool box_meets_cone(const Box3& box, const Vec3& p, const Vec3& w, double theta) {
+  const Vec3 centre = 0.5 * (box.lo + box.hi);
+  const double radius = 0.5 * distance(box.lo, box.hi);
+  const Vec3 v = centre - p;
+  const double length = norm(v);
+  if (length <= radius) return true;
+  const double phi = std::acos(std::clamp(dot(v, w) / length, -1.0, 1.0));
+  return phi <= theta + std::asin(radius / length) + 1e-9;
+}
+
+// Closed containment of p in the triangle abc, p on its plane: exact, in the projection that
+// drops the normal's largest axis (the projection keeps the triangle non-degenerate).
+bool triangle_contains_coplanar(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = cross(b - a, c - a);
+  int drop = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z)
+                 ? 0
+                 : (std::fabs(n.y) >= std::fabs(n.z) ? 1 : 2);
+  Orientation s = orient2d_projected(a, b, c, drop);
+  // Rounding may have picked a degenerate projection: take the first one that is not (the
+  // triangle is not collinear, so one exists).
+  for (int axis = 0; axis < 3 && s == Orientation::Zero; ++axis) s = orient2d_projected(a, b, c, drop = axis);
+  auto agrees = [s](Orientation o) { return o == s || o == Orientation::Zero; };
+  return agrees(orient2d_projected(a, b, p, drop)) && agrees(orient2d_projected(b, c, p, drop)) &&
+         agrees(orient2d_projected(c, a, p, drop));
+}
+
 }  // namespace
 
-NodeSelection select_enclosing_nodes(const Vec3& p,
-                                     std::span<const PointKdTree::Neighbour> candidates,
-                                     std::span<const Vec3> positions) {
+NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std::size_t budget) {
   NodeSelection result;
-  if (candidates.empty()) return result;
-  const Index first = candidates[0].id;
-  if (candidates[0].squared_distance == 0.0) {
+  if (tree.size() == 0) return result;
+
+  // Fast path: the first accepted node of the sorted list of the kFastCandidates nearest is
+  // the global answer (every nearer node is in the list). Only when the list has none does
+  // the constrained search over the whole tree run.
+  constexpr std::size_t kFastCandidates = 32;
+  std::vector<PointKdTree::Neighbour> near;
+  tree.nearest(p, kFastCandidates, near);
+  const bool list_is_everything = near.size() == tree.size();
+  auto find = [&](auto&& accept, auto&& may_contain) -> PointKdTree::Neighbour {
+    for (const auto& n : near)
+      if (accept(n.id)) return n;
+    if (list_is_everything) return {kNoIndex, HUGE_VAL};
+    return tree.nearest_if(p, accept, may_contain, budget);
+  };
+
+  // Rule 1: the nearest node.
+  const PointKdTree::Neighbour n1 = near[0];
+  if (n1.squared_distance == 0.0) {
     result.outcome = SelectionOutcome::Coincident;
-    result.ids[0] = first;
+    result.ids[0] = n1.id;
     result.count = 1;
     return result;
   }
-  const std::size_t k = candidates.size();
-  const Vec3 r1 = positions[first] - p;
+  const Vec3& a = tree.point(n1.id);
+  const Vec3 r1 = a - p;
 
-  std::size_t second = k;
-  for (std::size_t i = 1; i < k && second == k; ++i)
-    if (dot(r1, positions[candidates[i].id] - p) <= 0.0) second = i;
-  if (second == k) return result;
+  // Rule 2: the nearest with r01 . r02 <= 0.
+  const PointKdTree::Neighbour n2 =
+      find([&](Index id) { return id != n1.id && dot(r1, tree.point(id) - p) <= 0.0; },
+           [&](const Box3& box) { return box_meets_halfspace(box, r1, dot(r1, p)); });
+  if (n2.id == kNoIndex) return result;
+  const Vec3& b = tree.point(n2.id);
 
-  const Vec3 a12 = normalized(r1) + normalized(positions[candidates[second].id] - p);
-  std::size_t third = k;
-  for (std::size_t i = 1; i < k && third == k; ++i) {
-    if (i == second) continue;
-    const Vec3 sum = a12 + normalized(positions[candidates[i].id] - p);
-    if (squared_norm(sum) <= 1.0) third = i;
-  }
-  if (third == k) return result;
-
-  const Vec3& a = positions[first];
-  const Vec3& b = positions[candidates[second].id];
-  const Vec3& c = positions[candidates[third].id];
+  // Rule 3: the nearest with |a01 + a02 + a03| <= 1. With A = a01 + a02 that is
+  // A . a03 <= -|A|^2 / 2: the cone about -A of half-angle acos(|A| / 2), inside the
+  // half-space A . (x - p) <= 0.
+  const Vec3 sum12 = normalized(r1) + normalized(b - p);
+  const double sum12_norm = norm(sum12);
+  const Vec3 cone_axis = sum12_norm > 0.0 ? -sum12 / sum12_norm : Vec3{1, 0, 0};
+  const double cone_angle = sum12_norm > 0.0 ? std::acos(std::min(1.0, 0.5 * sum12_norm)) : M_PI;
+  const PointKdTree::Neighbour n3 = find(
+      [&](Index id) {
+        return id != n1.id && id != n2.id && squared_norm(sum12 + normalized(tree.point(id) - p)) <= 1.0;
+      },
+      [&](const Box3& box) {
+        return box_meets_halfspace(box, sum12, dot(sum12, p)) && box_meets_cone(box, p, cone_axis, cone_angle);
+      });
+  if (n3.id == kNoIndex) return result;
+  const Vec3& c = tree.point(n3.id);
   if (collinear(a, b, c)) return result;
-  const bool coplanar = orient3d(a, b, c, p) == Orientation::Zero;
+  auto selected = [&](Index id) { return id == n1.id || id == n2.id || id == n3.id; };
 
-  // best[0]: the nearest enclosing fourth node (non-coplanar case, or the positive side);
-  // best[1]: the negative side, used only in the coplanar case.
-  std::size_t best[2] = {k, k};
-  for (std::size_t i = 1; i < k; ++i) {
-    if (i == second || i == third) continue;
-    const Vec3& d = positions[candidates[i].id];
-    const int side = coplanar && orient3d(a, b, c, d) == Orientation::Negative ? 1 : 0;
-    if (best[side] != k) continue;
-    if (tet_encloses(p, a, b, c, d)) best[side] = i;
-    if (best[0] != k && (!coplanar || best[1] != k)) break;
+  PointKdTree::Neighbour n4{kNoIndex, HUGE_VAL};
+  const bool coplanar = orient3d(a, b, c, p) == Orientation::Zero;
+  if (!coplanar) {
+    // Rule 4: the fourth node lies in the cone {p + sum_i l_i (p - n_i)}; prune by its three
+    // face half-spaces.
+    const Vec3 e[3] = {p - a, p - b, p - c};
+    Vec3 face_normal[3];
+    double face_offset[3];
+    bool usable[3];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 m = cross(e[(k + 1) % 3], e[(k + 2) % 3]);
+      const double side = dot(m, e[k]);  // the cone is on this side of the face through p
+      usable[k] = side != 0.0;
+      face_normal[k] = side > 0.0 ? -m : m;  // region: face_normal . x <= face_offset
+      face_offset[k] = dot(face_normal[k], p);
+    }
+    n4 = find([&](Index id) { return !selected(id) && tet_encloses(p, a, b, c, tree.point(id)); },
+              [&](const Box3& box) {
+                for (int k = 0; k < 3; ++k)
+                  if (usable[k] && !box_meets_halfspace(box, face_normal[k], face_offset[k])) return false;
+                return true;
+              });
+    if (n4.id == kNoIndex) return result;
+    result.outcome = SelectionOutcome::Enclosing;
+  } else {
+    // p on the plane of the first three: it must lie in their triangle, and the perturbation to
+    // either side picks the nearest node on that side; the smaller tetrahedron wins.
+    if (!triangle_contains_coplanar(p, a, b, c)) return result;
+    const Vec3 normal = cross(b - a, c - a);
+    PointKdTree::Neighbour side_best[2];
+    for (int side = 0; side < 2; ++side) {
+      const Orientation wanted = side == 0 ? Orientation::Positive : Orientation::Negative;
+      const Vec3 n = side == 0 ? -normal : normal;  // region n . x <= n . a
+      side_best[side] = find(
+          [&](Index id) {
+            return !selected(id) && orient3d(a, b, c, tree.point(id)) == wanted &&
+                   tet_encloses(p, a, b, c, tree.point(id));
+          },
+          [&](const Box3& box) { return box_meets_halfspace(box, n, dot(n, a)); });
+    }
+    auto volume = [&](const PointKdTree::Neighbour& n) {
+      return n.id == kNoIndex ? HUGE_VAL : std::fabs(orient3d_fast(a, b, c, tree.point(n.id)));
+    };
+    const double v0 = volume(side_best[0]), v1 = volume(side_best[1]);
+    const bool take_second = v1 < v0 || (v1 == v0 && (side_best[1].squared_distance < side_best[0].squared_distance ||
+                                                      (side_best[1].squared_distance == side_best[0].squared_distance &&
+                                                       side_best[1].id < side_best[0].id)));
+    n4 = take_second ? side_best[1] : side_best[0];
+    if (n4.id == kNoIndex) return result;
+    result.outcome = SelectionOutcome::EnclosingCoplanar;
   }
-  std::size_t fourth = best[0];
-  if (coplanar && best[1] != k) {
-    // The two perturbations: keep the smaller tetrahedron, the nearer node on a tie.
-    const double v1 = best[0] == k ? HUGE_VAL
-                                   : std::fabs(orient3d_fast(a, b, c, positions[candidates[best[0]].id]));
-    const double v2 = std::fabs(orient3d_fast(a, b, c, positions[candidates[best[1]].id]));
-    if (v2 < v1 || (v2 == v1 && best[1] < best[0])) fourth = best[1];
-  }
-  if (fourth == k) return result;
-  result.outcome = coplanar ? SelectionOutcome::EnclosingCoplanar : SelectionOutcome::Enclosing;
-  result.ids = {first, candidates[second].id, candidates[third].id, candidates[fourth].id};
+  result.ids = {n1.id, n2.id, n3.id, n4.id};
   result.count = 4;
   return result;
 }
@@ -96,10 +185,8 @@ InversePowerInterpolator::InversePowerInterpolator(std::vector<SpacingNode> node
     throw std::invalid_argument("inverse-power interpolation: power m must be in [1, 8]");
   if (options.points < 1 || options.points > 64)
     throw std::invalid_argument("inverse-power interpolation: points n must be in [1, 64]");
-  if (options.candidates < 4 || options.candidates > 4096)
-    throw std::invalid_argument("inverse-power interpolation: candidates must be in [4, 4096]");
-  if (options.candidates < options.points)
-    throw std::invalid_argument("inverse-power interpolation: candidates must be >= points n");
+  if (options.search_budget < 16 || options.search_budget > (1 << 30))
+    throw std::invalid_argument("inverse-power interpolation: search_budget must be in [16, 2^30]");
   positions_.reserve(nodes.size());
   spacing_.reserve(nodes.size());
   min_spacing_ = HUGE_VAL;
@@ -114,23 +201,6 @@ InversePowerInterpolator::InversePowerInterpolator(std::vector<SpacingNode> node
     max_spacing_ = std::max(max_spacing_, node.spacing);
   }
   tree_ = PointKdTree(positions_);
-}
-
-NodeSelection InversePowerInterpolator::select_with(
-    const Vec3& p, std::vector<PointKdTree::Neighbour>& candidates) const {
-  std::size_t k = static_cast<std::size_t>(options_.candidates);
-  NodeSelection s;
-  for (int attempt = 0; attempt < 2; ++attempt, k *= 4) {
-    tree_.nearest(p, k, candidates);
-    s = select_enclosing_nodes(p, candidates, positions_);
-    if (s.outcome != SelectionOutcome::Fallback || candidates.size() < k) break;
-  }
-  return s;
-}
-
-NodeSelection InversePowerInterpolator::select(const Vec3& p) const {
-  std::vector<PointKdTree::Neighbour> candidates;
-  return select_with(p, candidates);
 }
 
 double InversePowerInterpolator::weighted_mean(const Vec3& p, std::span<const Index> ids) const {
@@ -152,23 +222,23 @@ double InversePowerInterpolator::weighted_mean(const Vec3& p, std::span<const In
 }
 
 double InversePowerInterpolator::evaluate(const Vec3& p, SelectionOutcome* outcome) const {
-  std::vector<PointKdTree::Neighbour> candidates;
-  const NodeSelection s = select_with(p, candidates);
+  const NodeSelection s = select(p);
   if (outcome) *outcome = s.outcome;
   if (s.outcome == SelectionOutcome::Coincident) {
+    // Several nodes may share the position: the smallest spacing among them.
     double value = spacing_[s.ids[0]];
-    for (const auto& n : candidates)
+    std::vector<PointKdTree::Neighbour> same;
+    tree_.nearest(p, 8, same);
+    for (const auto& n : same)
       if (n.squared_distance == 0.0) value = std::min(value, spacing_[n.id]);
     return value;
   }
-  if (s.outcome != SelectionOutcome::Fallback)
-    return weighted_mean(p, std::span<const Index>(s.ids.data(), 4));
-  // Fallback: the n nearest (the candidate list is sorted and holds at least n entries, or
-  // all the nodes when there are fewer).
+  if (s.outcome != SelectionOutcome::Fallback) return weighted_mean(p, std::span<const Index>(s.ids.data(), 4));
+  std::vector<PointKdTree::Neighbour> near;
+  tree_.nearest(p, static_cast<std::size_t>(options_.points), near);
   std::array<Index, 64> ids{};
-  const std::size_t n = std::min(candidates.size(), static_cast<std::size_t>(options_.points));
-  for (std::size_t i = 0; i < n; ++i) ids[i] = candidates[i].id;
-  return weighted_mean(p, std::span<const Index>(ids.data(), n));
+  for (std::size_t i = 0; i < near.size(); ++i) ids[i] = near[i].id;
+  return weighted_mean(p, std::span<const Index>(ids.data(), near.size()));
 }
 
 }  // namespace tetfront

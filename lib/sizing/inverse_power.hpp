@@ -19,17 +19,26 @@
 // to orient3d(a,b,c,d) or zero.
 // When p lies exactly on the plane of n1 n2 n3 (orient3d == 0), the paper perturbs p twice to
 // opposite sides of the plane and selects a fourth node on each side; the one giving the
-// smaller tetrahedron wins (ties: the nearer). Symbolically that is: among the candidates
+// smaller tetrahedron wins (ties: the nearer). Symbolically that is: among the nodes
 // strictly on each side, the nearest that encloses p in the closed sense.
 //
-// Candidates are the `candidates` nearest nodes (kd-tree), retried once with 4x as many. When
-// no enclosing set is found (p outside the hull of the nodes, near the boundary, or too few
-// nodes) the interpolation falls back to plain inverse-power weighting of the `points` nearest
-// nodes; callers count these fallbacks (design.md). A query at a node's exact position returns
-// that node's spacing (the smallest one if several nodes share the position).
+// Each "nearest node satisfying ..." is first looked for in the 32 nearest nodes (sorted, so
+// the first match there is the global answer); when none of them qualifies, a constrained
+// nearest search runs over ALL nodes
+// (PointKdTree::nearest_if), with the kd boxes pruned by the rule's region: the half-space
+// r01 . (x - p) <= 0 (rule 2), the half-space (a01 + a02) . (x - p) <= 0 that contains the
+// cone of rule 3, and the cone {p + sum_i l_i (p - n_i), l_i >= 0} where a fourth node must lie
+// for the tetrahedron to enclose p (rule 4; one side of the plane in the coplanar case).
+// A fixed candidate list is not enough: with nodes only on the surface, the obtuse partner
+// of an interior point lies across the domain. When no enclosing set exists (p outside the
+// hull of the nodes, or too few nodes) the interpolation falls back to plain inverse-power
+// weighting of the `points` nearest nodes; callers count these fallbacks (design.md). A query
+// at a node's exact position returns that node's spacing (the smallest one if several nodes
+// share the position).
 //
-// Cost per query: one kd-tree search plus O(K) predicate calls in the worst case (K =
-// candidates); typically a few microseconds.
+// Cost per query: five constrained kd-tree searches, O(log N) each for well-spread nodes,
+// more when many nodes lie just outside a rule's region or nearly equidistant from p; each
+// search is capped at search_budget nodes examined (then: Fallback, never a wrong node).
 #pragma once
 
 #include <array>
@@ -45,14 +54,17 @@ namespace tetfront {
 struct InversePowerOptions {
   int power = 2;        // m: exponent of the inverse-distance weights; range [1, 8]; paper: 2
   int points = 4;       // n: nodes used by the fallback weighting; range [1, 64]; paper: 4
-  int candidates = 32;  // nearest nodes searched by the enclosing selection; range [4, 4096]
+  int search_budget = 1024;  // nodes examined at most per rule search; when a search needs
+                        //   more (many nodes nearly equidistant, e.g. deep inside a domain
+                        //   whose only nodes are on its surface) the query falls back and
+                        //   is counted as such; range [16, 2^30]
 };
 
 enum class SelectionOutcome {
   Coincident,         // p is at a node's position
   Enclosing,          // four nodes enclosing p, found by the rules 1-4
   EnclosingCoplanar,  // as Enclosing, through the two-sided perturbation of rule 4
-  Fallback,           // no enclosing set among the candidates: the n nearest
+  Fallback,           // no enclosing set exists for the rules: the n nearest
 };
 
 struct NodeSelection {
@@ -61,12 +73,11 @@ struct NodeSelection {
   int count = 0;  // number of valid ids: 1 (Coincident), 4 (Enclosing*), 0 (Fallback)
 };
 
-// Rules 1-4 over a candidate list sorted nearest first (as PointKdTree::nearest gives it).
-// `positions[id]` is the position of node id. Returns Coincident when the first candidate is
-// at distance 0, Fallback when the rules find no enclosing set. Pure function, exact.
-NodeSelection select_enclosing_nodes(const Vec3& p,
-                                     std::span<const PointKdTree::Neighbour> candidates,
-                                     std::span<const Vec3> positions);
+// Rules 1-4 over the nodes held by `tree` (ids are the tree's). Returns Coincident when the
+// nearest node is at distance 0, Fallback when the rules find no enclosing set. Pure function;
+// the enclosure decisions are exact.
+NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree,
+                                     std::size_t search_budget = static_cast<std::size_t>(-1));
 
 class InversePowerInterpolator {
  public:
@@ -78,8 +89,10 @@ class InversePowerInterpolator {
   // Always within [min, max] of the spacings of the nodes used. Const and thread-safe.
   double evaluate(const Vec3& p, SelectionOutcome* outcome = nullptr) const;
 
-  // The selection for p, with the candidate escalation described above.
-  NodeSelection select(const Vec3& p) const;
+  // The selection for p (select_enclosing_nodes over this interpolator's nodes).
+  NodeSelection select(const Vec3& p) const {
+    return select_enclosing_nodes(p, tree_, static_cast<std::size_t>(options_.search_budget));
+  }
 
   std::size_t size() const { return spacing_.size(); }
   double min_spacing() const { return min_spacing_; }
@@ -87,7 +100,6 @@ class InversePowerInterpolator {
   const Box3& bounds() const { return bounds_; }
 
  private:
-  NodeSelection select_with(const Vec3& p, std::vector<PointKdTree::Neighbour>& candidates) const;
   double weighted_mean(const Vec3& p, std::span<const Index> ids) const;
 
   InversePowerOptions options_;

@@ -30,6 +30,7 @@ PointKdTree::PointKdTree(std::vector<Vec3> points) : points_(std::move(points)) 
   build(0, points_.size());
   sorted_.resize(points_.size());
   for (std::size_t i = 0; i < order_.size(); ++i) sorted_[i] = points_[order_[i]];
+  for (const Vec3& p : points_) bounds_.add(p);
 }
 
 void PointKdTree::build(std::size_t lo, std::size_t hi) {

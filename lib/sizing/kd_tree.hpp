@@ -5,9 +5,18 @@
 // kLeafSize points are scanned. Build O(N log N), query O(log N + k) expected for well spread
 // points, memory 32 bytes per point. Results are exact (squared distances in double) and ties
 // are broken by the smaller id, so the answer does not depend on the build's permutation.
+//
+// nearest_if() is a best-first traversal (subtrees in order of their box distance) returning
+// the nearest point that passes a test, skipping subtrees whose box a caller-supplied test
+// rules out: the "nearest node satisfying a relation" queries of the paper's section 3.2,
+// over all nodes rather than a fixed candidate list. Its cost grows with the number of points
+// that are nearer than the answer but fail the test, and with the boxes straddling the
+// region's boundary.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <queue>
 #include <vector>
 
 #include "geom/vec3.hpp"
@@ -32,6 +41,15 @@ class PointKdTree {
   // `out` is overwritten (passed in so that a caller's loop reuses its storage).
   void nearest(const Vec3& q, std::size_t k, std::vector<Neighbour>& out) const;
 
+  // The nearest point p (ties: smaller id) with accept(id) true, or {kNoIndex, inf} if none.
+  // may_contain(box) must return true for every box holding an accepted point (it may return
+  // true for others: it only prunes). At most `budget` points and boxes are examined; when the budget
+  // runs out first, `*exhausted` (if given) is set and {kNoIndex, inf} is returned, so the
+  // answer is never a wrong "nearest".
+  template <class Accept, class MayContain>
+  Neighbour nearest_if(const Vec3& q, Accept&& accept, MayContain&& may_contain,
+                       std::size_t budget = static_cast<std::size_t>(-1), bool* exhausted = nullptr) const;
+
  private:
   static constexpr std::size_t kLeafSize = 8;
 
@@ -43,6 +61,64 @@ class PointKdTree {
   std::vector<Index> order_;        // tree order -> caller's id
   std::vector<Vec3> sorted_;        // points_ in tree order (cache-friendly scans)
   std::vector<unsigned char> axis_; // split axis of the subrange whose median is at i
+  Box3 bounds_;
 };
+
+namespace detail {
+inline double squared_distance_to_box(const Vec3& q, const Box3& b) {
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double d = q[a] < b.lo[a] ? b.lo[a] - q[a] : (q[a] > b.hi[a] ? q[a] - b.hi[a] : 0.0);
+    d2 += d * d;
+  }
+  return d2;
+}
+}  // namespace detail
+
+template <class Accept, class MayContain>
+PointKdTree::Neighbour PointKdTree::nearest_if(const Vec3& q, Accept&& accept, MayContain&& may_contain,
+                                               std::size_t budget, bool* exhausted) const {
+  struct Pending {
+    double d2;
+    std::uint32_t lo, hi;
+    Box3 box;
+    bool operator<(const Pending& o) const { return d2 > o.d2; }  // min-heap on distance
+  };
+  Neighbour best{kNoIndex, HUGE_VAL};
+  if (exhausted) *exhausted = false;
+  if (points_.empty()) return best;
+  std::size_t examined = 0;
+  auto consider = [&](std::size_t i) {
+    ++examined;
+    const double d2 = squared_distance(q, sorted_[i]);
+    if ((d2 < best.squared_distance || (d2 == best.squared_distance && order_[i] < best.id)) && accept(order_[i]))
+      best = {order_[i], d2};
+  };
+  std::priority_queue<Pending> queue;
+  queue.push({detail::squared_distance_to_box(q, bounds_), 0, static_cast<std::uint32_t>(points_.size()), bounds_});
+  while (!queue.empty()) {
+    const Pending top = queue.top();
+    queue.pop();
+    if (top.d2 > best.squared_distance) break;  // every remaining box is farther
+    if (++examined >= budget) {  // boxes visited count as work too
+      if (exhausted) *exhausted = true;
+      return {kNoIndex, HUGE_VAL};
+    }
+    if (!may_contain(top.box)) continue;
+    if (top.hi - top.lo <= kLeafSize) {
+      for (std::size_t i = top.lo; i < top.hi; ++i) consider(i);
+      continue;
+    }
+    const std::size_t mid = top.lo + (top.hi - top.lo) / 2;
+    const int axis = axis_[mid];
+    consider(mid);
+    Box3 left = top.box, right = top.box;
+    left.hi[axis] = sorted_[mid][axis];
+    right.lo[axis] = sorted_[mid][axis];
+    queue.push({detail::squared_distance_to_box(q, left), top.lo, static_cast<std::uint32_t>(mid), left});
+    queue.push({detail::squared_distance_to_box(q, right), static_cast<std::uint32_t>(mid + 1), top.hi, right});
+  }
+  return best;
+}
 
 }  // namespace tetfront

@@ -104,7 +104,7 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
     counts = lattice_counts(extent, interval);
     enlarged = true;
   }
-  if (enlarged)
+  if (enlarged && options.coarse_interval > 0.0)
     report.note(fmt::format("size: coarse interval enlarged to {:.6g} m to keep the lattice under {} points; "
                             "spacing features smaller than that are smoothed",
                             interval, options.max_lattice_points));

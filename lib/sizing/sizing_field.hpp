@@ -37,14 +37,15 @@
 namespace tetfront {
 
 struct SizingOptions {
-  InversePowerOptions interpolation;  // m (power), n (points), candidates: see inverse_power.hpp
+  InversePowerOptions interpolation;  // m (power), n (points): see inverse_power.hpp
   double min_spacing = 0.0;           // global lower clamp (m); 0 = none; range [0, max_spacing]
   double max_spacing = 0.0;           // global upper clamp (m); 0 = none (no upper bound)
-  double coarse_interval = 0.0;       // lattice interval of the coarse pass (m); 0 = automatic
-                                      //   (the smallest node spacing); range >= 0
-  std::size_t max_lattice_points = std::size_t{1} << 20;  // cap on the lattice size; the
-                                      //   interval is enlarged (and a note added) to respect it;
-                                      //   range >= 8
+  double coarse_interval = 0.0;       // lattice interval of the coarse pass (m); 0 = automatic:
+                                      //   the smallest node spacing, or coarser so that the
+                                      //   lattice has at most max_lattice_points; range >= 0
+  std::size_t max_lattice_points = std::size_t{1} << 16;  // cap on the lattice size (the
+                                      //   coarse pass costs ~10-200 us per point); an explicit
+                                      //   interval is enlarged too (with a note); range >= 8
   double clustering_growth = 0.0;     // extension beyond the paper: when > 0, the spacing at p
                                       //   is at most s_c + clustering_growth x |p - c| for every
                                       //   clustering node c (dimensionless, m per m); 0 = off

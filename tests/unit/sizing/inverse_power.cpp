@@ -11,11 +11,8 @@ using namespace tetfront;
 
 namespace {
 
-std::vector<PointKdTree::Neighbour> sorted_candidates(const Vec3& p, const std::vector<Vec3>& nodes) {
-  const PointKdTree tree(nodes);
-  std::vector<PointKdTree::Neighbour> out;
-  tree.nearest(p, nodes.size(), out);
-  return out;
+NodeSelection select(const Vec3& p, const std::vector<Vec3>& nodes) {
+  return select_enclosing_nodes(p, PointKdTree(nodes));
 }
 
 std::vector<SpacingNode> random_nodes(std::mt19937& rng, int count, double lo_spacing, double hi_spacing) {
@@ -111,8 +108,7 @@ TEST_CASE("select_enclosing_nodes: rules 1-4 on a hand-built configuration", "[s
       {0.1, 0.1, 1.3},     // 5 F: nearer than G but on the same side of ACE as p's far side
       {0.0, 0.0, -1.4},    // 6 G: closes a tetrahedron around p (rule 4)
   };
-  const auto candidates = sorted_candidates(p, nodes);
-  const NodeSelection s = select_enclosing_nodes(p, candidates, nodes);
+  const NodeSelection s = select(p, nodes);
   REQUIRE(s.outcome == SelectionOutcome::Enclosing);
   CHECK(s.ids == std::array<Index, 4>{0, 2, 4, 6});
   const auto l = barycentric(p, {nodes[0], nodes[2], nodes[4], nodes[6]});
@@ -137,15 +133,14 @@ TEST_CASE("select_enclosing_nodes: coplanar point, the two-sided perturbation ke
       {0.0, 0.0, -1.4},    // 4 G: nearest below, height 1.4
       {0.9, 0.0, 1.2},     // 5 F: farther, above, height 1.2: the smaller tetrahedron
   };
-  const auto candidates = sorted_candidates(p, nodes);
-  REQUIRE(candidates[4].id == 4);  // G is nearer than F
-  const NodeSelection s = select_enclosing_nodes(p, candidates, nodes);
+  REQUIRE(norm(nodes[4]) < norm(nodes[5]));  // G is nearer than F
+  const NodeSelection s = select(p, nodes);
   REQUIRE(s.outcome == SelectionOutcome::EnclosingCoplanar);
   CHECK(s.ids == std::array<Index, 4>{0, 2, 3, 5});
 
   // Only one side available: that side is taken.
   std::vector<Vec3> below(nodes.begin(), nodes.end() - 1);
-  const NodeSelection t = select_enclosing_nodes(p, sorted_candidates(p, below), below);
+  const NodeSelection t = select(p, below);
   REQUIRE(t.outcome == SelectionOutcome::EnclosingCoplanar);
   CHECK(t.ids == std::array<Index, 4>{0, 2, 3, 4});
 }
@@ -154,11 +149,11 @@ TEST_CASE("select_enclosing_nodes: no enclosing set gives Fallback", "[sizing]")
   // All nodes on one side of p: rule 2 finds nothing.
   const std::vector<Vec3> nodes = {{1, 0, 0}, {1, 1, 0}, {1, 0, 1}, {2, 1, 1}, {3, 0, 0}};
   const Vec3 p{0, 0, 0};
-  CHECK(select_enclosing_nodes(p, sorted_candidates(p, nodes), nodes).outcome == SelectionOutcome::Fallback);
+  CHECK(select(p, nodes).outcome == SelectionOutcome::Fallback);
   // A coplanar point outside the triangle of the first three: no tetrahedron can enclose it.
   const std::vector<Vec3> flat = {{1, 0, 0}, {-1, 0.1, 0}, {-0.2, -2, 0}, {0, 0, 3}, {0, 0, -3}};
   const Vec3 q{0, 0.5, 0};
-  CHECK(select_enclosing_nodes(q, sorted_candidates(q, flat), flat).outcome == SelectionOutcome::Fallback);
+  CHECK(select(q, flat).outcome == SelectionOutcome::Fallback);
 }
 
 TEST_CASE("inverse power: the fallback is plain inverse-square weighting of the n nearest", "[sizing]") {
@@ -166,7 +161,6 @@ TEST_CASE("inverse power: the fallback is plain inverse-square weighting of the 
       {{1, 0, 0}, 1.0}, {{1, 1, 0}, 2.0}, {{1, 0, 1}, 3.0}, {{2, 1, 1}, 4.0}, {{3, 0, 0}, 5.0}};
   InversePowerOptions options;
   options.points = 4;
-  options.candidates = 4;
   const InversePowerInterpolator f(nodes, options);
   SelectionOutcome outcome{};
   const double value = f.evaluate({0, 0, 0}, &outcome);
@@ -174,6 +168,53 @@ TEST_CASE("inverse power: the fallback is plain inverse-square weighting of the 
   // Squared distances 1, 2, 2, 6 -> weights 1, 1/2, 1/2, 1/6.
   const double expected = (1.0 + 2.0 / 2 + 3.0 / 2 + 4.0 / 6) / (1.0 + 0.5 + 0.5 + 1.0 / 6);
   CHECK(value == Approx(expected).epsilon(1e-14));
+}
+
+TEST_CASE("select_enclosing_nodes: nodes only on a sphere still enclose interior points", "[sizing]") {
+  // The obtuse partner of an interior point lies across the sphere, far beyond its nearest
+  // nodes: the rules search all nodes, so the selection succeeds.
+  std::mt19937 rng(15);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec3> nodes;
+  for (int i = 0; i < 3000; ++i) nodes.push_back(normalized(Vec3{g(rng), g(rng), g(rng)}));
+  const PointKdTree tree(nodes);
+  std::uniform_real_distribution<double> u(-0.55, 0.55);
+  int enclosing = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const NodeSelection s = select_enclosing_nodes(p, tree);
+    if (s.outcome != SelectionOutcome::Enclosing) continue;
+    ++enclosing;
+    const auto l = barycentric(p, {nodes[s.ids[0]], nodes[s.ids[1]], nodes[s.ids[2]], nodes[s.ids[3]]});
+    for (double li : l) CHECK(li >= -1e-12);
+  }
+  CHECK(enclosing == 300);
+}
+
+TEST_CASE("PointKdTree::nearest_if: the nearest accepted point, as brute force", "[sizing]") {
+  std::mt19937 rng(16);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vec3> nodes;
+  for (int i = 0; i < 2000; ++i) nodes.push_back({u(rng), u(rng), u(rng)});
+  const PointKdTree tree(nodes);
+  for (int q = 0; q < 200; ++q) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const Vec3 dir{u(rng), u(rng), u(rng)};
+    // Accept the half-space dir . (x - p) <= 0, pruned with the exact region's box test.
+    const auto got = tree.nearest_if(
+        p, [&](Index id) { return dot(dir, nodes[id] - p) <= 0.0; },
+        [&](const Box3& b) {
+          double lowest = 0.0;
+          for (int a = 0; a < 3; ++a) lowest += dir[a] * ((dir[a] > 0.0 ? b.lo[a] : b.hi[a]) - p[a]);
+          return lowest <= 1e-12;
+        });
+    Index best = kNoIndex;
+    double best_d2 = HUGE_VAL;
+    for (Index i = 0; i < nodes.size(); ++i)
+      if (dot(dir, nodes[i] - p) <= 0.0 && squared_distance(p, nodes[i]) < best_d2)
+        best = i, best_d2 = squared_distance(p, nodes[i]);
+    CHECK(got.id == best);
+  }
 }
 
 TEST_CASE("InversePowerInterpolator: invalid input is rejected", "[sizing]") {
