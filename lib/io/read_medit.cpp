@@ -53,6 +53,7 @@ void read_cells(TextCursor& in, std::string_view keyword, std::string_view singu
                 std::vector<Tag>& refs) {
   const auto count = in.next_int<std::uint32_t>(fmt::format("the number of {}", keyword));
   const std::string what = fmt::format("{} point indices and a reference per {} record", N, keyword);
+  in.check_count(count, 2 * (N + 1), fmt::format("{} records", keyword));
   cells.reserve(cells.size() + count);
   refs.reserve(refs.size() + count);
   for (std::uint32_t e = 0; e < count; ++e) {
@@ -87,6 +88,7 @@ TetMesh read_medit(std::string_view content, const std::string& file) {
     } else if (keyword == "Vertices") {
       if (have_vertices) in.fail("a second Vertices section");
       const auto count = in.next_int<std::uint32_t>("the number of Vertices");
+      in.check_count(count, 8, "vertices");
       mesh.points.resize(count);
       for (std::uint32_t v = 0; v < count; ++v) {
         Vec3& p = mesh.points[v];

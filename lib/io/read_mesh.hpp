@@ -1,7 +1,8 @@
 // read_tet_mesh: a tetrahedral mesh file -> TetMesh (tags and names kept).
 //
 // Format by extension (case-insensitive):
-//   .msh    Gmsh 2.2 or 4.1 ASCII (also gmsh's own files: nodes in many blocks, sparse tags).
+//   .msh    Gmsh 2.2 ASCII, 4.1 ASCII or binary (also gmsh's own files: nodes in many blocks,
+//           sparse tags; binary 2.2 is refused with a hint to re-save).
 //           Tets (type 4) with their physical tag as region, triangles (type 2) as boundary
 //           with theirs; $PhysicalNames of dim 3 / 2 -> region_names / boundary_names. A mesh
 //           saved by gmsh without triangles gives an empty boundary (the caller derives it).

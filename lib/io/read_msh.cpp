@@ -1,4 +1,4 @@
-// Gmsh .msh reader: format 2.2 (2.x) ASCII and 4.1 ASCII, as written by gmsh and by tetfront.
+// Gmsh .msh reader: format 2.2 (2.x) ASCII, 4.1 ASCII and 4.1 binary, as written by gmsh and tetfront.
 //
 // Sections read: $MeshFormat, $PhysicalNames, $Entities (4.1: the physical tag of each
 // entity), $Nodes, $Elements; any other section ($Periodic, $NodeData, ...) is skipped to its
@@ -10,9 +10,11 @@
 // tetfront writes the original order into the element tags). Tag of an element: its physical
 // tag (2.x: first tag; 4.1: first physical tag of its entity), 0 if it has none. A tet mesh
 // from gmsh may have no triangles: then `boundary` is empty and the caller derives it.
-// Binary files are refused with a hint to re-save as ASCII. Cost O(file size + n log n).
+// Binary 4.1 (little endian, 8-byte sizes, as gmsh -bin writes) is read too; binary 2.2 is
+// refused with a hint to re-save as ASCII. Cost O(file size + n log n).
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -79,6 +81,7 @@ struct MshReader {
   explicit MshReader(TextCursor cursor) : in(std::move(cursor)) {}
   TextCursor in;
   bool version4 = false;
+  bool binary = false;  // 4.1 binary: $Entities, $Nodes, $Elements are binary, little endian
   TetMesh mesh;
   std::vector<std::uint64_t> node_tags;
   NodeLookup nodes;
@@ -92,18 +95,29 @@ struct MshReader {
       in.fail(fmt::format("expected $End{}, got '{}'", section, t.empty() ? std::string_view("end of file") : t));
   }
 
+  // Binary sections start after the newline that ends the section's name.
+  BinaryCursor binary_cursor() const { return BinaryCursor(in.text(), in.file(), in.position()); }
+  void finish_binary(const BinaryCursor& b) { in.skip_bytes(b.position() - in.position()); }
+
   void read_format() {
     const std::string_view version = in.token();
     if (version.empty()) in.fail("unexpected end of file: expected the version in $MeshFormat");
     if (version.substr(0, 2) == "2.") version4 = false;
     else if (version == "4.1") version4 = true;
     else in.fail(fmt::format("MSH version {} is not supported (2.2 and 4.1 are)", version));
-    const auto file_type = in.next_int<int>("the file type (0 = ASCII) after the version");
-    in.next_int<int>("the data size after the file type");
-    if (file_type != 0)
-      throw InputError(in.location(), "binary .msh is not supported",
-                       "re-save it as ASCII: gmsh in.msh -save -format msh22 -o out.msh (or -format msh41)");
+    const auto file_type = in.next_int<int>("the file type (0 = ASCII, 1 = binary) after the version");
+    const auto data_size = in.next_int<int>("the data size after the file type");
     in.next_line();
+    if (file_type != 0) {
+      if (!version4 || data_size != 8)
+        throw InputError(in.location(), "binary .msh is only read in version 4.1 with 8-byte sizes",
+                         "re-save it as ASCII: gmsh in.msh -save -format msh22 -o out.msh (or -format msh41)");
+      binary = true;
+      BinaryCursor b = binary_cursor();
+      const auto one = b.read<std::int32_t>("the endianness marker (int 1)");
+      if (one != 1) b.fail("big-endian binary .msh is not supported (re-save it as ASCII)");
+      finish_binary(b);
+    }
     expect_end("MeshFormat");
   }
 
@@ -158,6 +172,7 @@ struct MshReader {
       in.next_int<std::uint64_t>("the minimum node tag");
       in.next_int<std::uint64_t>("the maximum node tag");
       if (total > kNoIndex) in.fail("too many nodes");
+      in.check_count(total, 8, "nodes");
       mesh.points.reserve(total);
       node_tags.reserve(total);
       for (std::uint64_t b = 0; b < blocks; ++b) {
@@ -176,6 +191,7 @@ struct MshReader {
         in.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, mesh.points.size()));
     } else {
       const auto total = in.next_int<std::uint32_t>("the number of nodes");
+      in.check_count(total, 8, "nodes");
       mesh.points.reserve(total);
       node_tags.reserve(total);
       for (std::uint32_t k = 0; k < total; ++k) {
@@ -187,32 +203,37 @@ struct MshReader {
     expect_end("Nodes");
   }
 
-  template <std::size_t N>
-  std::array<Index, N> read_element_nodes(std::int64_t element, std::string_view kind) {
-    std::array<Index, N> ids;
-    for (std::size_t k = 0; k < N; ++k) {
-      const auto tag = in.next_int<std::int64_t>("the node tags of an element");
-      ids[k] = nodes.find(tag);
-      if (ids[k] == kNoIndex)
-        in.fail(fmt::format("{} {} refers to node {}, which is not in $Nodes ({} nodes)", kind, element, tag, nodes.count()),
-                element);
+  // Stores a triangle or tet; returns the position of a node tag not in $Nodes, or -1.
+  int store_element(std::int64_t element, std::int64_t type, Tag physical, const std::int64_t* node_tags) {
+    const int n = type == kTriangleType ? 3 : type == kTetType ? 4 : 0;
+    std::array<Index, 4> ids{};
+    for (int k = 0; k < n; ++k) {
+      ids[static_cast<std::size_t>(k)] = nodes.find(node_tags[k]);
+      if (ids[static_cast<std::size_t>(k)] == kNoIndex) return k;
     }
-    return ids;
-  }
-
-  void read_element(std::int64_t element, std::int64_t type, Tag physical) {
     if (type == kTriangleType) {
-      mesh.boundary.push_back(read_element_nodes<3>(element, "triangle"));
+      mesh.boundary.push_back({ids[0], ids[1], ids[2]});
       mesh.boundary_tags.push_back(physical);
       triangle_ids.push_back(element);
     } else if (type == kTetType) {
-      mesh.tets.push_back(read_element_nodes<4>(element, "tetrahedron"));
+      mesh.tets.push_back(ids);
       mesh.tet_regions.push_back(physical);
       tet_ids.push_back(element);
-    } else {
-      const int n = nodes_per_type(in, type, element);
-      for (int k = 0; k < n; ++k) in.next_int<std::int64_t>("the node tags of an element");
     }
+    return -1;
+  }
+
+  std::string missing_node(std::int64_t element, std::int64_t type, std::int64_t tag) const {
+    return fmt::format("{} {} refers to node {}, which is not in $Nodes ({} nodes)", type == kTriangleType ? "triangle" : "tetrahedron",
+                       element, tag, nodes.count());
+  }
+
+  void read_element(std::int64_t element, std::int64_t type, Tag physical) {
+    const int n = nodes_per_type(in, type, element);
+    std::array<std::int64_t, 64> tags{};
+    for (int k = 0; k < n; ++k) tags[static_cast<std::size_t>(k)] = in.next_int<std::int64_t>("the node tags of an element");
+    const int bad = store_element(element, type, physical, tags.data());
+    if (bad >= 0) in.fail(missing_node(element, type, tags[static_cast<std::size_t>(bad)]), element);
   }
 
   void read_elements() {
@@ -258,6 +279,103 @@ struct MshReader {
     expect_end("Elements");
   }
 
+  void read_entities_binary() {
+    BinaryCursor b = binary_cursor();
+    std::array<std::uint64_t, 4> count{};
+    for (int dim = 0; dim < 4; ++dim) count[dim] = b.read<std::uint64_t>("4 entity counts");
+    for (int dim = 0; dim < 4; ++dim) {
+      for (std::uint64_t e = 0; e < count[dim]; ++e) {
+        const auto tag = b.read<std::int32_t>("an entity tag");
+        b.require(sizeof(double) * (dim == 0 ? 3 : 6), "the entity's coordinates / bounding box");
+        for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) b.read<double>("a coordinate");
+        const auto physical_count = b.read<std::uint64_t>("the number of physical tags");
+        b.require(physical_count * sizeof(std::int32_t), "the physical tags of an entity");
+        for (std::uint64_t k = 0; k < physical_count; ++k) {
+          const auto physical = b.read<std::int32_t>("a physical tag");
+          if (k == 0) entity_physical[{dim, tag}] = physical;
+        }
+        if (dim == 0) continue;
+        const auto bounding = b.read<std::uint64_t>("the number of bounding entities");
+        b.require(bounding * sizeof(std::int32_t), "the bounding entities");
+        for (std::uint64_t k = 0; k < bounding; ++k) b.read<std::int32_t>("a bounding entity");
+      }
+    }
+    finish_binary(b);
+    expect_end("Entities");
+  }
+
+  void read_nodes_binary() {
+    if (nodes.built()) in.fail("a second $Nodes section");
+    BinaryCursor b = binary_cursor();
+    const auto blocks = b.read<std::uint64_t>("the number of node blocks");
+    const auto total = b.read<std::uint64_t>("the number of nodes");
+    b.read<std::uint64_t>("the minimum node tag");
+    b.read<std::uint64_t>("the maximum node tag");
+    if (total > kNoIndex) b.fail("too many nodes");
+    b.require(total * 4 * sizeof(double), "the nodes' tags and coordinates");  // before reserving
+    mesh.points.reserve(total);
+    node_tags.reserve(total);
+    for (std::uint64_t block = 0; block < blocks; ++block) {
+      const auto dim = b.read<std::int32_t>("the entity dimension of a node block");
+      b.read<std::int32_t>("the entity tag of a node block");
+      const auto parametric = b.read<std::int32_t>("the 'parametric' flag of a node block");
+      const auto size = b.read<std::uint64_t>("the number of nodes in the block");
+      if (mesh.points.size() + size > total) b.fail(fmt::format("node blocks hold more than the {} nodes declared", total));
+      const int values = 3 + (parametric != 0 ? std::clamp(dim, 0, 3) : 0);
+      b.require(size * (1 + static_cast<std::uint64_t>(values)) * sizeof(double), "the nodes of a block");
+      for (std::uint64_t k = 0; k < size; ++k) node_tags.push_back(b.read<std::uint64_t>("a node tag"));
+      for (std::uint64_t k = 0; k < size; ++k) {
+        const std::size_t at = b.position();
+        double xyz[3];
+        for (int c = 0; c < values; ++c) {
+          const double v = b.read<double>("a coordinate");
+          if (c < 3) xyz[c] = v;
+        }
+        if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
+          BinaryCursor(in.text(), in.file(), at).fail(fmt::format("node {} has a non-finite coordinate", node_tags[mesh.points.size()]));
+        mesh.points.push_back({xyz[0], xyz[1], xyz[2]});
+      }
+    }
+    if (mesh.points.size() != total) b.fail(fmt::format("$Nodes declares {} nodes but its blocks hold {}", total, mesh.points.size()));
+    nodes.build(node_tags, in);
+    finish_binary(b);
+    expect_end("Nodes");
+  }
+
+  void read_elements_binary() {
+    if (!nodes.built()) in.fail("$Elements before $Nodes");
+    BinaryCursor b = binary_cursor();
+    const auto blocks = b.read<std::uint64_t>("the number of element blocks");
+    const auto total = b.read<std::uint64_t>("the number of elements");
+    b.read<std::uint64_t>("the minimum element tag");
+    b.read<std::uint64_t>("the maximum element tag");
+    std::uint64_t seen = 0;
+    for (std::uint64_t block = 0; block < blocks; ++block) {
+      const auto dim = b.read<std::int32_t>("the entity dimension of an element block");
+      const auto entity = b.read<std::int32_t>("the entity tag of an element block");
+      const auto type = b.read<std::int32_t>("the element type of an element block");
+      const auto size = b.read<std::uint64_t>("the number of elements in the block");
+      if (type < 1 || type >= static_cast<std::int32_t>(kNodesPerType.size())) b.fail(fmt::format("unknown element type {}", type));
+      const int n = kNodesPerType[static_cast<std::size_t>(type)];
+      seen += size;
+      if (seen > total) b.fail(fmt::format("element blocks hold more than the {} elements declared", total));
+      b.require(size * static_cast<std::uint64_t>(1 + n) * sizeof(std::uint64_t), "the elements of a block");
+      const auto it = entity_physical.find({dim, entity});
+      const Tag physical = it != entity_physical.end() ? it->second : 0;
+      std::array<std::int64_t, 64> tags{};
+      for (std::uint64_t k = 0; k < size; ++k) {
+        const std::size_t at = b.position();
+        const auto element = static_cast<std::int64_t>(b.read<std::uint64_t>("an element tag"));
+        for (int c = 0; c < n; ++c) tags[static_cast<std::size_t>(c)] = static_cast<std::int64_t>(b.read<std::uint64_t>("a node tag"));
+        const int bad = store_element(element, type, physical, tags.data());
+        if (bad >= 0) BinaryCursor(in.text(), in.file(), at).fail(missing_node(element, type, tags[static_cast<std::size_t>(bad)]), element);
+      }
+    }
+    if (seen != total) b.fail(fmt::format("$Elements declares {} elements but its blocks hold {}", total, seen));
+    finish_binary(b);
+    expect_end("Elements");
+  }
+
   void skip_section(std::string_view name) {
     const std::string end = fmt::format("$End{}", name);
     const std::size_t at = in.text().find(end, in.position());
@@ -290,10 +408,13 @@ struct MshReader {
       if (section.empty()) break;
       if (section.front() != '$') in.fail(fmt::format("expected a section ($Nodes, $Elements, ...), got '{}'", section));
       const std::string_view name = section.substr(1);
+      const bool binary_section = binary && (name == "Entities" || name == "Nodes" || name == "Elements");
+      if (binary_section) in.next_line();  // the data starts after the newline
       if (name == "PhysicalNames") read_physical_names();
+      else if (name == "Entities" && binary) read_entities_binary();
       else if (name == "Entities" && version4) read_entities();
-      else if (name == "Nodes") read_nodes();
-      else if (name == "Elements") read_elements();
+      else if (name == "Nodes") binary ? read_nodes_binary() : read_nodes();
+      else if (name == "Elements") binary ? read_elements_binary() : read_elements();
       else skip_section(name);
     }
     if (!nodes.built()) in.fail("no $Nodes section");

@@ -20,6 +20,7 @@ SurfaceMesh read_off(std::string_view content, const std::string& file) {
   in.next_int<std::int64_t>("the edge count after the face count");
   in.next_line();
   SurfaceMesh surface;
+  in.check_count(vertex_count, 6, "vertices");
   surface.points.resize(vertex_count);
   for (std::uint32_t v = 0; v < vertex_count; ++v) {
     Vec3& p = surface.points[v];

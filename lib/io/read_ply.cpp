@@ -150,6 +150,10 @@ SurfaceMesh read_ply(std::string_view content, const std::string& file) {
       if (coordinate_of[0] < 0 || coordinate_of[1] < 0 || coordinate_of[2] < 0)
         in.fail("the PLY 'vertex' element lacks an x, y or z property");
       if (e.count > kNoIndex) in.fail("too many vertices");
+      // Smallest record: 1 byte per binary scalar (list counts included), 2 per ascii field.
+      std::size_t min_record = 0;
+      for (const Property& p : e.properties) min_record += encoding == Encoding::Ascii ? 2 : (p.type == Scalar::Float64 ? 8 : 1);
+      in.check_count(e.count, min_record, "vertices");
       surface.points.resize(e.count);
       have_vertices = true;
     }

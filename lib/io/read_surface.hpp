@@ -16,8 +16,8 @@
 //          (float or double, ...), face list "vertex_indices"/"vertex_index" with any count
 //          and index types; other elements and properties skipped. Tags 1.
 //   .mesh  Medit ASCII: Vertices, Triangles (their refs are the tags); other keywords skipped.
-//   .msh   Gmsh 2.2 ASCII or 4.1 ASCII: triangles (type 2), physical tag -> tag,
-//          $PhysicalNames of dimension 2 -> tag_names. Binary .msh is refused with a hint.
+//   .msh   Gmsh 2.2 ASCII, 4.1 ASCII or 4.1 binary: triangles (type 2), physical tag -> tag,
+//          $PhysicalNames of dimension 2 -> tag_names. Binary 2.2 is refused with a hint.
 // Every format but STL returns the points indexed as in the file (unused points kept).
 // Tags: every tag is >= 1. A triangle without a tag in the file (physical group 0, Medit ref
 // 0, or a format without tags) gets tag 0 first, and every tag <= 0 is then mapped to a new

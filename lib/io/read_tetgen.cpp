@@ -40,6 +40,7 @@ TetMesh read_tetgen(const std::filesystem::path& base) {
   if (node.line_has_token()) node.int_on_line<int>("the number of boundary markers");
   (void)attributes;  // the rest of each point line is skipped
   node.next_line();
+  node.check_count(point_count, 8, "points");
   mesh.points.resize(point_count);
   std::int64_t index_base = 1;
   for (std::uint32_t p = 0; p < point_count; ++p) {
@@ -66,6 +67,7 @@ TetMesh read_tetgen(const std::filesystem::path& base) {
   if (nodes_per_tet != 4 && nodes_per_tet != 10) ele.fail(fmt::format("{} nodes per tetrahedron: expected 4 or 10", nodes_per_tet));
   const auto tet_attributes = ele.line_has_token() ? ele.int_on_line<int>("the number of attributes") : 0;
   ele.next_line();
+  ele.check_count(tet_count, 10, "tetrahedra");
   mesh.tets.resize(tet_count);
   mesh.tet_regions.assign(tet_count, 0);
   for (std::uint32_t t = 0; t < tet_count; ++t) {
@@ -92,6 +94,7 @@ TetMesh read_tetgen(const std::filesystem::path& base) {
   const auto face_count = face.next_int<std::uint32_t>("the number of faces");
   const auto markers = face.line_has_token() ? face.int_on_line<int>("the number of boundary markers") : 0;
   face.next_line();
+  face.check_count(face_count, 8, "faces");
   mesh.boundary.resize(face_count);
   mesh.boundary_tags.assign(face_count, 0);
   for (std::uint32_t f = 0; f < face_count; ++f) {

@@ -192,8 +192,10 @@ struct VtuReader {
   template <class T>
   std::vector<T> values(const ArrayRecord& a, std::size_t expected) const {
     std::vector<T> out;
-    out.reserve(expected);
     if (a.format == "ascii") {
+      if (expected > (a.content_end - a.content + 1) / 2)
+        fail_at(a.tag_position, fmt::format("DataArray '{}' is too short for {} values", a.name, expected));
+      out.reserve(expected);
       TextCursor in(text.substr(0, a.content_end), file);
       in.skip_bytes(a.content);
       const bool integral = a.type.find("Int") != std::string::npos;
@@ -213,6 +215,7 @@ struct VtuReader {
     if (bytes % width != 0 || (expected != 0 && bytes != expected * width))
       in.fail(fmt::format("DataArray '{}' holds {} bytes, expected {} values of {} bytes", a.name, bytes, expected, width));
     in.require(bytes, fmt::format("the data of DataArray '{}'", a.name));
+    out.reserve(bytes / width);
     const std::size_t n = bytes / width;
     const char* data = text.data() + in.position();
     // One type dispatch per array, then a plain copy loop.

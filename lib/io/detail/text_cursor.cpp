@@ -1,5 +1,6 @@
 #include "io/detail/text_cursor.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -130,6 +131,12 @@ void TextCursor::skip_bytes(std::size_t count) {
     }
     ++pos_;
   }
+}
+
+void TextCursor::check_count(std::uint64_t count, std::size_t min_bytes, std::string_view what) const {
+  const std::size_t remaining = text_.size() - pos_;
+  if (count > remaining / std::max<std::size_t>(min_bytes, 1))
+    fail(fmt::format("the file declares {} {} but is too short to hold them (truncated?)", count, what));
 }
 
 InputLocation TextCursor::location() const {

@@ -71,6 +71,10 @@ class TextCursor {
   double next_double(std::string_view what) { return parse_double(token_or_fail(what), what); }
   double double_on_line(std::string_view what) { return parse_double(token_on_line(what), what); }
 
+  // Fails unless `count` records of at least `min_bytes` each fit in the rest of the text:
+  // a count read from a damaged file must not make a reader allocate gigabytes.
+  void check_count(std::uint64_t count, std::size_t min_bytes, std::string_view what) const;
+
   // Skips the rest of the current line (extra fields are ignored) and the newline.
   void next_line();
   // The rest of the current line, without the newline; the cursor moves past it.

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <sys/wait.h>
@@ -181,6 +182,44 @@ TEST_CASE("interop: tetfront reads tet meshes made by gmsh -3 (4.1 and 2.2)", "[
     CHECK(negative == 0);
     CHECK(volume == Approx(1.0).epsilon(1e-9));
   }
+}
+
+TEST_CASE("interop: gmsh's binary msh 4.1 reads the same as its ASCII twin", "[io][interop]") {
+  require_gmsh();
+  test::TempFolder dir("gmsh_binary");
+  std::ofstream(dir / "two_boxes.geo") << kTwoBoxGeo;
+  const auto ascii = dir / "ascii.msh";
+  const auto binary = dir / "binary.msh";
+  Run r = run("gmsh -3 " + (dir / "two_boxes.geo").string() + " -o " + ascii.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  r = run("gmsh " + ascii.string() + " -0 -bin -o " + binary.string());
+  REQUIRE(r.status == 0);
+  const TetMesh a = read_tet_mesh(ascii);
+  const TetMesh b = read_tet_mesh(binary);
+  CHECK(a.points == b.points);
+  CHECK(a.tets == b.tets);
+  CHECK(a.tet_regions == b.tet_regions);
+  CHECK(a.boundary == b.boundary);
+  CHECK(a.boundary_tags == b.boundary_tags);
+  CHECK(a.region_names == b.region_names);
+  CHECK(a.boundary_names == b.boundary_names);
+  CHECK(b.tets.size() > 100);
+  // Truncated or damaged binary: an InputError, never a crash.
+  std::ifstream in(binary, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int errors = 0;
+  for (std::size_t cut = 0; cut < good.size(); cut += 1 + good.size() / 150) {
+    std::string bad = good.substr(0, cut);
+    if (cut % 2 == 1 && !bad.empty()) bad[bad.size() / 2] = static_cast<char>(bad[bad.size() / 2] ^ 0x77);
+    std::ofstream(dir / "bad.msh", std::ios::binary) << bad;
+    try {
+      read_tet_mesh(dir / "bad.msh");
+    } catch (const InputError&) {
+      ++errors;
+    }
+  }
+  CHECK(errors > 100);
 }
 
 TEST_CASE("interop: a gmsh mesh without physical groups reads as tag 1 everywhere", "[io][interop]") {

@@ -98,8 +98,17 @@ TEST_CASE("malformed: binary STL with a NaN corner", "[io]") {
 
 TEST_CASE("malformed: OFF with fewer vertices than declared", "[io]") {
   test::TempFolder dir("bad_off");
-  const InputError e = error_of(dir, "a.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n", surface);
+  const InputError e = error_of(dir, "a.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n# a comment longer than two more vertices\n", surface);
   CHECK_THAT(e.what(), Catch::Contains("expected 4 vertices, found 2"));
+}
+
+TEST_CASE("malformed: a huge declared count fails before allocating", "[io]") {
+  test::TempFolder dir("huge_count");
+  const InputError medit = error_of(dir, "a.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n4000000000\n0 0 0 0\n", surface);
+  CHECK(medit.where().line == 4);
+  CHECK_THAT(medit.what(), Catch::Contains("declares 4000000000 vertices") && Catch::Contains("too short"));
+  const InputError msh = error_of(dir, "a.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3000000000\n1 0 0 0\n", volume);
+  CHECK_THAT(msh.what(), Catch::Contains("declares 3000000000 nodes"));
 }
 
 TEST_CASE("malformed: truncated binary PLY names the byte offset", "[io]") {
@@ -149,10 +158,20 @@ TEST_CASE("malformed: msh with an infinite coordinate", "[io]") {
   CHECK_THAT(e.what(), Catch::Contains("finite"));
 }
 
-TEST_CASE("malformed: binary msh is refused with a hint", "[io]") {
+TEST_CASE("malformed: binary msh 2.2 is refused with a hint", "[io]") {
   test::TempFolder dir("binary_msh");
-  const InputError e = error_of(dir, "a.msh", std::string("$MeshFormat\n4.1 1 8\n\x01\0\0\0\n$EndMeshFormat\n", 35), volume);
-  CHECK_THAT(e.what(), Catch::Contains("binary .msh is not supported") && Catch::Contains("re-save"));
+  const InputError e = error_of(dir, "a.msh", std::string("$MeshFormat\n2.2 1 8\n\x01\0\0\0\n$EndMeshFormat\n", 35), volume);
+  CHECK_THAT(e.what(), Catch::Contains("binary .msh is only read in version 4.1") && Catch::Contains("re-save"));
+}
+
+TEST_CASE("malformed: truncated binary msh 4.1 names the byte offset", "[io]") {
+  test::TempFolder dir("binary_msh41");
+  std::string bytes("$MeshFormat\n4.1 1 8\n\x01\0\0\0\n$EndMeshFormat\n$Nodes\n", 47);
+  const std::uint64_t header[4] = {1, 1000, 1, 1000};  // 1000 nodes declared, none given
+  bytes.append(reinterpret_cast<const char*>(header), sizeof header);
+  const InputError e = error_of(dir, "a.msh", bytes, volume);
+  CHECK(e.where().byte_offset == 47 + 32);
+  CHECK_THAT(e.what(), Catch::Contains("truncated"));
 }
 
 TEST_CASE("malformed: TetGen tet refers to a missing point", "[io]") {
