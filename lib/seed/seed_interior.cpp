@@ -98,7 +98,9 @@ SpacingRatioStats spacing_ratio_stats(const std::vector<Vec3>& surface_points, c
   for (const Vec3& p : nodes) box.add(p);
   double mean_spacing = 0.0;
   for (double s : target_spacing) mean_spacing += s / static_cast<double>(target_spacing.size());
-  PointGrid grid(box, mean_spacing, 4 * (surface_points.size() + nodes.size()) + 64);
+  // Cells a little larger than the typical nearest distance (~ the spacing): the ring search
+  // then stops after the first ring of 27 cells.
+  PointGrid grid(box, 1.25 * mean_spacing, 4 * (surface_points.size() + nodes.size()) + 64);
   for (const Vec3& p : surface_points) grid.insert(p);
   const Index first_node = static_cast<Index>(grid.size());
   for (const Vec3& p : nodes) grid.insert(p);
