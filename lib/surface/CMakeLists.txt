@@ -1,4 +1,13 @@
 tetfront_add_library(surface
-  SOURCES weld.cpp orient.cpp check.cpp self_intersect.cpp repair.cpp shapes.cpp shapes_cylinder.cpp stats.cpp
+  SOURCES
+    weld.cpp
+    orient.cpp
+    check.cpp
+    self_intersect.cpp
+    repair.cpp
+    shapes.cpp
+    shapes_cylinder.cpp
+    stats.cpp
+    prepare.cpp
   DEPS tetfront_core tetfront_geom tetfront_mesh
   PRIVATE_DEPS fmt::fmt)

@@ -15,8 +15,9 @@
 //   crossing shells    the same test for facets of two different shells
 // The intersection test is exact; it is accelerated by a uniform grid over the facets' bounding
 // boxes (cell side from the mean facet extent), each candidate pair tested once, in the cell of
-// the low corner of their boxes' overlap. Cost: O(T) grid + O(pairs) exact classifications;
-// about 0.1 s for 30k facets in Release.
+// the low corner of their boxes' overlap, first by exact plane/edge-line separation, then by
+// classify_triangles. Cost: O(T) grid + O(pairs) exact tests; 0.03-0.25 s for 10k-30k facets
+// in Release (the corpus).
 #pragma once
 
 #include <cstddef>

@@ -1,10 +1,11 @@
 // Exact self-intersection and crossing-shell test; see check.hpp for the contract.
 //
-// A uniform grid over the facets' bounding boxes: cell side = the mean largest extent of a facet
-// box (at most 512 cells along an axis). (cell, facet) pairs are sorted, not hashed, so the
-// candidate order is deterministic. A candidate pair is tested once: in the cell that holds the
+// A uniform grid over the facets' bounding boxes: cell side = twice the mean largest extent of a
+// facet box (at most 512 cells along an axis; twice: fewer cells per facet, measured fastest).
+// (cell, facet) pairs are sorted, not hashed, so the candidate order is deterministic. A candidate pair is tested once: in the cell that holds the
 // low corner of the overlap of the two boxes. Each test is classify_triangles (exact), compared
-// with the ids the two facets share.
+// with the ids the two facets share, after cheap exact plane and edge-line separation tests
+// (separated_by_a_plane) that settle almost every pair of a valid surface.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "geom/intersect.hpp"
+#include "geom/predicates.hpp"
 #include "mesh/adjacency.hpp"
 #include "surface/check.hpp"
 #include "surface/detail/disjoint_sets.hpp"
@@ -38,6 +40,55 @@ bool acceptable(Contact c, int shared) {
     case 2: return c == Contact::SharedEdge;
     default: return false;  // the same face twice
   }
+}
+
+// Cheap exact answers for the common pairs, before the full classification: two facets of a
+// smooth surface that share an edge or a vertex, or merely have overlapping boxes, are almost
+// always separated by a plane through one of them. Returns true when the pair is certainly
+// conforming; false means "classify it".
+bool separated_by_a_plane(const SurfaceMesh& m, const TriangleIds& f, const TriangleIds& g, int shared) {
+  auto strictly_one_side = [&](const TriangleIds& plane, const TriangleIds& other) {
+    const Vec3 &a = m.points[plane[0]], &b = m.points[plane[1]], &c = m.points[plane[2]];
+    int side = 0;
+    for (Index v : other) {
+      if (v == plane[0] || v == plane[1] || v == plane[2]) continue;  // a shared point: on the plane
+      const int s = sign_of(orient3d(a, b, c, m.points[v]));
+      if (s == 0 || (side != 0 && s != side)) return false;
+      side = s;
+    }
+    return true;
+  };
+  // Sharing edge ab: unless coplanar, they meet exactly in ab. Sharing a vertex or nothing: the
+  // other's free corners strictly on one side of a plane.
+  if (strictly_one_side(f, g) || (shared < 2 && strictly_one_side(g, f))) return true;
+  // (Nearly) coplanar pairs, common on flat parts: a separating edge line in the projection
+  // that drops f's dominant normal axis. The projection is injective on f's plane, so a
+  // separation there (shared points lying on the line) proves the contact is the shared ids.
+  const Vec3 n = cross(m.points[f[1]] - m.points[f[0]], m.points[f[2]] - m.points[f[0]]);
+  const int axis = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z) ? 0
+                   : std::fabs(n.y) >= std::fabs(n.z)                                   ? 1
+                                                                                        : 2;
+  auto orient2 = [&](Index a, Index b, Index c) {
+    return sign_of(orient2d_projected(m.points[a], m.points[b], m.points[c], axis));
+  };
+  if (orient2(f[0], f[1], f[2]) == 0 || orient2(g[0], g[1], g[2]) == 0) return false;
+  auto separating_edge = [&](const TriangleIds& t, const TriangleIds& other) {
+    for (int e = 0; e < 3; ++e) {
+      const Index p = t[e], q = t[(e + 1) % 3], r = t[(e + 2) % 3];
+      const int side_r = orient2(p, q, r);
+      bool separates = true;
+      for (Index w : other) {
+        if (w == p || w == q) continue;  // shared and on the line
+        if (w == r || orient2(p, q, w) != -side_r) {
+          separates = false;
+          break;
+        }
+      }
+      if (separates) return true;
+    }
+    return false;
+  };
+  return separating_edge(f, g) || separating_edge(g, f);
 }
 
 struct Grid {
@@ -73,7 +124,7 @@ std::vector<FacetPair> find_intersecting_pairs(const SurfaceMesh& m) {
   }
   Grid grid;
   grid.origin = all.lo;
-  double cell = extent_sum / static_cast<double>(nt);
+  double cell = 2.0 * extent_sum / static_cast<double>(nt);
   const Vec3 span = all.hi - all.lo;
   const double widest = std::max({span.x, span.y, span.z});
   cell = std::max({cell, widest / 512.0, 1e-300});
@@ -101,8 +152,10 @@ std::vector<FacetPair> find_intersecting_pairs(const SurfaceMesh& m) {
         if (!bs.overlaps(bt)) continue;
         const Vec3 low{std::max(bs.lo.x, bt.lo.x), std::max(bs.lo.y, bt.lo.y), std::max(bs.lo.z, bt.lo.z)};
         if (grid.linear(grid.cell_of(low)) != cell_id) continue;  // tested in another cell
+        const int shared = shared_ids(m.triangles[s], m.triangles[t]);
+        if (shared < 3 && separated_by_a_plane(m, m.triangles[s], m.triangles[t], shared)) continue;
         const Contact c = classify_triangles(m.corners(s), m.corners(t));
-        if (!acceptable(c, shared_ids(m.triangles[s], m.triangles[t]))) bad.push_back({s, t});
+        if (!acceptable(c, shared)) bad.push_back({s, t});
       }
     begin = end;
   }

@@ -146,24 +146,13 @@ SurfaceMesh weld_surface(const SurfaceMesh& soup, double tolerance_abs, WeldRepo
   for (Index k = 0; k < facets.size(); ++k) keyed[k] = {face_key(facets[k].ids), k};
   std::sort(keyed.begin(), keyed.end());
   std::vector<char> keep(facets.size(), 0);
-  std::vector<Index> wall_candidates;  // kept copies of faces seen in both orientations
-  auto parity = [](const TriangleIds& f) {
-    // Even permutation of the sorted key <=> same orientation as the key.
-    const FaceKey k = face_key(f);
-    const int r = f[0] == k[0] ? 0 : (f[1] == k[0] ? 1 : 2);
-    return f[(r + 1) % 3] == k[1];
-  };
+  std::vector<Index> wall_candidates;  // kept copies of faces that occurred more than once
   for (std::size_t i = 0; i < keyed.size();) {
     std::size_t j = i;
-    bool both = false;
-    const bool first_parity = parity(facets[keyed[i].second].ids);
-    while (j < keyed.size() && keyed[j].first == keyed[i].first) {
-      if (parity(facets[keyed[j].second].ids) != first_parity) both = true;
-      ++j;
-    }
+    while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
     keep[keyed[i].second] = 1;  // lowest input id of the group (facets are in input order)
     report.duplicate_facets_removed += j - i - 1;
-    if (both) wall_candidates.push_back(keyed[i].second);
+    if (j - i > 1) wall_candidates.push_back(keyed[i].second);
     i = j;
   }
 

@@ -12,11 +12,12 @@
 //      bit-identical points only (which are always merged).
 //   2. Facets whose welded ids repeat (two equal ids) are degenerate and dropped.
 //   3. Duplicate facets (the same three ids, either orientation) are collapsed to the copy with
-//      the lowest input id. Decision on internal walls: a face that occurs in BOTH orientations
-//      is the wall between two closed pieces of material glued along it when keeping one copy
-//      leaves one of its edges non-manifold (shared by more than two distinct faces); then every
-//      copy is removed and the two pieces become one body. Otherwise (patches of one shell
-//      overlapping at a seam, their orientations not yet ordered) one copy is kept.
+//      the lowest input id. Decision on internal walls: a repeated face is the wall between two
+//      closed pieces of material glued along it when keeping one copy leaves one of its edges
+//      non-manifold (shared by more than two distinct faces); then every copy is removed and
+//      the two pieces become one body. Otherwise (patches of one shell overlapping at a seam, or
+//      a facet listed twice) one copy is kept. The rule looks at the topology only, not at the
+//      orientations: before ordering, a piece's orientation is not trusted.
 //   4. Unused points are removed; the surviving points keep their relative order.
 // Tags and tag names are carried through; a kept facet keeps its own tag.
 //
