@@ -60,18 +60,23 @@ bool separated_by_a_plane(const SurfaceMesh& m, const TriangleIds& f, const Tria
   };
   // Sharing edge ab: unless coplanar, they meet exactly in ab. Sharing a vertex or nothing: the
   // other's free corners strictly on one side of a plane.
-  if (strictly_one_side(f, g) || (shared < 2 && strictly_one_side(g, f))) return true;
+  auto plane_separates = [&] { return strictly_one_side(f, g) || (shared < 2 && strictly_one_side(g, f)); };
   // (Nearly) coplanar pairs, common on flat parts: a separating edge line in the projection
   // that drops f's dominant normal axis. The projection is injective on f's plane, so a
   // separation there (shared points lying on the line) proves the contact is the shared ids.
+  // For them the plane test would mostly meet exact zeros (the slow exact stage), so the line
+  // test goes first; the float normals only choose the order of two exact tests.
   const Vec3 n = cross(m.points[f[1]] - m.points[f[0]], m.points[f[2]] - m.points[f[0]]);
+  const Vec3 ng = cross(m.points[g[1]] - m.points[g[0]], m.points[g[2]] - m.points[g[0]]);
+  const bool parallel = squared_norm(cross(n, ng)) <= 1e-12 * squared_norm(n) * squared_norm(ng);
+  if (!parallel && plane_separates()) return true;
   const int axis = std::fabs(n.x) >= std::fabs(n.y) && std::fabs(n.x) >= std::fabs(n.z) ? 0
                    : std::fabs(n.y) >= std::fabs(n.z)                                   ? 1
                                                                                         : 2;
   auto orient2 = [&](Index a, Index b, Index c) {
     return sign_of(orient2d_projected(m.points[a], m.points[b], m.points[c], axis));
   };
-  if (orient2(f[0], f[1], f[2]) == 0 || orient2(g[0], g[1], g[2]) == 0) return false;
+  if (orient2(f[0], f[1], f[2]) == 0 || orient2(g[0], g[1], g[2]) == 0) return parallel && plane_separates();
   auto separating_edge = [&](const TriangleIds& t, const TriangleIds& other) {
     for (int e = 0; e < 3; ++e) {
       const Index p = t[e], q = t[(e + 1) % 3], r = t[(e + 2) % 3];
@@ -88,7 +93,8 @@ bool separated_by_a_plane(const SurfaceMesh& m, const TriangleIds& f, const Tria
     }
     return false;
   };
-  return separating_edge(f, g) || separating_edge(g, f);
+  if (separating_edge(f, g) || separating_edge(g, f)) return true;
+  return parallel && plane_separates();
 }
 
 struct Grid {

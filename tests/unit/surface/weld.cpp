@@ -98,3 +98,18 @@ TEST_CASE("weld_surface: a point id out of range is an input error naming the fa
     CHECK(e.where().element_id == 4);
   }
 }
+
+TEST_CASE("weld_surface: clustering is greedy against the representative, not transitive", "[surface]") {
+  // Points 0, 1, 2 on a line, 0.6 tolerance apart: 1 joins 0, 2 is 1.2 from 0 and stays.
+  SurfaceMesh soup;
+  soup.points = {{0, 0, 0}, {0.6, 0, 0}, {1.2, 0, 0}, {0, 5, 0}, {0, 0, 5}};
+  soup.triangles = {{0, 3, 4}, {1, 3, 4}, {2, 3, 4}};
+  WeldReport report;
+  const SurfaceMesh w = weld_surface(soup, 1.0, report);
+  CHECK(report.points_merged == 1);
+  CHECK(w.points.size() == 4);
+  CHECK(w.points[0] == Vec3{0, 0, 0});
+  CHECK(w.points[1] == Vec3{1.2, 0, 0});
+  CHECK(report.duplicate_facets_removed == 1);  // facets 0 and 1 became the same face
+  CHECK(w.tags == std::vector<Tag>{1, 1});
+}
