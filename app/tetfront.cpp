@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   std::string until;
   auto* run = app.add_subcommand("run", "Mesh one or more decks");
   run->add_option("deck", decks, "Deck files (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("-o,--output", output_dir, "Output folder (created if missing); default: current folder");
+  run->add_option("-o,--output,--output-dir", output_dir, "Output folder (created if missing); default: current folder");
   run->add_option("--until", until, "Stop after this stage: surface, order, size, seed, front, repair, smooth, write")
       ->check(CLI::IsMember({"surface", "order", "size", "seed", "front", "repair", "smooth", "write"}));
   run->add_flag("--dump-stages", run_options.dump_stages, "Write each stage's result into OUTDIR/stages/");
@@ -144,15 +144,15 @@ int main(int argc, char** argv) {
       if (!until.empty()) run_options.until = stage_from_name(until);
       run_options.progress = [&](Stage stage, double fraction) { progress.update(stage, fraction); };
       for (const std::string& deck_file : decks) {
-        const Deck deck = load_deck(deck_file);
+        const deck::Deck deck = deck::load_deck(deck_file);
         run_deck(deck, run_options);
       }
       return 0;
     }
     if (*validate) {
       for (const std::string& deck_file : validate_decks) {
-        const Deck deck = load_deck(deck_file);
-        std::printf("%s: ok\n%s\n", deck_file.c_str(), describe_deck(deck).c_str());
+        const deck::Deck deck = deck::load_deck(deck_file);
+        std::printf("%s: ok\n%s\n", deck_file.c_str(), deck::describe_deck(deck).c_str());
       }
       return 0;
     }

@@ -1,1 +1,1 @@
-tetfront_add_library(core SOURCES error.cpp json_writer.cpp hash.cpp DEPS fmt::fmt)
+tetfront_add_library(core SOURCES error.cpp json_writer.cpp hash.cpp mesh_format.cpp DEPS fmt::fmt)

@@ -1,4 +1,4 @@
-// Small pure functions of deck.hpp: output format names and extensions, length units, the
+// Small pure functions of deck.hpp: length units, the
 // Courant spacing rule, and deck locations for stage errors.
 #include "deck/deck.hpp"
 
@@ -6,36 +6,6 @@
 #include <fmt/format.h>
 
 namespace tetfront::deck {
-
-std::string_view format_name(MeshFormat format) {
-  switch (format) {
-    case MeshFormat::Msh22: return "msh22";
-    case MeshFormat::Msh41: return "msh41";
-    case MeshFormat::Vtu: return "vtu";
-    case MeshFormat::Medit: return "medit";
-    case MeshFormat::TetGen: return "tetgen";
-  }
-  return "?";
-}
-
-std::optional<MeshFormat> format_from_name(std::string_view name) {
-  if (name == "msh2" || name == "msh22") return MeshFormat::Msh22;
-  if (name == "msh4" || name == "msh41") return MeshFormat::Msh41;
-  if (name == "vtu") return MeshFormat::Vtu;
-  if (name == "medit") return MeshFormat::Medit;
-  if (name == "tetgen") return MeshFormat::TetGen;
-  return std::nullopt;
-}
-
-std::optional<MeshFormat> format_from_extension(const std::filesystem::path& file) {
-  const std::string extension = file.extension().string();
-  // .msh alone means MSH 2.2 ASCII: Fluidity, MFEM and OpenFOAM's gmshToFoam read only that.
-  if (extension == ".msh") return MeshFormat::Msh22;
-  if (extension == ".vtu") return MeshFormat::Vtu;
-  if (extension == ".mesh") return MeshFormat::Medit;
-  if (extension == ".node" || extension == ".ele") return MeshFormat::TetGen;
-  return std::nullopt;
-}
 
 double metres_per_unit(std::string_view units) {
   if (units == "m") return 1.0;

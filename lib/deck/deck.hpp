@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/mesh_format.hpp"
 
 namespace tetfront::deck {
 
@@ -184,7 +185,7 @@ struct SmoothOptions {
 // ---------------------------------------------------------------------------------------------
 // output
 
-enum class MeshFormat { Msh22, Msh41, Vtu, Medit, TetGen };
+using tetfront::MeshFormat;  // core/mesh_format.hpp: one table for the deck and the writers
 
 struct OutputSpec {
   // Relative to the output directory chosen on the command line (absolute paths are used as
@@ -194,12 +195,6 @@ struct OutputSpec {
   DeckMark where;
 };
 
-// "msh22", "msh41", "vtu", "medit", "tetgen".
-std::string_view format_name(MeshFormat format);
-// Every word the deck accepts for `format`, and what each means: msh2/msh22, msh4/msh41, ...
-std::optional<MeshFormat> format_from_name(std::string_view name);
-// .msh -> Msh22, .vtu, .mesh -> Medit, .node/.ele -> TetGen; nullopt for anything else.
-std::optional<MeshFormat> format_from_extension(const std::filesystem::path& file);
 
 // ---------------------------------------------------------------------------------------------
 

@@ -64,35 +64,16 @@ void write_name_comments(TextSink& out, std::string_view kind, const std::vector
 
 MeshFormat format_from_path(const std::filesystem::path& path, std::string_view explicit_format) {
   if (!explicit_format.empty()) {
-    std::string name(explicit_format);
-    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (name == "msh" || name == "msh2" || name == "msh22") return MeshFormat::Msh22;
-    if (name == "msh4" || name == "msh41") return MeshFormat::Msh41;
-    if (name == "vtu") return MeshFormat::Vtu;
-    if (name == "medit" || name == "mesh") return MeshFormat::Medit;
-    if (name == "tetgen") return MeshFormat::TetGen;
+    if (const auto format = format_from_name(explicit_format)) return *format;
     throw InputError(io_detail::file_location(path.string()), fmt::format("unknown mesh format '{}'", explicit_format),
-                     "known formats: msh (= msh22), msh22, msh41, vtu, medit, tetgen");
+                     fmt::format("known formats: {}", kKnownFormatNames));
   }
+  if (const auto format = format_from_extension(path)) return *format;
   const std::string ext = io_detail::lower_extension(path);
-  if (ext == ".msh") return MeshFormat::Msh22;
-  if (ext == ".vtu") return MeshFormat::Vtu;
-  if (ext == ".mesh") return MeshFormat::Medit;
-  if (ext == ".node" || ext == ".ele" || ext == ".face") return MeshFormat::TetGen;
   throw InputError(io_detail::file_location(path.string()),
-                   ext.empty() ? std::string("the output file has no extension") : fmt::format("unknown mesh file extension '{}'", ext),
-                   "known extensions: .msh (Gmsh 2.2; format msh41 for 4.1), .vtu, .mesh, .node/.ele/.face (TetGen)");
-}
-
-std::string_view format_extension(MeshFormat format) {
-  switch (format) {
-    case MeshFormat::Msh22:
-    case MeshFormat::Msh41: return ".msh";
-    case MeshFormat::Vtu: return ".vtu";
-    case MeshFormat::Medit: return ".mesh";
-    case MeshFormat::TetGen: return ".node";
-  }
-  return "";
+                   ext.empty() ? std::string("the output file has no extension")
+                               : fmt::format("unknown mesh file extension '{}'", ext),
+                   fmt::format("known extensions: {}", kKnownMeshExtensions));
 }
 
 namespace {

@@ -32,6 +32,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/mesh_format.hpp"
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,15 +42,12 @@
 
 namespace tetfront {
 
-enum class MeshFormat { Msh22, Msh41, Vtu, Medit, TetGen };
 
 // The format for an output path: `explicit_format` if given ("msh", "msh2", "msh22", "msh4",
 // "msh41", "vtu", "medit", "mesh", "tetgen"), else the extension (.msh -> Msh22, .vtu, .mesh,
 // .node/.ele/.face -> TetGen). Unknown -> InputError listing the known extensions / names.
 MeshFormat format_from_path(const std::filesystem::path& path, std::string_view explicit_format = {});
 
-// The usual extension of a format (".msh", ".vtu", ".mesh", ".node").
-std::string_view format_extension(MeshFormat format);
 
 void write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format);
 

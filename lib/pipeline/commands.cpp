@@ -1,0 +1,70 @@
+#include "pipeline/commands.hpp"
+
+#include <fmt/format.h>
+
+#include "core/hash.hpp"
+#include "io/atomic_file.hpp"
+#include "io/read_mesh.hpp"
+#include "io/read_surface.hpp"
+#include "io/write_mesh.hpp"
+#include "quality/quality_report.hpp"
+#include "quality/validate.hpp"
+
+namespace tetfront {
+
+namespace fs = std::filesystem;
+
+namespace {
+void write_text_file(const fs::path& file, const std::string& text) {
+  AtomicFile out(file);
+  out.write(text);
+  out.commit();
+}
+}  // namespace
+
+CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_file, bool check_overlaps) {
+  const TetMesh mesh = read_tet_mesh(mesh_file);
+  std::optional<SurfaceMesh> surface;
+  if (!surface_file.empty()) surface = read_surface(surface_file);
+  ValidateOptions options;
+  options.check_overlaps = check_overlaps;
+  const ValidationReport report = validate_mesh(mesh, surface ? &*surface : nullptr, options);
+  CheckOutcome outcome;
+  outcome.valid = report.valid();
+  outcome.text = fmt::format("{}: {} points, {} tets, {} boundary faces, {} interior faces\n", mesh_file.string(),
+                             mesh.points.size(), mesh.tets.size(), report.boundary_faces, report.interior_faces);
+  outcome.text += fmt::format("  tet volume {:.12g}, enclosed by the boundary {:.12g}\n", report.tet_volume,
+                              report.boundary_volume);
+  if (surface) outcome.text += fmt::format("  boundary compared with {} ({} facets)\n", surface_file.string(), surface->size());
+  if (report.overlaps_checked)
+    outcome.text += fmt::format("  overlap test on {} tet pairs\n", report.overlap_pairs_tested);
+  outcome.text += report.valid() ? fmt::format("valid ({:.3f} s)\n", report.seconds)
+                                 : fmt::format("INVALID: {} defects\n{}", report.defect_count(), report.summary());
+  return outcome;
+}
+
+std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json_file, const fs::path& svg_file) {
+  const TetMesh mesh = read_tet_mesh(mesh_file);
+  const QualityStats stats = compute_quality(mesh);
+  std::string text = fmt::format("{}:\n{}", mesh_file.string(), format_quality_table(stats));
+  if (!json_file.empty()) {
+    write_text_file(json_file, quality_json(stats));
+    text += fmt::format("wrote {}\n", json_file.string());
+  }
+  if (!svg_file.empty()) {
+    write_text_file(svg_file, quality_svg(stats, mesh_file.filename().string()));
+    text += fmt::format("wrote {}\n", svg_file.string());
+  }
+  return text;
+}
+
+std::string convert_mesh_file(const fs::path& in_file, const fs::path& out_file, const std::string& format) {
+  const TetMesh mesh = read_tet_mesh(in_file);
+  const MeshFormat target = format_from_path(out_file, format);
+  write_tet_mesh(mesh, out_file, target);
+  return fmt::format("wrote {} ({}: {} points, {} tets, {} boundary faces; fnv1a64 {})\n", out_file.string(),
+                     format_extension(target), mesh.points.size(), mesh.tets.size(), mesh.boundary.size(),
+                     file_fnv1a64(out_file));
+}
+
+}  // namespace tetfront

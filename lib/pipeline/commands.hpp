@@ -1,0 +1,28 @@
+// The CLI's file commands (check, quality, convert) as library calls that return text, so the
+// app only prints: library code never writes to stdout (style.md section 5).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace tetfront {
+
+struct CheckOutcome {
+  bool valid = false;
+  std::string text;  // the report: counts, figures, the defects found
+};
+
+// Reads a tet mesh (and optionally the surface it must be bounded by) and validates it.
+CheckOutcome check_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& surface_file,
+                             bool check_overlaps);
+
+// Quality statistics of a mesh file as a table; writes JSON and SVG where paths are given.
+std::string quality_of_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& json_file,
+                                 const std::filesystem::path& svg_file);
+
+// Converts between mesh formats; `format` empty = from the output's extension. Returns a line
+// saying what was written.
+std::string convert_mesh_file(const std::filesystem::path& in_file, const std::filesystem::path& out_file,
+                              const std::string& format);
+
+}  // namespace tetfront

@@ -1,0 +1,134 @@
+#include "pipeline/outputs.hpp"
+
+#include <cstdint>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/error.hpp"
+#include "core/hash.hpp"
+#include "core/json_writer.hpp"
+#include "io/atomic_file.hpp"
+#include "io/write_mesh.hpp"
+#include "quality/quality_report.hpp"
+
+namespace tetfront {
+namespace {
+
+namespace fs = std::filesystem;
+
+void log_written(const fs::path& file) {
+  std::error_code ec;
+  const auto bytes = fs::file_size(file, ec);
+  spdlog::info("wrote {} ({} bytes, fnv1a64 {})", file.string(), ec ? 0 : bytes, file_fnv1a64(file));
+}
+
+// Figures that measure time differ from run to run: they go to the log, never into a file.
+bool is_timing(const std::string& name) {
+  return name.find("seconds") != std::string::npos || name.find("time") != std::string::npos ||
+         name.find("per_second") != std::string::npos;
+}
+
+}  // namespace
+
+Outputs::Outputs(const deck::Deck& deck, const fs::path& output_dir) : deck_(deck), dir_(output_dir) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) {
+    throw InputError(InputLocation{dir_.string()}, "cannot create the output folder: " + ec.message(),
+                     "choose another folder with -o");
+  }
+}
+
+fs::path Outputs::dump_path(Stage stage) const {
+  const fs::path folder = dir_ / "stages";
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) throw InputError(InputLocation{folder.string()}, "cannot create the folder for --dump-stages: " + ec.message());
+  return folder / fmt::format("{:02}-{}.vtu", static_cast<int>(stage) + 1, stage_name(stage));
+}
+
+fs::path Outputs::dump_surface(Stage stage, const SurfaceMesh& surface) const {
+  const fs::path file = dump_path(stage);
+  write_surface_mesh(surface, file, MeshFormat::Vtu);
+  log_written(file);
+  return file;
+}
+
+fs::path Outputs::dump_points(Stage stage, const std::vector<Vec3>& points, const SizingField& sizing) const {
+  const fs::path file = dump_path(stage);
+  std::vector<double> spacing(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) spacing[i] = sizing.spacing_at(points[i]);
+  write_points_vtu(points, spacing, "target_spacing", file);
+  log_written(file);
+  return file;
+}
+
+fs::path Outputs::dump_mesh(Stage stage, const TetMesh& mesh) const {
+  const fs::path file = dump_path(stage);
+  write_tet_mesh(mesh, file, MeshFormat::Vtu);
+  log_written(file);
+  return file;
+}
+
+std::vector<fs::path> Outputs::write_meshes(const TetMesh& mesh, StageReport& report) const {
+  std::vector<fs::path> written;
+  for (const deck::OutputSpec& spec : deck_.output) {
+    const fs::path file = spec.file.is_absolute() ? spec.file : dir_ / spec.file;
+    write_tet_mesh(mesh, file, spec.format);
+    log_written(file);
+    written.push_back(file);
+  }
+  report.add("files", static_cast<double>(written.size()));
+  return written;
+}
+
+std::optional<fs::path> Outputs::write_report(const RunResult& result, const StageReport& write_stage) const {
+  if (!deck_.report) return std::nullopt;
+  const fs::path file = deck_.report->is_absolute() ? *deck_.report : dir_ / *deck_.report;
+  JsonWriter json;
+  json.begin_object();
+  json.field("tetfront_report", 1);
+  json.field("deck", deck_.name);
+  json.field("seed", static_cast<std::uint64_t>(deck_.seed));
+  json.key("stages").begin_array();
+  auto write_stage_report = [&](const StageReport& stage) {
+    json.begin_object();
+    json.field("stage", stage.stage);
+    json.key("figures").begin_object();
+    for (const auto& [name, value] : stage.figures)
+      if (!is_timing(name)) json.field(name, value);
+    json.end_object();
+    json.key("notes").begin_array();
+    for (const std::string& note : stage.notes) json.value(note);
+    json.end_array();
+    json.end_object();
+  };
+  for (const StageReport& stage : result.stages) write_stage_report(stage);
+  write_stage_report(write_stage);
+  json.end_array();
+  if (result.quality) {
+    json.key("quality");
+    write_quality_json(json, *result.quality);
+  }
+  json.key("outputs").begin_array();
+  for (const deck::OutputSpec& spec : deck_.output) {
+    const fs::path mesh_file = spec.file.is_absolute() ? spec.file : dir_ / spec.file;
+    json.begin_object();
+    json.field("file", spec.file.generic_string());
+    json.field("format", format_extension(spec.format));
+    json.field("fnv1a64", file_fnv1a64(mesh_file));
+    json.end_object();
+  }
+  json.end_array();
+  json.end_object();
+  {
+    AtomicFile out(file);
+    out.write(json.str());
+    out.commit();
+  }
+  log_written(file);
+  return file;
+}
+
+}  // namespace tetfront

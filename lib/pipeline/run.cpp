@@ -1,0 +1,121 @@
+#include "pipeline/run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "core/error.hpp"
+#include "pipeline/outputs.hpp"
+#include "pipeline/stages.hpp"
+#include "quality/quality_report.hpp"
+#include "quality/validate.hpp"
+
+namespace tetfront {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string format_figure(double value) {
+  if (value == std::floor(value) && std::abs(value) < 1e15) return fmt::format("{}", static_cast<long long>(value));
+  return fmt::format("{:.6g}", value);
+}
+
+// Runs one stage: times it, wires its progress, logs its figures and notes.
+class StageRunner {
+ public:
+  StageRunner(const RunOptions& options, RunResult& result) : options_(options), result_(result) {}
+
+  template <typename Body>
+  auto run(Stage stage, Body&& body) {
+    StageReport report;
+    report.stage = std::string(stage_name(stage));
+    if (options_.progress) report.progress = [this, stage](double f) { options_.progress(stage, f); };
+    spdlog::debug("{}: start", stage_name(stage));
+    const auto start = std::chrono::steady_clock::now();
+    auto value = body(report);
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.report_progress(1.0);
+    std::string figures;
+    for (const auto& [name, v] : report.figures) figures += fmt::format("{}{}={}", figures.empty() ? "" : ", ", name, format_figure(v));
+    spdlog::info("{:<7} {:>8.3f} s  {}", stage_name(stage), report.seconds, figures);
+    for (const std::string& note : report.notes) spdlog::warn("{}: {}", stage_name(stage), note);
+    result_.stages.push_back(std::move(report));
+    result_.last_stage = stage;
+    return value;
+  }
+
+  bool stop_after(Stage stage) const { return options_.until && *options_.until == stage; }
+
+ private:
+  const RunOptions& options_;
+  RunResult& result_;
+};
+
+// The postcondition of every mesh stage: cheap checks always, the full validator with --check.
+void check_mesh(Stage stage, const TetMesh& mesh, const SurfaceMesh& surface, bool full) {
+  ValidateOptions options;
+  options.check_overlaps = full;
+  const ValidationReport report = validate_mesh(mesh, &surface, options);
+  spdlog::log(full ? spdlog::level::info : spdlog::level::debug, "{}: mesh {} ({} checks in {:.3f} s)",
+              stage_name(stage), report.valid() ? "valid" : "INVALID", full ? "all" : "topology",
+              report.seconds);
+  if (!report.valid()) {
+    throw InternalError(fmt::format(
+        "stage '{}' produced an invalid mesh ({} defects); nothing was written:\n{}", stage_name(stage),
+        report.defect_count(), report.summary()));
+  }
+}
+
+}  // namespace
+
+RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
+  RunResult result;
+  StageRunner stages(options, result);
+  const Outputs outputs(deck, options.output_dir);
+  spdlog::info("deck {} ({}), seed {}", deck.name, deck.deck_file.string(), deck.seed);
+  spdlog::debug("{}", deck::describe_deck(deck));
+
+  const SurfaceMesh surface = stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, r); });
+  if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Surface, surface));
+  if (stages.stop_after(Stage::Surface)) return result;
+
+  const OrderedSurface ordered =
+      stages.run(Stage::Order, [&](StageReport& r) { return stages::order_stage(deck, surface, r); });
+  if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, ordered.mesh));
+  if (stages.stop_after(Stage::Order)) return result;
+
+  const SizingField sizing =
+      stages.run(Stage::Size, [&](StageReport& r) { return stages::size_stage(deck, ordered.mesh, r); });
+  if (stages.stop_after(Stage::Size)) return result;
+
+  const std::vector<Vec3> nodes =
+      stages.run(Stage::Seed, [&](StageReport& r) { return stages::seed_stage(deck, ordered.mesh, sizing, r); });
+  if (options.dump_stages) result.written.push_back(outputs.dump_points(Stage::Seed, nodes, sizing));
+  if (stages.stop_after(Stage::Seed)) return result;
+
+  TetMesh mesh = stages.run(Stage::Front, [&](StageReport& r) {
+    return stages::front_stage(deck, ordered.mesh, nodes, sizing, r);
+  });
+  check_mesh(Stage::Front, mesh, ordered.mesh, options.check);
+  result.quality = compute_quality(mesh);
+  spdlog::info("front quality, before repair and smoothing:\n{}", format_quality_table(*result.quality));
+  if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Front, mesh));
+  if (stages.stop_after(Stage::Front)) return result;
+
+  // Repair and smoothing are their own issues; until they land the front's mesh is final.
+  for (Stage missing : {Stage::Repair, Stage::Smooth}) {
+    spdlog::info("{:<7} not implemented yet: the front's mesh goes on unchanged", stage_name(missing));
+    if (stages.stop_after(missing)) return result;
+  }
+
+  stages.run(Stage::Write, [&](StageReport& r) {
+    for (const fs::path& file : outputs.write_meshes(mesh, r)) result.written.push_back(file);
+    if (const auto report = outputs.write_report(result, r)) result.written.push_back(*report);
+    return 0;
+  });
+  return result;
+}
+
+}  // namespace tetfront

@@ -1,0 +1,41 @@
+// run_deck: the one driver. It runs the stages of design.md in order on plain data, logs each
+// stage's counts, time and quality, checks postconditions between stages, and writes the
+// output files and the quality report. Nothing is written unless the mesh passed the
+// validator's essential checks; every file goes through a temporary file and a rename.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/stage_report.hpp"
+#include "deck/deck.hpp"
+#include "pipeline/stage.hpp"
+#include "quality/quality_stats.hpp"
+
+namespace tetfront {
+
+struct RunOptions {
+  std::filesystem::path output_dir = ".";  // relative output paths of the deck start here
+  std::optional<Stage> until;              // stop after this stage (nothing but dumps written)
+  bool dump_stages = false;                // write each stage's result into output_dir/stages/
+  bool check = false;                      // run the full validator after every mesh stage
+  int threads = 1;                         // >= 1; the stages are serial for now
+  // Progress of long stages: (stage, fraction done in [0, 1]). May be empty.
+  std::function<void(Stage, double)> progress;
+};
+
+struct RunResult {
+  std::vector<StageReport> stages;             // in the order run
+  std::optional<QualityStats> quality;         // of the final mesh, when one was made
+  std::vector<std::filesystem::path> written;  // every file written, in order
+  Stage last_stage = Stage::Surface;           // the last stage that ran
+};
+
+// Runs the deck. Throws InputError (bad deck content found by a stage), NotImplementedError (a
+// stage this build lacks), MeshingError (no valid mesh: the region is named) or InternalError.
+RunResult run_deck(const deck::Deck& deck, const RunOptions& options);
+
+}  // namespace tetfront

@@ -1,0 +1,36 @@
+// The stages as functions of plain data, in pipeline order. Each maps the deck's options to its
+// module's own options, calls the module, and fills its StageReport; none of them writes files
+// (run.cpp does, after checking) or keeps state between calls.
+#pragma once
+
+#include <vector>
+
+#include "core/stage_report.hpp"
+#include "deck/deck.hpp"
+#include "mesh/surface_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "sizing/sizing_field.hpp"
+#include "surface/orient.hpp"
+
+namespace tetfront::stages {
+
+// surface: the deck's domain as triangulated bounding surfaces, each facet tagged with the
+// deck's tag (tag ids 1, 2, ... in order of first appearance in the deck).
+SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report);
+
+// order: welded, duplicate facets gone, checked (closed, manifold, no zero-area facet, no
+// self-intersection), every shell oriented out of the material.
+OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report);
+
+// size: the spacing field from the facet sizes, the clustering nodes and the regions.
+SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, StageReport& report);
+
+// seed: the interior nodes.
+std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,
+                             StageReport& report);
+
+// front: the tetrahedrization. Throws MeshingError naming the unclosed regions.
+TetMesh front_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
+                      const SizingField& sizing, StageReport& report);
+
+}  // namespace tetfront::stages

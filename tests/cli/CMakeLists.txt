@@ -1,0 +1,37 @@
+# Command-line tests: exit codes, messages and files, as a user or a batch script sees them.
+if(NOT TARGET tetfront)
+  return()
+endif()
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(decks ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+set(exe $<TARGET_FILE:tetfront>)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+function(cli_test name)
+  add_test(NAME cli.${name} COMMAND ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+cli_test(version ${expect} 0 "^tetfront [0-9]+\\.[0-9]+" -- ${exe} --version)
+cli_test(help_lists_exit_codes ${expect} 0 "Exit codes: 0 success, 2 bad input" -- ${exe} --help)
+cli_test(no_subcommand ${expect} 2 "subcommand" -- ${exe})
+cli_test(validate_misspelt_key ${expect} 2 "misspelt.yaml:6:1: unknown key 'sizng'.*did you mean 'sizing'"
+         -- ${exe} validate ${decks}/misspelt.yaml)
+cli_test(validate_nested_typo ${expect} 2 "nested_typo.yaml:7:3: unknown key 'mni' in sizing.*did you mean 'min'"
+         -- ${exe} validate ${decks}/nested_typo.yaml)
+cli_test(validate_missing_file ${expect} 2 "missing_file.yaml:4:[0-9]+: file 'no_such_surface.stl' not found"
+         -- ${exe} validate ${decks}/missing_file.yaml)
+cli_test(validate_bad_range ${expect} 2 "bad_range.yaml:4:[0-9]+: .*radius must be > 0"
+         -- ${exe} validate ${decks}/bad_range.yaml)
+cli_test(validate_missing_deck ${expect} 2 "no_such_deck.yaml" -- ${exe} validate ${decks}/no_such_deck.yaml)
+cli_test(run_misspelt_writes_nothing ${expect} 2 "did you mean 'sizing'" --no-file ${work}/misspelt
+         -- ${exe} run ${decks}/misspelt.yaml -o ${work}/misspelt)
+cli_test(run_coastal_not_implemented ${expect} 5 "coastal domains .* not implemented"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/tests/data/decks/coastal.yaml -o ${work}/coastal)
+cli_test(check_missing_mesh ${expect} 2 "no_such.msh" -- ${exe} check ${work}/no_such.msh)
+cli_test(convert_unknown_format ${expect} 2 "unknown mesh file extension '.xyz'"
+         -- ${exe} convert ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh ${work}/out.xyz)
+cli_test(check_inverted_tet ${expect} 6 "inverted tet" -- ${exe} check ${PROJECT_SOURCE_DIR}/tests/data/cli/inverted.msh)
+cli_test(check_good_mesh ${expect} 0 "valid" -- ${exe} check ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh)
+cli_test(run_small_sphere_valid_and_deterministic
+         ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${decks}/small_sphere.yaml ${work}/small_sphere)
