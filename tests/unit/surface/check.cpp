@@ -2,6 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+
+#include "geom/intersect.hpp"
+#include "surface/shapes.hpp"
+
 #include "core/error.hpp"
 #include "surface/orient.hpp"
 #include "surface/weld.hpp"
@@ -143,4 +148,45 @@ TEST_CASE("check_intersections: facets touching without sharing ids are caught",
   const std::vector<FacetPair> pairs = find_intersecting_pairs(m);
   REQUIRE_FALSE(pairs.empty());
   for (const FacetPair& p : pairs) CHECK((p.first < 12 && p.second >= 12));
+}
+
+TEST_CASE("find_intersecting_pairs: the grid and its fast paths agree with all pairs", "[surface]") {
+  // A sphere with a few points thrown through it to the far side (fixed seed): their fans
+  // cross the sphere, most facets do not.
+  ShapeSpec s;
+  s.kind = ShapeKind::Sphere;
+  s.radius = 1.0;
+  SurfaceMesh m = mesh_shape(s, 0.3);
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<std::size_t> pick(0, m.points.size() - 1);
+  std::uniform_real_distribution<double> scale(1.1, 1.8);
+  for (int i = 0; i < 4; ++i) {
+    Vec3& p = m.points[pick(rng)];
+    p = -scale(rng) * p;
+  }
+  std::vector<FacetPair> brute;
+  for (Index a = 0; a < m.triangles.size(); ++a)
+    for (Index b = a + 1; b < m.triangles.size(); ++b) {
+      int shared = 0;
+      for (Index u : m.triangles[a])
+        for (Index v : m.triangles[b]) shared += u == v;
+      const Contact c = classify_triangles(m.corners(a), m.corners(b));
+      const bool ok = (shared == 0 && c == Contact::Disjoint) || (shared == 1 && c == Contact::SharedVertex) ||
+                      (shared == 2 && c == Contact::SharedEdge);
+      if (!ok) brute.push_back({a, b});
+    }
+  REQUIRE(brute.size() >= 5);
+  CHECK(find_intersecting_pairs(m) == brute);
+  // And the good sphere: nothing, by both.
+  CHECK(find_intersecting_pairs(mesh_shape(s, 0.3)).empty());
+}
+
+TEST_CASE("find_intersecting_pairs: a flat folded pair (coplanar overlap across a shared edge)", "[surface]") {
+  SurfaceMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.2, 0}, {3, 3, 3}};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  m.tags = {1, 1, 1};
+  const std::vector<FacetPair> pairs = find_intersecting_pairs(m);
+  REQUIRE(pairs.size() == 1);
+  CHECK(pairs[0] == FacetPair{0, 1});
 }

@@ -104,3 +104,13 @@ TEST_CASE("point_inside_shell: exact on points near the faces and on rays throug
   CHECK(point_inside_shell(m, all, {std::nextafter(1.0, 0.0), std::nextafter(1.0, 0.0), 0.5}));
   CHECK_THROWS_AS(point_inside_shell(m, all, {1.0, 0.5, 0.5}), InputError);
 }
+
+TEST_CASE("order_surface: exact nesting far from the origin (UTM-like coordinates)", "[surface]") {
+  // A 1 m cavity 1 mm inside a 3 m cube's wall, at x = 500 km, y = 6000 km.
+  const Vec3 o{500000.0, 6000000.0, 10.0};
+  const SurfaceMesh m = test::concatenate(test::cube(o, 3.0), test::cube(o + Vec3{0.001, 1, 1}, 1.0));
+  const OrderedSurface r = order_surface(m);
+  REQUIRE(r.shells.size() == 2);
+  CHECK(r.shells[1].kind == ShellKind::Inner);
+  CHECK(enclosed_volume(r) == Approx(26.0));
+}
