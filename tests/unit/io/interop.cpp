@@ -13,6 +13,7 @@
 
 #include "geom/tet_measures.hpp"
 #include "io/read_mesh.hpp"
+#include "io/read_surface.hpp"
 #include "io/write_mesh.hpp"
 #include "test_meshes.hpp"
 
@@ -148,6 +149,25 @@ TEST_CASE("interop: gmsh reads tetfront's msh 2.2 and 4.1 and keeps counts, tags
       volume += tet_volume(c[0], c[1], c[2], c[3]);
     }
     CHECK(volume == Approx(1.0 * 2.0 / 3.0 * 2.0 / 3.0).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("interop: gmsh reads tetfront's surface dumps (msh 2.2 and 4.1, nodes on a surface entity)", "[io][interop]") {
+  require_gmsh();
+  const SurfaceMesh surface = boundary_surface(test::make_box_mesh(3, 2, 2));
+  test::TempFolder dir("gmsh_reads_surface");
+  for (const auto& [format, name] : {std::pair{MeshFormat::Msh22, "s22.msh"}, std::pair{MeshFormat::Msh41, "s41.msh"}}) {
+    write_surface_mesh(surface, dir / name, format);
+    const auto out = dir / (std::string("gmsh_") + name);
+    const Run r = run("gmsh " + (dir / name).string() + " -0 -format msh22 -o " + out.string());
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    CHECK(r.output.find("Error") == std::string::npos);
+    const SurfaceMesh back = read_surface(out);
+    CHECK(back.triangles.size() == surface.triangles.size());
+    CHECK(count_by_tag(back.tags) == count_by_tag(surface.tags));
+    CHECK(back.tag_names == surface.tag_names);
+    CHECK(enclosed_volume(back) == Approx(enclosed_volume(surface)).epsilon(1e-12));
   }
 }
 
