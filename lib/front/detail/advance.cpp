@@ -1,0 +1,171 @@
+#include "front/detail/advance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "front/detail/shape.hpp"
+#include "geom/intersect.hpp"
+#include "geom/predicates.hpp"
+
+namespace tetfront::front_detail {
+
+namespace {
+
+struct TriBox {
+  Vec3 lo, hi;
+};
+TriBox box_of(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return {{std::fmin(a.x, std::fmin(b.x, c.x)), std::fmin(a.y, std::fmin(b.y, c.y)), std::fmin(a.z, std::fmin(b.z, c.z))},
+          {std::fmax(a.x, std::fmax(b.x, c.x)), std::fmax(a.y, std::fmax(b.y, c.y)), std::fmax(a.z, std::fmax(b.z, c.z))}};
+}
+bool overlap(const TriBox& a, const TriBox& b) {
+  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
+         b.lo.z <= a.hi.z;
+}
+bool in_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+}
+bool same_cycle(const TriangleIds& x, Index a, Index b, Index c) {
+  return (x[0] == a && x[1] == b && x[2] == c) || (x[0] == b && x[1] == c && x[2] == a) ||
+         (x[0] == c && x[1] == a && x[2] == b);
+}
+
+}  // namespace
+
+Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
+  const TriangleIds f = s_.faces[face].v;
+  const Vec3& c1 = s_.points[f[0]];
+  const Vec3& c2 = s_.points[f[1]];
+  const Vec3& c3 = s_.points[f[2]];
+  const Vec3& pp = s_.points[p];
+  // 1. P strictly on the inner side: the paper's C1C3 x C1C2 . C1P > 0.
+  if (orient3d(c1, c2, c3, pp) != Orientation::Negative) return Verdict::WrongSide;
+
+  // The tet, positively oriented: (c1, c3, c2, P).
+  const TriBox tet_box = [&] {
+    TriBox b = box_of(c1, c2, c3);
+    b.lo = {std::fmin(b.lo.x, pp.x), std::fmin(b.lo.y, pp.y), std::fmin(b.lo.z, pp.z)};
+    b.hi = {std::fmax(b.hi.x, pp.x), std::fmax(b.hi.y, pp.y), std::fmax(b.hi.z, pp.z)};
+    return b;
+  }();
+
+  // 2. No other node in the closed tet (this also rejects a tet that swallows a front face).
+  bool node_inside = false;
+  s_.point_grid.for_each_near(tet_box.lo, tet_box.hi, [&](Index q) {
+    if (node_inside || q == f[0] || q == f[1] || q == f[2] || q == p) return;
+    const Vec3& x = s_.points[q];
+    if (!in_box(x, tet_box.lo, tet_box.hi)) return;
+    if (ignore_unused_interior && !s_.on_front(q) && s_.unused(q)) return;
+    if (orient3d(c1, c3, c2, x) == Orientation::Negative) return;
+    if (orient3d(c1, c3, x, pp) == Orientation::Negative) return;
+    if (orient3d(c1, x, c2, pp) == Orientation::Negative) return;
+    if (orient3d(x, c3, c2, pp) == Orientation::Negative) return;
+    node_inside = true;
+  });
+  if (node_inside) return Verdict::NodeInside;
+
+  // 3. The three new faces meet the front only in shared vertices or edges. A front face with
+  // the vertices of a new face must be that face seen from outside the tet (it gets closed).
+  // Out-of-tet orientations: (c2, c1, P), (c3, c2, P), (c1, c3, P).
+  const Index new_faces[3][3] = {{f[1], f[0], p}, {f[2], f[1], p}, {f[0], f[2], p}};
+  const Triangle3 tri[3] = {{c2, c1, pp}, {c3, c2, pp}, {c1, c3, pp}};
+  const TriBox tri_box[3] = {box_of(c2, c1, pp), box_of(c3, c2, pp), box_of(c1, c3, pp)};
+  bool crossing = false;
+  const std::uint32_t stamp = s_.next_visit();
+  s_.face_grid.for_each_near(tet_box.lo, tet_box.hi, [&](Index g) {
+    if (crossing || g == face || !s_.first_visit(g, stamp)) return;
+    const TriangleIds& gv = s_.faces[g].v;
+    const Vec3& g0 = s_.points[gv[0]];
+    const Vec3& g1 = s_.points[gv[1]];
+    const Vec3& g2 = s_.points[gv[2]];
+    const TriBox gb = box_of(g0, g1, g2);
+    if (!overlap(gb, tet_box)) return;
+    int shared_with_p = 0;
+    for (Index v : gv) shared_with_p += (v == p);
+    for (int i = 0; i < 3 && !crossing; ++i) {
+      if (shared_with_p) {
+        // Same vertex set as new face i?
+        const Index* nf = new_faces[i];
+        const bool same_set = (gv[0] == nf[0] || gv[0] == nf[1] || gv[0] == nf[2]) &&
+                              (gv[1] == nf[0] || gv[1] == nf[1] || gv[1] == nf[2]) &&
+                              (gv[2] == nf[0] || gv[2] == nf[1] || gv[2] == nf[2]);
+        if (same_set) {
+          if (!same_cycle(gv, nf[0], nf[1], nf[2])) crossing = true;
+          continue;
+        }
+      }
+      if (!overlap(gb, tri_box[i])) continue;
+      if (!is_conforming(classify_triangles(tri[i], Triangle3{g0, g1, g2}))) crossing = true;
+    }
+  });
+  return crossing ? Verdict::Intersection : Verdict::Valid;
+}
+
+void Advancer::gather(Index face, const Vec3& centre, double radius, double length) {
+  candidates_.clear();
+  const TriangleIds f = s_.faces[face].v;
+  const Vec3& c1 = s_.points[f[0]];
+  const Vec3& c2 = s_.points[f[1]];
+  const Vec3& c3 = s_.points[f[2]];
+  const Vec3 reach{radius, radius, radius};
+  const double radius2 = radius * radius;
+  s_.point_grid.for_each_near(centre - reach, centre + reach, [&](Index q) {
+    if (q == f[0] || q == f[1] || q == f[2] || !s_.is_candidate(q)) return;
+    const Vec3& x = s_.points[q];
+    if (squared_distance(x, centre) > radius2) return;
+    for (Index done : checked_)
+      if (done == q) return;
+    const double rho0 = radius_ratio_fast(c1, c3, c2, x);
+    if (rho0 <= 0.0) return;  // wrong side or flat in floating point: never a useful tet
+    // Future factors of the three new faces (as front faces: (P,c1,c2), (P,c3,c1), (P,c2,c3)).
+    double gamma = rho0;
+    const Index nf[3][2] = {{f[0], f[1]}, {f[2], f[0]}, {f[1], f[2]}};
+    for (const auto& e : nf) {
+      if (s_.on_front(q) && s_.find_face(q, e[0], e[1]) != kNoIndex) continue;  // closes: 1
+      gamma *= future_ratio(x, s_.points[e[0]], s_.points[e[1]], length);
+    }
+    candidates_.push_back({gamma, q});
+  });
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+    return a.gamma != b.gamma ? a.gamma > b.gamma : a.node < b.node;
+  });
+}
+
+Choice Advancer::best_candidate(Index face) {
+  const auto c = s_.corners(face);
+  const Vec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
+  const Vec3 normal = cross(c[1] - c[0], c[2] - c[0]);  // points away from the tet to build
+  const double normal_norm = norm(normal);
+  const double edge = s_.face_mean_edge(face);
+  const double h = s_.spacing(centroid);
+  const double length = 0.5 * (edge + (h > 0.0 ? h : edge));
+  const Vec3 apex = normal_norm > 0.0 ? centroid - (kIdealHeight * length / normal_norm) * normal : centroid;
+  double radius = s_.options.search_radius_factor * std::max(edge, h);
+  checked_.clear();
+  ++s_.counters.faces_tried;
+  for (int growth = 0; growth <= s_.options.search_radius_growths; ++growth, radius *= 2.0) {
+    gather(face, apex, radius, length);
+    int budget = s_.options.max_candidates_checked;
+    for (const Candidate& cand : candidates_) {
+      if (budget-- <= 0) break;
+      ++s_.counters.candidates_examined;
+      checked_.push_back(cand.node);
+      switch (check_tet(face, cand.node)) {
+        case Verdict::Valid:
+          return {cand.node, cand.gamma};
+        case Verdict::WrongSide:
+          ++s_.counters.rejected_wrong_side;
+          break;
+        case Verdict::NodeInside:
+          ++s_.counters.rejected_node_inside;
+          break;
+        case Verdict::Intersection:
+          ++s_.counters.rejected_intersection;
+          break;
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace tetfront::front_detail

@@ -1,0 +1,50 @@
+// One step of the advancing front: the best valid fourth point for a front face.
+//
+// Candidates: the nodes that may still be used (front nodes and unused interior nodes) within
+// a ball of radius search_radius_factor * max(e, h) around the face's ideal apex, where e is
+// the face's mean edge and h the spacing at its centroid (the ideal apex is at height
+// sqrt(2/3) (e + h) / 2 on the inner side). Each is scored in floating point by gamma
+// (shape.hpp); candidates are then taken in decreasing gamma (ties: lower node id) and given the
+// exact checks of check_tet; the first valid one is the best valid one. With no valid
+// candidate, the ball is doubled up to search_radius_growths times.
+// Cost per face: O(candidates x (nodes + front faces near the tet)); no allocation (the
+// scratch vectors live in Advancer and are reused).
+#pragma once
+
+#include <vector>
+
+#include "front/detail/front_state.hpp"
+
+namespace tetfront::front_detail {
+
+enum class Verdict { Valid, WrongSide, NodeInside, Intersection };
+
+struct Choice {
+  Index node = kNoIndex;  // kNoIndex: no valid candidate
+  double gamma = 0.0;
+};
+
+class Advancer {
+ public:
+  explicit Advancer(FrontState& state) : s_(state) {}
+
+  Choice best_candidate(Index face);
+
+  // Exact validity of the tet on front face `face` (its vertices, oriented as on the front)
+  // with apex p. With `ignore_unused_interior`, interior nodes in no tet and not on the front
+  // may lie inside (the Steiner fan, which drops them).
+  Verdict check_tet(Index face, Index p, bool ignore_unused_interior = false);
+
+ private:
+  struct Candidate {
+    double gamma;
+    Index node;
+  };
+  void gather(Index face, const Vec3& centre, double radius, double length);
+
+  FrontState& s_;
+  std::vector<Candidate> candidates_;
+  std::vector<Index> checked_;
+};
+
+}  // namespace tetfront::front_detail

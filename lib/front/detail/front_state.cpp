@@ -1,0 +1,218 @@
+#include "front/detail/front_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <climits>
+#include <numeric>
+
+#include "mesh/adjacency.hpp"
+
+namespace tetfront::front_detail {
+
+namespace {
+
+std::vector<Vec3> concatenate(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  std::vector<Vec3> all;
+  all.reserve(a.size() + b.size());
+  all.insert(all.end(), a.begin(), a.end());
+  all.insert(all.end(), b.begin(), b.end());
+  return all;
+}
+
+bool same_cycle(const TriangleIds& x, const TriangleIds& y) {
+  for (int r = 0; r < 3; ++r)
+    if (x[0] == y[r] && x[1] == y[(r + 1) % 3] && x[2] == y[(r + 2) % 3]) return true;
+  return false;
+}
+
+}  // namespace
+
+UniformGrid make_grid(const std::vector<Vec3>& points) {
+  Box3 box;
+  for (const Vec3& p : points) box.add(p);
+  if (box.empty()) box.add(Vec3{});
+  const Vec3 extent = box.hi - box.lo;
+  const double diagonal = std::max(norm(extent), 1e-300);
+  // Flat or thin boxes: measure the volume with every side at least 1% of the diagonal.
+  double volume = 1.0;
+  for (int a = 0; a < 3; ++a) volume *= std::max(extent[a], 0.01 * diagonal);
+  const double per_node = volume / static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  const double cell = 1.3 * std::cbrt(per_node);
+  return UniformGrid(box, cell, std::max<std::size_t>(points.size(), 64));
+}
+
+FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& interior,
+                       const SpacingFn& spacing_fn, const FrontOptions& opts)
+    : spacing(spacing_fn),
+      options(opts),
+      points(concatenate(surface.points, interior)),
+      grid(make_grid(points)),
+      point_grid(points, grid),
+      face_grid(grid) {
+  surface_points_ = static_cast<Index>(surface.points.size());
+  interior_end_ = static_cast<Index>(points.size());
+  node_front_faces.assign(points.size(), 0);
+  node_tets.assign(points.size(), 0);
+
+  // Labels: one per edge-connected component of the input facets, numbered by lowest facet.
+  const std::size_t n = surface.triangles.size();
+  std::vector<Index> facet_label(n);
+  std::iota(facet_label.begin(), facet_label.end(), Index{0});
+  const auto root = [&](Index t) {
+    while (facet_label[t] != t) t = facet_label[t] = facet_label[facet_label[t]];
+    return t;
+  };
+  const EdgeTriangles edges = build_edge_triangles(surface);
+  for (std::size_t k = 0; k < edges.edge_count(); ++k)
+    for (Index j = edges.offsets[k] + 1; j < edges.offsets[k + 1]; ++j) {
+      const Index a = root(edges.triangles[edges.offsets[k]]), b = root(edges.triangles[j]);
+      if (a != b) facet_label[std::max(a, b)] = std::min(a, b);
+    }
+  std::vector<Index> label_of_root(n, kNoIndex);
+  faces.reserve(3 * n + 2 * interior.size() * 6);
+  tets.reserve(interior.size() * 6 + n);
+  tet_label.reserve(tets.capacity());
+  for (Index t = 0; t < n; ++t) {
+    const Index r = root(t);
+    if (label_of_root[r] == kNoIndex) {
+      label_of_root[r] = static_cast<Index>(label_parent.size());
+      label_parent.push_back(label_of_root[r]);
+      label_min_facet.push_back(t);  // t ascending: the first facet met is the lowest
+    }
+    add_face(surface.triangles[t], label_of_root[r]);
+  }
+}
+
+Index FrontState::add_steiner_point(const Vec3& p) {
+  const Index id = static_cast<Index>(points.size());
+  points.push_back(p);
+  node_front_faces.push_back(0);
+  node_tets.push_back(0);
+  point_grid.add_point(id);
+  return id;
+}
+
+void FrontState::face_box(Index face, Vec3& lo, Vec3& hi) const {
+  Box3 box;
+  for (Index v : faces[face].v) box.add(points[v]);
+  lo = box.lo;
+  hi = box.hi;
+}
+
+double FrontState::face_area(Index face) const {
+  const auto c = corners(face);
+  return 0.5 * norm(cross(c[1] - c[0], c[2] - c[0]));
+}
+
+double FrontState::face_mean_edge(Index face) const {
+  const auto c = corners(face);
+  return (distance(c[0], c[1]) + distance(c[1], c[2]) + distance(c[2], c[0])) / 3.0;
+}
+
+Index FrontState::add_face(const TriangleIds& v, Index label) {
+  const Index id = static_cast<Index>(faces.size());
+  FrontFace f;
+  f.v = v;
+  f.label = label;
+  f.alive = 1;
+  faces.push_back(f);
+  face_visit_.push_back(0);
+  table.insert(sorted_triple(v[0], v[1], v[2]), id);
+  Vec3 lo, hi;
+  face_box(id, lo, hi);
+  face_grid.insert(id, lo, hi);
+  for (Index n : v) ++node_front_faces[n];
+  ++live_faces;
+  queue(id);
+  return id;
+}
+
+void FrontState::remove_face(Index face) {
+  FrontFace& f = faces[face];
+  f.alive = 0;
+  table.erase(sorted_triple(f.v[0], f.v[1], f.v[2]));
+  Vec3 lo, hi;
+  face_box(face, lo, hi);
+  face_grid.erase(face, lo, hi);
+  for (Index n : f.v) --node_front_faces[n];
+  --live_faces;
+}
+
+void FrontState::queue(Index face) {
+  const double area = face_area(face);
+  const std::int32_t size_class = area > 0.0 ? static_cast<std::int32_t>(std::floor(std::log2(area))) : INT32_MIN;
+  heap_.push_back(HeapEntry{faces[face].deferrals, size_class, face});
+  std::push_heap(heap_.begin(), heap_.end());
+}
+
+bool FrontState::pop(Index& face) {
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end());
+    const HeapEntry e = heap_.back();
+    heap_.pop_back();
+    const FrontFace& f = faces[e.face];
+    if (f.alive && !f.parked && f.deferrals == e.deferrals) {
+      face = e.face;
+      return true;
+    }
+  }
+  return false;
+}
+
+void FrontState::insert_tet(const TetIds& tet, Index label) {
+  tets.push_back(tet);
+  tet_label.push_back(label);
+  for (Index n : tet) ++node_tets[n];
+  for (int i = 0; i < 4; ++i) {
+    const TriangleIds out = tet_face(tet, i);  // normal out of the new tet
+    const Index existing = find_face(out[0], out[1], out[2]);
+    if (existing != kNoIndex) {
+      // The front face bounds the region the tet now fills: it has the tet on its negative
+      // side, i.e. the same orientation as `out`. Closed: both vanish.
+      unite_labels(label, faces[existing].label);
+      remove_face(existing);
+    } else {
+      add_face({out[0], out[2], out[1]}, label);
+    }
+  }
+}
+
+void FrontState::remove_tet(Index t) {
+  const TetIds tet = tets[t];
+  const Index label = tet_label[t];
+  tets[t][0] = kNoIndex;
+  for (Index n : tet) --node_tets[n];
+  for (int i = 0; i < 4; ++i) {
+    const TriangleIds out = tet_face(tet, i);
+    const Index existing = find_face(out[0], out[1], out[2]);
+    if (existing != kNoIndex && !same_cycle(faces[existing].v, out)) {
+      remove_face(existing);  // it faced the tet: the region is now one
+    } else if (existing == kNoIndex) {
+      add_face(out, label);  // the neighbour (or the outside) now bounds the unmeshed region
+    }
+  }
+}
+
+Index FrontState::find_label(Index label) {
+  while (label_parent[label] != label) label = label_parent[label] = label_parent[label_parent[label]];
+  return label;
+}
+
+void FrontState::unite_labels(Index a, Index b) {
+  a = find_label(a);
+  b = find_label(b);
+  if (a == b) return;
+  // Keep the root with the lowest facet, so roots are deterministic.
+  if (label_min_facet[b] < label_min_facet[a]) std::swap(a, b);
+  label_parent[b] = a;
+}
+
+std::size_t FrontState::memory_bytes() const {
+  return points.capacity() * sizeof(Vec3) + (node_front_faces.capacity() + node_tets.capacity()) * sizeof(Index) +
+         faces.capacity() * sizeof(FrontFace) + face_visit_.capacity() * sizeof(std::uint32_t) +
+         tets.capacity() * sizeof(TetIds) + tet_label.capacity() * sizeof(Index) +
+         heap_.capacity() * sizeof(HeapEntry) + parked.capacity() * sizeof(Index) + point_grid.memory_bytes() +
+         face_grid.memory_bytes() + table.memory_bytes();
+}
+
+}  // namespace tetfront::front_detail

@@ -1,0 +1,158 @@
+// FrontState: everything one run of the front owns, in one object passed by reference (no
+// globals), so that a later MPI/threaded version can run one per subdomain.
+//
+//   points        all nodes: the surface points, then the interior nodes, then Steiner points
+//   faces         every face that was ever on the front (ids are never reused, so heap entries
+//                 and parked lists can be checked for staleness by the `alive` flag); a face
+//                 (v0, v1, v2) is oriented so the tet still to build lies on its NEGATIVE side:
+//                 orient3d(v0, v1, v2, P) == Negative (the input facets as given, normals out)
+//   tets          positively oriented; a tet dug out by closure gets v[0] = kNoIndex
+//   bodies        union-find over "labels" (one per connected component of input facets):
+//                 a face carries its label, a tet inherits it, and a tet face closing a front
+//                 face unites the two labels, so at the end a root is one connected body
+//
+// The update rules (paper section 4): inserting a tet toggles its four faces on the front:
+// a tet face already on the front (same vertices, orientation out of the new tet) is removed,
+// otherwise its reverse is added. Removing a tet (closure) is the exact inverse.
+// Cost: O(1) expected per face toggle (hash table + grid cells of the face's box).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "front/detail/face_grid.hpp"
+#include "front/detail/face_table.hpp"
+#include "front/detail/point_grid.hpp"
+#include "front/front.hpp"
+
+namespace tetfront::front_detail {
+
+struct FrontFace {
+  TriangleIds v{};
+  Index label = 0;              // body label (union-find element)
+  std::uint16_t deferrals = 0;  // times it was re-queued
+  std::uint8_t alive = 0;       // on the front now
+  std::uint8_t parked = 0;      // handed to closure (no candidate after all its deferrals)
+};
+
+// Queue order: fewer deferrals first, then the size class (area in half-octaves: smaller
+// first), then the face id (older first). Within a size class the front so advances layer by
+// layer (first in, first out) instead of pushing a tentacle of slightly smaller faces into
+// the interior, which is what plain smallest-area-first does on a lattice of nodes and what
+// jams an advancing front.
+struct HeapEntry {
+  std::uint32_t deferrals;
+  std::int32_t size_class;
+  Index face;
+  // std heaps are max-heaps: "less" means "later".
+  friend bool operator<(const HeapEntry& a, const HeapEntry& b) {
+    if (a.deferrals != b.deferrals) return a.deferrals > b.deferrals;
+    if (a.size_class != b.size_class) return a.size_class > b.size_class;
+    return a.face > b.face;
+  }
+};
+
+// Figures for the stage report.
+struct FrontCounters {
+  std::size_t faces_tried = 0;
+  std::size_t candidates_examined = 0;  // candidates given the exact validity checks
+  std::size_t rejected_wrong_side = 0;
+  std::size_t rejected_node_inside = 0;
+  std::size_t rejected_intersection = 0;
+  std::size_t rejected_quality = 0;      // deferrals because the best gamma was poor
+  std::size_t deferrals = 0;
+  std::size_t parked = 0;                // faces handed to closure
+  std::size_t regenerations = 0;
+  std::size_t regeneration_tets_removed = 0;
+  std::size_t largest_regeneration = 0;  // tets removed by the largest dig
+  std::size_t steiner_points = 0;
+  std::size_t steiner_fan_tets = 0;
+};
+
+class FrontState {
+ public:
+  FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& interior,
+             const SpacingFn& spacing, const FrontOptions& options);
+
+  // --- nodes
+  Index surface_point_count() const { return surface_points_; }
+  Index interior_end() const { return interior_end_; }
+  bool on_front(Index node) const { return node_front_faces[node] > 0; }
+  bool unused(Index node) const { return node_tets[node] == 0; }
+  // P may be a fourth vertex: on the front, or an interior node not yet in a tet.
+  bool is_candidate(Index node) const { return on_front(node) || (unused(node) && node >= surface_points_); }
+  Index add_steiner_point(const Vec3& p);
+
+  // --- faces
+  std::array<Vec3, 3> corners(Index face) const {
+    const TriangleIds& f = faces[face].v;
+    return {points[f[0]], points[f[1]], points[f[2]]};
+  }
+  Index find_face(Index a, Index b, Index c) const { return table.find(sorted_triple(a, b, c)); }
+  Index add_face(const TriangleIds& v, Index label);  // also queues it
+  void remove_face(Index face);
+  void queue(Index face);  // (re)pushes with its current deferral count
+  bool pop(Index& face);   // next live queued face; false when the queue is empty
+  double face_area(Index face) const;
+  double face_mean_edge(Index face) const;
+
+  // --- tets
+  // Inserts the positively oriented tet and toggles its faces (the four rules).
+  void insert_tet(const TetIds& tet, Index label);
+  void remove_tet(Index tet);
+  bool tet_alive(Index tet) const { return tets[tet][0] != kNoIndex; }
+
+  // --- bodies
+  Index find_label(Index label);
+  void unite_labels(Index a, Index b);
+
+  // Visit stamps, to de-duplicate faces met in several grid cells during one query.
+  std::uint32_t next_visit() {
+    if (++visit_epoch_ == 0) {
+      std::fill(face_visit_.begin(), face_visit_.end(), 0u);
+      visit_epoch_ = 1;
+    }
+    return visit_epoch_;
+  }
+  bool first_visit(Index face, std::uint32_t stamp) {
+    if (face_visit_[face] == stamp) return false;
+    face_visit_[face] = stamp;
+    return true;
+  }
+
+  std::size_t memory_bytes() const;
+
+  const SpacingFn& spacing;
+  const FrontOptions& options;
+  std::vector<Vec3> points;
+  std::vector<Index> node_front_faces;  // live front faces per node
+  std::vector<Index> node_tets;         // live tets per node
+  std::vector<FrontFace> faces;
+  std::vector<TetIds> tets;
+  std::vector<Index> tet_label;
+  std::vector<Index> label_parent;      // union-find
+  std::vector<Index> label_min_facet;   // lowest input facet id of each label's component
+  std::vector<Index> parked;            // faces handed to closure (may hold dead ones)
+  std::size_t live_faces = 0;
+  FrontCounters counters;
+  UniformGrid grid;
+  PointGrid point_grid;
+  FaceGrid face_grid;
+  FaceTable table;
+
+ private:
+  void face_box(Index face, Vec3& lo, Vec3& hi) const;
+
+  Index surface_points_ = 0;
+  Index interior_end_ = 0;
+  std::vector<HeapEntry> heap_;
+  std::vector<std::uint32_t> face_visit_;
+  std::uint32_t visit_epoch_ = 0;
+};
+
+// The bounding box and reference cell size for the grids: the box of all points, and a cell
+// side of about 1.3 x the mean spacing between nodes ((box volume / nodes)^(1/3)).
+UniformGrid make_grid(const std::vector<Vec3>& points);
+
+}  // namespace tetfront::front_detail

@@ -1,0 +1,75 @@
+// UniformGrid: the cell geometry shared by the point grid and the face grid of the front. An
+// axis-aligned box cut into nx * ny * nz cubes of side `cell`; points outside the box are
+// clamped to the border cells, so queries never miss anything, they only cost more.
+// Cost: O(1) per cell lookup. The cell side is chosen by the caller (about the local spacing).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "geom/vec3.hpp"
+#include "mesh/ids.hpp"
+
+namespace tetfront::front_detail {
+
+struct CellRange {
+  std::array<int, 3> lo{}, hi{};  // inclusive
+};
+
+class UniformGrid {
+ public:
+  UniformGrid() = default;
+  // Box `box` (non-empty), cells of about `cell` side, at most `max_cells` cells in all.
+  UniformGrid(const Box3& box, double cell, std::size_t max_cells) {
+    lo_ = box.lo;
+    const Vec3 extent = box.hi - box.lo;
+    double side = std::max(cell, 1e-300);
+    for (;;) {
+      for (int a = 0; a < 3; ++a) n_[a] = std::max(1, static_cast<int>(std::ceil(extent[a] / side)));
+      if (static_cast<double>(n_[0]) * n_[1] * n_[2] <= static_cast<double>(max_cells)) break;
+      side *= 1.25;
+    }
+    cell_ = side;
+    inv_cell_ = 1.0 / side;
+  }
+
+  std::size_t cell_count() const { return static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]; }
+  double cell_side() const { return cell_; }
+
+  int coordinate(double value, int axis) const {
+    const int c = static_cast<int>(std::floor((value - lo_[axis]) * inv_cell_));
+    return std::clamp(c, 0, n_[axis] - 1);
+  }
+  Index cell_of(const Vec3& p) const {
+    return linear(coordinate(p.x, 0), coordinate(p.y, 1), coordinate(p.z, 2));
+  }
+  CellRange range(const Vec3& lo, const Vec3& hi) const {
+    CellRange r;
+    for (int a = 0; a < 3; ++a) {
+      r.lo[a] = coordinate(lo[a], a);
+      r.hi[a] = coordinate(hi[a], a);
+    }
+    return r;
+  }
+  Index linear(int i, int j, int k) const {
+    return static_cast<Index>((static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i);
+  }
+
+  // Calls f(cell) for every cell of the range, in a fixed order (z, then y, then x).
+  template <class F>
+  void for_each_cell(const CellRange& r, F&& f) const {
+    for (int k = r.lo[2]; k <= r.hi[2]; ++k)
+      for (int j = r.lo[1]; j <= r.hi[1]; ++j)
+        for (int i = r.lo[0]; i <= r.hi[0]; ++i) f(linear(i, j, k));
+  }
+
+ private:
+  Vec3 lo_{};
+  std::array<int, 3> n_{1, 1, 1};
+  double cell_ = 1.0;
+  double inv_cell_ = 1.0;
+};
+
+}  // namespace tetfront::front_detail

@@ -1,0 +1,111 @@
+// Stage `front`: tetrahedrization of a closed, outward-oriented surface and a set of interior
+// nodes by the point-based advancing front of Chan & Anastasiou (section 4 of the paper), with
+// guaranteed closure by local regeneration and, as the last resort, Steiner points.
+//
+// Algorithm (details in the detail/ headers):
+//   1. The front starts as the input facets, each oriented so that the tetrahedron to build lies
+//      on its inner side: for a face (c1, c2, c3) whose right-hand normal points out of the
+//      material, the fourth point P must satisfy orient3d(c1, c2, c3, P) == Negative (the
+//      paper's C1C3 x C1C2 . C1P > 0).
+//   2. Faces are taken smallest area first (heap of (deferrals, area, id), lazy deletion).
+//      Candidates P are the front nodes and unused interior nodes within a ball around the
+//      face's ideal apex (uniform point grid). They are ranked by gamma = rho0 rho1 rho2 rho3
+//      (detail/shape.hpp) computed in floating point, then checked for validity in that order
+//      with exact predicates only: P strictly on the inner side, no node in the closed tet, no
+//      non-conforming contact of its new faces with nearby front faces (uniform face grid).
+//      The first valid candidate is the best valid one.
+//   3. A face whose best gamma is under `defer_gamma`, or that has no valid candidate, is
+//      re-queued behind all fresh faces, at most `max_deferrals` times.
+//   4. The front is updated by the paper's four rules through a hash table keyed by the sorted
+//      vertex triple: a new face that is already on the front (opposite orientation) closes it.
+//   5. Faces that still cannot advance form gaps: tets with a vertex inside a ball around the
+//      gap are dug out and the cavity is re-advanced, the ball growing each attempt; then a
+//      Steiner point that sees every face of the cavity (exact) fans it. See detail/closure.hpp.
+//
+// Cost: O(n) expected for n tets on a mesh whose interior nodes follow the spacing; memory is
+// flat arrays with 32-bit ids (about 60-90 bytes per tet while running, see the report figure
+// `bytes_per_tet`). Limits: the uniform grids use one cell size, so a spacing varying by more
+// than ~100x over the domain costs time (not correctness); interior nodes are never moved (the
+// paper's perturbation is replaced by Steiner points).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "core/stage_report.hpp"
+#include "geom/vec3.hpp"
+#include "mesh/surface_mesh.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace tetfront {
+
+// Target edge length at a point, in model units (> 0).
+using SpacingFn = std::function<double(const Vec3&)>;
+
+struct FrontOptions {
+  // Radius of the candidate ball around a face's ideal apex, as a multiple of the face's
+  // reference length L = max(mean edge, spacing at its centroid). Unit: 1. Default 1.6,
+  // range [0.5, 10]. Larger finds more candidates (slower, rarely better).
+  double search_radius_factor = 1.6;
+  // How many times the ball is doubled for a face that found no valid candidate, before the
+  // face is deferred. Default 2, range [0, 6].
+  int search_radius_growths = 2;
+  // At most this many candidates (best gamma first) get the exact validity checks per ball.
+  // Default 64, range [1, 4096].
+  int max_candidates_checked = 64;
+  // A face whose best valid gamma is below this is deferred (tried again later, when the
+  // front around it has moved); the threshold halves with each deferral of the face. gamma is
+  // a product of four radius ratios: 0.2 ~ rho 0.67 each (good BCC-like tets score 0.3-0.6).
+  // Default 0.2, range [0, 1]; 0 disables deferral for quality.
+  double defer_gamma = 0.2;
+  // Deferrals per face before it takes any valid candidate, or, without one, is handed to gap
+  // closure. Default 3, range [0, 50].
+  int max_deferrals = 3;
+  // Local regeneration attempts (dig out a ball of tets, re-advance) per gap before a Steiner
+  // point is used. Default 3, range [0, 20].
+  int gap_regeneration_attempts = 3;
+  // Ball radius growth per regeneration or Steiner attempt. Unit: 1. Default 1.6, range
+  // (1, 4].
+  double cavity_growth_factor = 1.6;
+  // Steiner-point attempts (each one digs a bigger ball) per gap. Default 6, range [0, 30].
+  int steiner_attempts = 6;
+  // Allow Steiner points at all; without them a gap that regeneration cannot close is
+  // returned as Unclosed. Default true.
+  bool allow_steiner = true;
+};
+
+enum class FrontStatus { Closed, Unclosed };
+
+// A part of the domain the front could not fill.
+struct UnclosedRegion {
+  Vec3 centre;             // centroid of the remaining faces
+  double radius = 0.0;     // distance from the centre to the farthest of their vertices
+  std::size_t faces_left = 0;
+};
+
+struct FrontResult {
+  FrontStatus status = FrontStatus::Closed;
+  // The tetrahedra. Points: the surface points used by facets (in their order), then the
+  // interior nodes used (in their order), then Steiner points. Tets positively oriented.
+  // Boundary: exactly the input facets with their tags. tet_regions: 1, 2, ... per connected
+  // body, numbered by the body's lowest facet id; region_names "region1", ...
+  // When Unclosed, the tets made so far (valid but not filling the domain).
+  TetMesh mesh;
+  std::vector<UnclosedRegion> unclosed;
+  std::size_t steiner_points = 0;
+  std::size_t gap_regenerations = 0;
+  double mean_radius_ratio = 0.0;
+  double min_radius_ratio = 0.0;
+};
+
+// Tetrahedrizes the region enclosed by `ordered_surface` (closed, every shell oriented with
+// normals out of the material, tags per facet) using `interior_nodes` (strictly inside the
+// material; nodes outside or on the surface are never used and are dropped) and `spacing`.
+// Fills `report` (stage "front") with the figures listed in front.cpp. Deterministic: the
+// same input gives the same mesh, bit for bit. Never throws for geometric reasons: a domain
+// it cannot fill comes back Unclosed with the regions left.
+FrontResult run_front(const SurfaceMesh& ordered_surface, const std::vector<Vec3>& interior_nodes,
+                      const SpacingFn& spacing, const FrontOptions& options, StageReport& report);
+
+}  // namespace tetfront
