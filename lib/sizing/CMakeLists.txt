@@ -1,4 +1,5 @@
 tetfront_add_library(sizing
-  SOURCES courant.cpp spacing_nodes.cpp kd_tree.cpp inverse_power.cpp spacing_lattice.cpp sizing_field.cpp
+  SOURCES courant.cpp spacing_nodes.cpp kd_tree.cpp inverse_power.cpp spacing_lattice.cpp lattice_layout.cpp
+          cluster_lattices.cpp sizing_field.cpp
   DEPS tetfront_core tetfront_geom tetfront_mesh
   PRIVATE_DEPS fmt::fmt)

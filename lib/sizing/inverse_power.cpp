@@ -221,21 +221,28 @@ double InversePowerInterpolator::weighted_mean(const Vec3& p, std::span<const In
   return std::clamp(reference + weighted / weight_sum, lo, hi);
 }
 
-double InversePowerInterpolator::evaluate(const Vec3& p, SelectionOutcome* outcome) const {
-  const NodeSelection s = select(p);
+double InversePowerInterpolator::coincident_value(const Vec3& p, Index nearest) const {
+  // Several nodes may share the position: the smallest spacing among them.
+  double value = spacing_[nearest];
+  std::vector<PointKdTree::Neighbour> same;
+  tree_.nearest(p, 8, same);
+  for (const auto& n : same)
+    if (n.squared_distance == 0.0) value = std::min(value, spacing_[n.id]);
+  return value;
+}
+
+double InversePowerInterpolator::evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome) const {
+  const NodeSelection s = select_enclosing_nodes(p, tree_, search_budget);
   if (outcome) *outcome = s.outcome;
-  if (s.outcome == SelectionOutcome::Coincident) {
-    // Several nodes may share the position: the smallest spacing among them.
-    double value = spacing_[s.ids[0]];
-    std::vector<PointKdTree::Neighbour> same;
-    tree_.nearest(p, 8, same);
-    for (const auto& n : same)
-      if (n.squared_distance == 0.0) value = std::min(value, spacing_[n.id]);
-    return value;
-  }
+  if (s.outcome == SelectionOutcome::Coincident) return coincident_value(p, s.ids[0]);
   if (s.outcome != SelectionOutcome::Fallback) return weighted_mean(p, std::span<const Index>(s.ids.data(), 4));
+  return evaluate_nearest(p);
+}
+
+double InversePowerInterpolator::evaluate_nearest(const Vec3& p) const {
   std::vector<PointKdTree::Neighbour> near;
   tree_.nearest(p, static_cast<std::size_t>(options_.points), near);
+  if (near[0].squared_distance == 0.0) return coincident_value(p, near[0].id);
   std::array<Index, 64> ids{};
   for (std::size_t i = 0; i < near.size(); ++i) ids[i] = near[i].id;
   return weighted_mean(p, std::span<const Index>(ids.data(), near.size()));

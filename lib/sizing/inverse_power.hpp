@@ -87,7 +87,16 @@ class InversePowerInterpolator {
 
   // The interpolated spacing at p; `outcome`, when given, receives how the nodes were chosen.
   // Always within [min, max] of the spacings of the nodes used. Const and thread-safe.
-  double evaluate(const Vec3& p, SelectionOutcome* outcome = nullptr) const;
+  double evaluate(const Vec3& p, SelectionOutcome* outcome = nullptr) const {
+    return evaluate(p, static_cast<std::size_t>(options_.search_budget), outcome);
+  }
+  // As evaluate(p, outcome), with the rule searches capped at `search_budget` (>= 1) nodes
+  // examined instead of the options' budget: a smaller budget falls back sooner.
+  double evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome) const;
+
+  // The fallback alone: inverse-power weighting of the `points` nearest nodes (no selection);
+  // at a node's position, that node's spacing (the smallest if several share it).
+  double evaluate_nearest(const Vec3& p) const;
 
   // The selection for p (select_enclosing_nodes over this interpolator's nodes).
   NodeSelection select(const Vec3& p) const {
@@ -101,6 +110,7 @@ class InversePowerInterpolator {
 
  private:
   double weighted_mean(const Vec3& p, std::span<const Index> ids) const;
+  double coincident_value(const Vec3& p, Index nearest) const;
 
   InversePowerOptions options_;
   std::vector<Vec3> positions_;

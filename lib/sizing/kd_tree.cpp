@@ -27,6 +27,7 @@ PointKdTree::PointKdTree(std::vector<Vec3> points) : points_(std::move(points)) 
   order_.resize(points_.size());
   std::iota(order_.begin(), order_.end(), Index{0});
   axis_.assign(points_.size(), 0);
+  boxes_.resize(points_.size());
   build(0, points_.size());
   sorted_.resize(points_.size());
   for (std::size_t i = 0; i < order_.size(); ++i) sorted_[i] = points_[order_[i]];
@@ -46,6 +47,7 @@ void PointKdTree::build(std::size_t lo, std::size_t hi) {
                      return ca < cb || (ca == cb && a < b);
                    });
   axis_[mid] = static_cast<unsigned char>(axis);
+  boxes_[mid] = box;
   build(lo, mid);
   build(mid + 1, hi);
 }

@@ -3,8 +3,12 @@
 // A balanced implicit kd-tree: the points are permuted so that every subrange [lo, hi) has its
 // median at lo + (hi - lo) / 2, split on the subrange's widest axis; ranges of at most
 // kLeafSize points are scanned. Build O(N log N), query O(log N + k) expected for well spread
-// points, memory 32 bytes per point. Results are exact (squared distances in double) and ties
+// points, memory ~40 bytes per point. Results are exact (squared distances in double) and ties
 // are broken by the smaller id, so the answer does not depend on the build's permutation.
+//
+// Each subrange also keeps its points' tight bounding box (48 bytes per 8 points or so), which
+// the best-first searches below use: with points on a closed surface and q deep inside, the
+// splitting cells contain q's whole neighbourhood while the tight boxes stay near the surface.
 //
 // nearest_if() is a best-first traversal (subtrees in order of their box distance) returning
 // the nearest point that passes a test, skipping subtrees whose box a caller-supplied test
@@ -61,7 +65,17 @@ class PointKdTree {
   std::vector<Index> order_;        // tree order -> caller's id
   std::vector<Vec3> sorted_;        // points_ in tree order (cache-friendly scans)
   std::vector<unsigned char> axis_; // split axis of the subrange whose median is at i
+  std::vector<Box3> boxes_;         // tight bounding box of the subrange whose median is at i
+                                    //   (subranges of more than kLeafSize points)
   Box3 bounds_;
+
+  // The tight bounding box of the subrange [lo, hi) of the tree order.
+  Box3 range_box(std::size_t lo, std::size_t hi) const {
+    if (hi - lo > kLeafSize) return boxes_[lo + (hi - lo) / 2];
+    Box3 box;
+    for (std::size_t i = lo; i < hi; ++i) box.add(sorted_[i]);
+    return box;
+  }
 };
 
 namespace detail {
@@ -110,13 +124,12 @@ PointKdTree::Neighbour PointKdTree::nearest_if(const Vec3& q, Accept&& accept, M
       continue;
     }
     const std::size_t mid = top.lo + (top.hi - top.lo) / 2;
-    const int axis = axis_[mid];
     consider(mid);
-    Box3 left = top.box, right = top.box;
-    left.hi[axis] = sorted_[mid][axis];
-    right.lo[axis] = sorted_[mid][axis];
-    queue.push({detail::squared_distance_to_box(q, left), top.lo, static_cast<std::uint32_t>(mid), left});
-    queue.push({detail::squared_distance_to_box(q, right), static_cast<std::uint32_t>(mid + 1), top.hi, right});
+    const Box3 left = range_box(top.lo, mid), right = range_box(mid + 1, top.hi);
+    if (mid > top.lo)
+      queue.push({detail::squared_distance_to_box(q, left), top.lo, static_cast<std::uint32_t>(mid), left});
+    if (top.hi > mid + 1)
+      queue.push({detail::squared_distance_to_box(q, right), static_cast<std::uint32_t>(mid + 1), top.hi, right});
   }
   return best;
 }

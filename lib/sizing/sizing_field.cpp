@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -17,11 +18,49 @@ void check_positive(double value, const char* what) {
     throw std::invalid_argument(fmt::format("sizing: {} must be finite and > 0, got {}", what, value));
 }
 
-// Lattice points per axis for a box extent and an interval: enough to reach the far side.
-std::array<std::size_t, 3> lattice_counts(const Vec3& extent, double interval) {
-  std::array<std::size_t, 3> n{};
-  for (int a = 0; a < 3; ++a) n[a] = static_cast<std::size_t>(std::ceil(extent[a] / interval)) + 1;
-  return n;
+double median_spacing(const std::vector<SpacingNode>& nodes) {
+  std::vector<double> values;
+  values.reserve(nodes.size());
+  for (const SpacingNode& n : nodes) values.push_back(n.spacing);
+  auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// How the coarse pass evaluates one lattice point.
+struct PointRule {
+  bool nearest_only = false;        // the uniform-field shortcut
+  std::size_t search_budget = 64;   // else: the section 3.2 selection with this budget
+};
+
+// Fills every point of `lattice` by `rule` (clustering_growth applied), counting outcomes.
+// Bottom plane first; reports progress from `progress_from` to `progress_to`.
+template <class Progress>
+void fill_lattice(SpacingLattice& lattice, const InversePowerInterpolator& interpolator, const PointRule& rule,
+                  std::span<const SpacingNode> growth_sources, double growth, SizingStats& stats,
+                  Progress&& progress) {
+  const auto& counts = lattice.counts();
+  for (std::size_t k = 0; k < counts[2]; ++k) {
+    for (std::size_t j = 0; j < counts[1]; ++j)
+      for (std::size_t i = 0; i < counts[0]; ++i) {
+        const Vec3 p = lattice.point(i, j, k);
+        double value = 0.0;
+        if (rule.nearest_only) {
+          value = interpolator.evaluate_nearest(p);
+          ++stats.fallbacks;
+          ++stats.nearest_only;
+        } else {
+          SelectionOutcome outcome{};
+          value = interpolator.evaluate(p, rule.search_budget, &outcome);
+          if (outcome == SelectionOutcome::Fallback) ++stats.fallbacks;
+          if (outcome == SelectionOutcome::EnclosingCoplanar) ++stats.coplanar;
+        }
+        if (growth > 0.0)
+          for (const SpacingNode& c : growth_sources) value = std::min(value, c.spacing + growth * distance(p, c.position));
+        lattice.set(i, j, k, value);
+      }
+    progress(static_cast<double>(k + 1) / static_cast<double>(counts[2]));
+  }
 }
 
 }  // namespace
@@ -42,7 +81,8 @@ double SizingField::clamp(double s) const {
 
 double SizingField::spacing_at(const Vec3& p) const {
   if (lattice_.size() == 0) return constant_;
-  double s = lattice_.interpolate(p);
+  const SpacingLattice* finer = clusters_.empty() ? nullptr : clusters_.finest_containing(p);
+  double s = finer ? finer->interpolate(p) : lattice_.interpolate(p);
   for (const RefinementRegion& region : regions_)
     if (region.contains(p)) s = std::min(s, region.spacing);
   return clamp(s);
@@ -86,7 +126,13 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
     check_positive(r.spacing, "refinement region spacing");
     if (r.shape == RefinementRegion::Shape::Sphere) check_positive(r.radius, "refinement sphere radius");
   }
+  if (options.lattice_search_budget < 16 || options.lattice_search_budget > (1 << 30))
+    throw std::invalid_argument("sizing: lattice_search_budget must be in [16, 2^30]");
+  if (!(options.uniform_ratio >= 1.0)) throw std::invalid_argument("sizing: uniform_ratio must be >= 1");
+  if (options.cluster_half_cells < 1 || options.cluster_half_cells > 32)
+    throw std::invalid_argument("sizing: cluster_half_cells must be in [1, 32]");
   const auto start = std::chrono::steady_clock::now();
+  const double median = median_spacing(nodes);
   const InversePowerInterpolator interpolator(std::move(nodes), options.interpolation);
 
   SizingField field;
@@ -94,60 +140,79 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
   field.min_clamp_ = options.min_spacing;
   field.max_clamp_ = options.max_spacing;
 
-  const Box3& box = interpolator.bounds();
-  const Vec3 extent = box.hi - box.lo;
-  double interval = options.coarse_interval > 0.0 ? options.coarse_interval : interpolator.min_spacing();
-  auto counts = lattice_counts(extent, interval);
-  bool enlarged = false;
-  while (counts[0] * counts[1] * counts[2] > options.max_lattice_points) {
-    interval *= 1.1;
-    counts = lattice_counts(extent, interval);
-    enlarged = true;
-  }
-  if (enlarged && options.coarse_interval > 0.0)
+  const LatticeLayout layout =
+      global_lattice_layout(interpolator.bounds(), options.coarse_interval, median, options.max_lattice_points);
+  if (layout.enlarged && options.coarse_interval > 0.0)
     report.note(fmt::format("size: coarse interval enlarged to {:.6g} m to keep the lattice under {} points; "
                             "spacing features smaller than that are smoothed",
-                            interval, options.max_lattice_points));
-  field.lattice_ = SpacingLattice(box.lo, counts, interval);
+                            std::max(layout.intervals.x, std::max(layout.intervals.y, layout.intervals.z)),
+                            options.max_lattice_points));
+  field.lattice_ = SpacingLattice(layout.origin, layout.counts, layout.intervals);
+  field.clusters_ = ClusterLattices(growth_sources, layout, static_cast<std::size_t>(options.cluster_half_cells));
 
-  // The coarse pass: one interpolation per lattice point, bottom plane first.
+  // The coarse pass: the global lattice, then the clustering nodes' lattices.
   SizingStats& stats = field.stats_;
-  const std::size_t progress_every = std::max<std::size_t>(1, counts[2] / 100);
-  for (std::size_t k = 0; k < counts[2]; ++k) {
-    for (std::size_t j = 0; j < counts[1]; ++j)
-      for (std::size_t i = 0; i < counts[0]; ++i) {
-        SelectionOutcome outcome{};
-        const Vec3 p = field.lattice_.point(i, j, k);
-        double value = interpolator.evaluate(p, &outcome);
-        if (growth > 0.0)
-          for (const SpacingNode& c : growth_sources) value = std::min(value, c.spacing + growth * distance(p, c.position));
-        field.lattice_.set(i, j, k, value);
-        if (outcome == SelectionOutcome::Fallback) ++stats.fallbacks;
-        if (outcome == SelectionOutcome::EnclosingCoplanar) ++stats.coplanar;
-      }
-    if (k % progress_every == 0) report.report_progress(static_cast<double>(k + 1) / counts[2]);
+  PointRule global_rule;
+  global_rule.search_budget = static_cast<std::size_t>(options.lattice_search_budget);
+  global_rule.nearest_only = growth_sources.empty() && regions.empty() &&
+                             interpolator.max_spacing() <= options.uniform_ratio * interpolator.min_spacing();
+  stats.uniform_shortcut = global_rule.nearest_only;
+  PointRule cluster_rule;
+  cluster_rule.search_budget = static_cast<std::size_t>(options.interpolation.search_budget);
+  const double total = static_cast<double>(field.lattice_.size() + field.clusters_.points());
+  double done = 0.0;
+  auto progress_over = [&](std::size_t points) {
+    const double from = done;
+    done += static_cast<double>(points);
+    return [&report, from, points, total](double fraction) {
+      report.report_progress((from + fraction * static_cast<double>(points)) / total);
+    };
+  };
+  fill_lattice(field.lattice_, interpolator, global_rule, growth_sources, growth, stats,
+               progress_over(field.lattice_.size()));
+  for (std::size_t l = 0; l < field.clusters_.level_count(); ++l) {
+    SpacingLattice& level = field.clusters_.level(l);
+    fill_lattice(level, interpolator, cluster_rule, growth_sources, growth, stats, progress_over(level.size()));
   }
   const auto& values = field.lattice_.values();
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  double minimum = *lo;
+  double minimum = *lo, maximum = *hi;
+  for (std::size_t l = 0; l < field.clusters_.level_count(); ++l) {
+    const auto& level = field.clusters_.level(l).values();
+    const auto [level_lo, level_hi] = std::minmax_element(level.begin(), level.end());
+    minimum = std::min(minimum, *level_lo);
+    maximum = std::max(maximum, *level_hi);
+  }
   for (const RefinementRegion& r : regions) minimum = std::min(minimum, r.spacing);
   field.minimum_ = field.clamp(minimum);
-  field.maximum_ = field.clamp(*hi);
+  field.maximum_ = field.clamp(maximum);
 
   stats.lattice_points = field.lattice_.size();
-  stats.coarse_interval = interval;
+  stats.lattice_counts = layout.counts;
+  stats.lattice_intervals = layout.intervals;
+  stats.coarse_interval = field.lattice_.interval();
+  stats.cluster_lattices = field.clusters_.level_count();
+  stats.cluster_lattice_points = field.clusters_.points();
   stats.coarse_pass_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report.add("spacing nodes", static_cast<double>(interpolator.size()));
-  report.add("coarse interval", interval);
+  report.add("coarse interval", stats.coarse_interval);
   report.add("lattice points", static_cast<double>(stats.lattice_points));
+  report.add("cluster lattice points", static_cast<double>(stats.cluster_lattice_points));
   report.add("interpolation fallbacks", static_cast<double>(stats.fallbacks));
   report.add("interpolation coplanar", static_cast<double>(stats.coplanar));
   report.add("spacing min", field.minimum_);
   report.add("spacing max", field.maximum_);
   report.add("coarse pass seconds", stats.coarse_pass_seconds);
-  if (stats.fallbacks > 0)
-    report.note(fmt::format("size: {} of {} lattice points had no enclosing spacing nodes and used the {} nearest",
-                            stats.fallbacks, stats.lattice_points, options.interpolation.points));
+  const std::size_t evaluated = stats.lattice_points + stats.cluster_lattice_points;
+  if (stats.uniform_shortcut)
+    report.note(fmt::format("size: node spacings within a factor {:.3g} and no clustering nodes or regions: the "
+                            "{} global lattice points used the {} nearest nodes without the enclosing selection",
+                            interpolator.max_spacing() / interpolator.min_spacing(), stats.lattice_points,
+                            options.interpolation.points));
+  if (stats.fallbacks > stats.nearest_only)
+    report.note(fmt::format("size: {} of {} lattice points found no enclosing spacing nodes within the search "
+                            "budget and used the {} nearest",
+                            stats.fallbacks - stats.nearest_only, evaluated, options.interpolation.points));
   return field;
 }
 

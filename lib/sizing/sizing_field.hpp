@@ -12,16 +12,39 @@
 //   build:  the spacing nodes (surface nodes with their mean incident edge length, plus the
 //           phantom clustering nodes) feed an InversePowerInterpolator (section 3.2 selection);
 //           it is evaluated once at every point of a regular lattice over the nodes' bounding
-//           box ("coarse pass"), cost O(L (log N + K)) for L lattice points, N nodes.
-//   query:  trilinear interpolation of the lattice (points outside its box are clamped onto
-//           it), then min with the spacing of every refinement region containing p, then the
-//           global clamps. O(1 + #regions); no allocation, no state.
-// Limits: features of the field smaller than the coarse interval are smoothed by the lattice;
-// the automatic interval is the smallest node spacing, enlarged only when the lattice would
-// exceed max_lattice_points (then a note says so). No general gradation limit is applied; the
-// optional clustering_growth caps the growth of the spacing away from clustering nodes.
+//           box ("coarse pass"; interval per axis, lattice_layout.hpp), and at the points of
+//           nested lattices centred on each clustering node whose spacing is below the
+//           lattice interval (cluster_lattices.hpp), so that the field keeps the node's own
+//           spacing and its grading at the node's scale, whatever the global interval.
+//   query:  trilinear interpolation in the finest lattice containing p (points outside the
+//           global box are clamped onto it), then min with the spacing of every refinement
+//           region containing p (exact: regions are not sampled), then the global clamps.
+//           O(1 + #regions + #clustering nodes near p); no allocation, no virtual call.
+// Cost of the coarse pass, per lattice point:
+//   - global lattice: the section 3.2 selection with its rule searches capped at
+//     lattice_search_budget (64) nodes examined. Deep inside a domain whose only nodes are on
+//     its surface, every node is about equally far and a search would have to visit most of
+//     them (O(N) per point): such points fall back to the n nearest after at most 5 x 64
+//     steps, and are counted. When the field is nearly uniform (no clustering nodes, no
+//     refinement regions, largest / smallest node spacing <= uniform_ratio) every global
+//     point uses the n nearest directly (counted as fallbacks too): the selection could
+//     only move the value within that narrow range.
+//   - clustering lattices: the full selection with interpolation.search_budget (1024).
+//   Measured (Release, tests/perf/sizing_bench.cpp, 2 shared cores): corpus sphere (6092
+//   nodes, spacings 0.035-0.056) 0.03 s automatic (10648 points), 0.07 s with the pipeline's
+//   2 x smallest spacing (27000 points); corpus basin (14547 nodes) 0.02 s either way; mean
+//   deviation from the direct (lattice-free, unlimited budget) interpolation 1.4 % / 0.3 %.
+//   Without the uniform shortcut the budgeted selection costs ~10 us per point deep inside
+//   the sphere (nearly every point falls back there). Before: 2.8 s and 1.3 s.
+// Limits: features of the field smaller than the local lattice interval are smoothed (2 x the
+// median node spacing on the global lattice, the node's spacing at a clustering node); at the
+// border of a clustering node's outermost lattice the field steps to the global lattice's
+// interpolation (at most its trilinear error over one cell). No general gradation limit is
+// applied; the optional clustering_growth caps the growth of the spacing away from clustering
+// nodes.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -29,6 +52,7 @@
 #include "core/stage_report.hpp"
 #include "geom/vec3.hpp"
 #include "mesh/surface_mesh.hpp"
+#include "sizing/cluster_lattices.hpp"
 #include "sizing/inverse_power.hpp"
 #include "sizing/refinement_region.hpp"
 #include "sizing/spacing_lattice.hpp"
@@ -37,15 +61,27 @@
 namespace tetfront {
 
 struct SizingOptions {
-  InversePowerOptions interpolation;  // m (power), n (points): see inverse_power.hpp
+  InversePowerOptions interpolation;  // m (power), n (points), search_budget (the clustering
+                                      //   lattices' rule searches): see inverse_power.hpp
   double min_spacing = 0.0;           // global lower clamp (m); 0 = none; range [0, max_spacing]
   double max_spacing = 0.0;           // global upper clamp (m); 0 = none (no upper bound)
-  double coarse_interval = 0.0;       // lattice interval of the coarse pass (m); 0 = automatic:
-                                      //   the smallest node spacing, or coarser so that the
-                                      //   lattice has at most max_lattice_points; range >= 0
-  std::size_t max_lattice_points = std::size_t{1} << 16;  // cap on the lattice size (the
-                                      //   coarse pass costs ~10-200 us per point); an explicit
+  double coarse_interval = 0.0;       // global lattice interval (m); 0 = automatic:
+                                      //   min(2 x median node spacing, longest box side / 16);
+                                      //   either way an axis gets >= 4 cells (a thin axis a
+                                      //   finer interval) and the lattice at most
+                                      //   max_lattice_points (see lattice_layout.hpp); >= 0
+  std::size_t max_lattice_points = std::size_t{1} << 16;  // cap on the global lattice (the
+                                      //   coarse pass costs ~0.1-10 us per point); an explicit
                                       //   interval is enlarged too (with a note); range >= 8
+  int lattice_search_budget = 64;     // nodes examined at most per rule search at a global
+                                      //   lattice point (then: the n nearest, counted as a
+                                      //   fallback); range [16, 2^30]
+  double uniform_ratio = 1.75;        // when there are no clustering nodes and no regions and
+                                      //   max / min node spacing <= this, the global lattice
+                                      //   uses the n nearest only (counted as fallbacks);
+                                      //   1 = only for an exactly uniform field; range >= 1
+  int cluster_half_cells = 8;         // each clustering lattice reaches this many of its
+                                      //   intervals from its node on every side; range [1, 32]
   double clustering_growth = 0.0;     // extension beyond the paper: when > 0, the spacing at p
                                       //   is at most s_c + clustering_growth x |p - c| for every
                                       //   clustering node c (dimensionless, m per m); 0 = off
@@ -60,10 +96,16 @@ struct SizingOptions {
 struct SizingStats {
   std::size_t surface_nodes = 0;
   std::size_t clustering_nodes = 0;
-  std::size_t lattice_points = 0;
-  double coarse_interval = 0.0;       // m
+  std::size_t lattice_points = 0;     // global lattice
+  std::array<std::size_t, 3> lattice_counts{0, 0, 0};
+  double coarse_interval = 0.0;       // m, the largest of the global lattice's axis intervals
+  Vec3 lattice_intervals;             // m, per axis
+  std::size_t cluster_lattices = 0;   // nested lattices around clustering nodes
+  std::size_t cluster_lattice_points = 0;
   std::size_t fallbacks = 0;          // lattice points interpolated from the n nearest
+  std::size_t nearest_only = 0;       //   of which by the uniform-field shortcut
   std::size_t coplanar = 0;           // lattice points that needed the two-sided perturbation
+  bool uniform_shortcut = false;      // the global lattice used the n nearest only
   double coarse_pass_seconds = 0.0;
 };
 
@@ -104,6 +146,7 @@ class SizingField {
 
   double constant_ = 0.0;  // the spacing when the field is uniform
   SpacingLattice lattice_;
+  ClusterLattices clusters_;  // empty without clustering nodes finer than the lattice
   std::vector<RefinementRegion> regions_;
   double min_clamp_ = 0.0, max_clamp_ = 0.0;  // 0 = none
   double minimum_ = 0.0, maximum_ = 0.0;

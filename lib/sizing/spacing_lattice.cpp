@@ -5,35 +5,55 @@
 
 namespace tetfront {
 
-SpacingLattice::SpacingLattice(Vec3 origin, std::array<std::size_t, 3> counts, double interval)
-    : origin_(origin), counts_(counts), interval_(interval), values_(counts[0] * counts[1] * counts[2], 0.0) {}
+SpacingLattice::SpacingLattice(Vec3 origin, std::array<std::size_t, 3> counts, Vec3 intervals)
+    : origin_(origin),
+      counts_(counts),
+      intervals_(intervals),
+      inverse_{1.0 / intervals.x, 1.0 / intervals.y, 1.0 / intervals.z},
+      values_(counts[0] * counts[1] * counts[2], 0.0) {}
+
+namespace {
+
+// The cell of the lattice axis with `count` points that holds the (unclamped) lattice
+// coordinate u, and the fraction across it: cell in [0, count - 2] (0 for a single point),
+// fraction in [0, 1]. Points beyond either end are clamped onto the end point.
+struct AxisCell {
+  std::size_t cell;
+  std::size_t step;  // 1, or 0 for an axis with a single point
+  double fraction;
+};
+
+AxisCell locate(double u, std::size_t count) {
+  if (count < 2) return {0, 0, 0.0};
+  const double top = static_cast<double>(count - 1);
+  u = std::clamp(u, 0.0, top);  // points outside the box: onto its nearest face
+  const double cell = std::min(std::floor(u), top - 1.0);
+  return {static_cast<std::size_t>(cell), 1, std::min(u - cell, 1.0)};
+}
+
+}  // namespace
 
 double SpacingLattice::interpolate(const Vec3& p) const {
-  std::array<std::size_t, 3> lo{}, hi{};
-  std::array<double, 3> t{};
-  for (int a = 0; a < 3; ++a) {
-    const double top = static_cast<double>(counts_[a] - 1);
-    const double u = std::clamp((p[a] - origin_[a]) / interval_, 0.0, top);
-    const double cell = std::min(std::floor(u), std::max(top - 1.0, 0.0));
-    lo[a] = static_cast<std::size_t>(cell);
-    hi[a] = std::min(lo[a] + 1, counts_[a] - 1);
-    t[a] = std::clamp(u - cell, 0.0, 1.0);
-  }
-  // Weighted mean about the first corner (exact for constants), clamped to the corners' range.
-  const double base = value(lo[0], lo[1], lo[2]);
-  double lo_value = base, hi_value = base, sum = 0.0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const std::size_t i = corner & 1 ? hi[0] : lo[0];
-    const std::size_t j = corner & 2 ? hi[1] : lo[1];
-    const std::size_t k = corner & 4 ? hi[2] : lo[2];
-    const double w = (corner & 1 ? t[0] : 1.0 - t[0]) * (corner & 2 ? t[1] : 1.0 - t[1]) *
-                     (corner & 4 ? t[2] : 1.0 - t[2]);
-    const double v = value(i, j, k);
-    sum += w * (v - base);
-    lo_value = std::min(lo_value, v);
-    hi_value = std::max(hi_value, v);
-  }
-  return std::clamp(base + sum, lo_value, hi_value);
+  const AxisCell x = locate((p.x - origin_.x) * inverse_.x, counts_[0]);
+  const AxisCell y = locate((p.y - origin_.y) * inverse_.y, counts_[1]);
+  const AxisCell z = locate((p.z - origin_.z) * inverse_.z, counts_[2]);
+  const std::size_t row = counts_[0], plane = counts_[0] * counts_[1];
+  const double* v = values_.data() + index(x.cell, y.cell, z.cell);
+  const std::size_t dx = x.step, dy = y.step * row, dz = z.step * plane;
+  const double v000 = v[0], v100 = v[dx], v010 = v[dy], v110 = v[dx + dy];
+  const double v001 = v[dz], v101 = v[dx + dz], v011 = v[dy + dz], v111 = v[dx + dy + dz];
+  // Differences from the first corner, so that a constant lattice comes out exact.
+  const double a = v100 - v000, b = v010 - v000, c = v110 - v000, d = v001 - v000;
+  const double e = v101 - v000, f = v011 - v000, g = v111 - v000;
+  const double tx = x.fraction, ty = y.fraction, tz = z.fraction;
+  const double low = (a * tx) + ty * (b + tx * (c - a - b));
+  const double high = d + tx * (e - d) + ty * ((f - d) + tx * (g - e - f + d));
+  const double value = v000 + low + tz * (high - low);
+  const double lo_value = std::min(std::min(std::min(v000, v100), std::min(v010, v110)),
+                                   std::min(std::min(v001, v101), std::min(v011, v111)));
+  const double hi_value = std::max(std::max(std::max(v000, v100), std::max(v010, v110)),
+                                   std::max(std::max(v001, v101), std::max(v011, v111)));
+  return std::clamp(value, lo_value, hi_value);
 }
 
 }  // namespace tetfront

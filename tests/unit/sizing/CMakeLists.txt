@@ -1,1 +1,1 @@
-tetfront_add_test(sizing courant.cpp kd_tree.cpp inverse_power.cpp sizing_field.cpp)
+tetfront_add_test(sizing courant.cpp kd_tree.cpp inverse_power.cpp lattice.cpp sizing_field.cpp)

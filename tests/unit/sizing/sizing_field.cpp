@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "sizing/courant.hpp"
 #include "sizing/sizing_field.hpp"
@@ -171,4 +173,79 @@ TEST_CASE("SizingField::build: clustering_growth keeps a clustering node in char
   SizingOptions bad;
   bad.clustering_growth = -1.0;
   CHECK_THROWS_AS(SizingField::build(basin, clustering, {}, bad, report), std::invalid_argument);
+}
+
+TEST_CASE("SizingField::build: a clustering node far finer than the lattice keeps its spacing and grading",
+          "[sizing]") {
+  // 20 m of water under 50 m facets, a 1 m node in the middle: the global lattice (25 m along
+  // x and y, 5 m across z) cannot resolve it; its nested lattices (1, 2, 4, 8, 16 m) do.
+  const SurfaceMesh basin = box_surface({0, 0, -20}, {400, 400, 0}, 8);
+  const SpacingNode node{{200, 200, -10}, 1.0};
+  StageReport report;
+  const SizingField f = SizingField::build(basin, std::vector<SpacingNode>{node}, {}, {}, report);
+  CHECK(f.stats().cluster_lattices == 5);
+  CHECK(f.stats().cluster_lattice_points > 0);
+  CHECK(report.figure("cluster lattice points") == static_cast<double>(f.stats().cluster_lattice_points));
+  CHECK(f.spacing_at(node.position) == Approx(1.0));
+  CHECK(f.minimum() == Approx(1.0));
+  // Against the paper's interpolation evaluated directly, within 8 m of the node (in the
+  // mean: the direct field itself jumps where the selection switches between an enclosing
+  // set and the fallback, which no lattice follows point by point).
+  std::vector<SpacingNode> nodes = surface_spacing_nodes(basin);
+  nodes.push_back(node);
+  const InversePowerInterpolator direct(nodes, {});
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-8.0, 8.0);
+  double error_sum = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p = node.position + Vec3{u(rng), u(rng), u(rng)};
+    error_sum += std::fabs(f.spacing_at(p) / direct.evaluate(p) - 1.0);
+  }
+  CHECK(error_sum / 300 < 0.1);
+  // Monotone growth away from the node along x (the node dominates its neighbourhood).
+  double previous = f.spacing_at(node.position);
+  for (double dx = 0.5; dx <= 30.0; dx += 0.5) {
+    const double v = f.spacing_at(node.position + Vec3{dx, 0, 0});
+    CHECK(v >= previous - 1e-9);
+    previous = v;
+  }
+}
+
+TEST_CASE("SizingField::build: a nearly uniform field uses the n nearest on the lattice, counted", "[sizing]") {
+  const SurfaceMesh box = box_surface({0, 0, 0}, {4, 4, 4}, 8);  // node spacings within ~1.3x
+  StageReport report;
+  const SizingField f = SizingField::build(box, {}, {}, {}, report);
+  const SizingStats& st = f.stats();
+  CHECK(st.uniform_shortcut);
+  CHECK(st.nearest_only == st.lattice_points);
+  CHECK(st.fallbacks == st.lattice_points);
+  CHECK(report.figure("interpolation fallbacks") == static_cast<double>(st.lattice_points));
+  // Still the interpolation of the nodes: within their range and close to the direct value.
+  const InversePowerInterpolator direct(surface_spacing_nodes(box), {});
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> u(0.0, 4.0);
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p{u(rng), u(rng), u(rng)};
+    const double v = f.spacing_at(p);
+    CHECK(v >= direct.min_spacing());
+    CHECK(v <= direct.max_spacing());
+    CHECK(std::fabs(v / direct.evaluate(p) - 1.0) < 0.2);
+  }
+  // Not with a clustering node, a refinement region, or uniform_ratio = 1.
+  const std::vector<SpacingNode> clustering = {{{2, 2, 2}, 0.4}};
+  CHECK_FALSE(SizingField::build(box, clustering, {}, {}, report).stats().uniform_shortcut);
+  const std::vector<RefinementRegion> regions = {RefinementRegion::sphere({2, 2, 2}, 0.5, 0.1)};
+  CHECK_FALSE(SizingField::build(box, {}, regions, {}, report).stats().uniform_shortcut);
+  SizingOptions strict;
+  strict.uniform_ratio = 1.0;
+  const SizingField full = SizingField::build(box, {}, {}, strict, report);
+  CHECK_FALSE(full.stats().uniform_shortcut);
+  CHECK(full.stats().nearest_only == 0);
+  CHECK(full.stats().fallbacks < full.stats().lattice_points);
+  SizingOptions bad;
+  bad.uniform_ratio = 0.5;
+  CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), std::invalid_argument);
+  bad = {};
+  bad.lattice_search_budget = 4;
+  CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), std::invalid_argument);
 }

@@ -1,0 +1,83 @@
+#include "sizing/cluster_lattices.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tetfront {
+
+ClusterLattices::ClusterLattices(std::span<const SpacingNode> clustering, const LatticeLayout& global,
+                                 std::size_t half_cells)
+    : origin_(global.origin),
+      inverse_{1.0 / global.intervals.x, 1.0 / global.intervals.y, 1.0 / global.intervals.z} {
+  for (int a = 0; a < 3; ++a) cells_[a] = std::max<std::size_t>(global.counts[a], 2) - 1;
+  node_levels_.push_back(0);
+  for (const SpacingNode& node : clustering) {
+    for (const LatticeLayout& layout : cluster_lattice_layouts(node, global, half_cells)) {
+      levels_.emplace_back(layout.origin, layout.counts, layout.intervals);
+      Box3 box;
+      box.add(layout.origin);
+      box.add(layout.far_corner());
+      boxes_.push_back(box);
+    }
+    node_levels_.push_back(static_cast<std::uint32_t>(levels_.size()));
+  }
+  if (levels_.empty()) return;
+
+  // Count, then fill, the nodes per global cell (the outermost level of each node).
+  const std::size_t cell_count = cells_[0] * cells_[1] * cells_[2];
+  cell_first_.assign(cell_count + 1, 0);
+  auto for_each_cell = [&](std::size_t node, auto&& visit) {
+    const std::uint32_t first = node_levels_[node], last = node_levels_[node + 1];
+    if (first == last) return;
+    const Box3& outer = boxes_[last - 1];
+    std::array<std::size_t, 3> lo{}, hi{};
+    for (int a = 0; a < 3; ++a) lo[a] = cell_axis(outer.lo[a], a), hi[a] = cell_axis(outer.hi[a], a);
+    for (std::size_t k = lo[2]; k <= hi[2]; ++k)
+      for (std::size_t j = lo[1]; j <= hi[1]; ++j)
+        for (std::size_t i = lo[0]; i <= hi[0]; ++i) visit((k * cells_[1] + j) * cells_[0] + i);
+  };
+  for (std::size_t n = 0; n < clustering.size(); ++n) for_each_cell(n, [&](std::size_t c) { ++cell_first_[c + 1]; });
+  for (std::size_t c = 0; c < cell_count; ++c) cell_first_[c + 1] += cell_first_[c];
+  cell_nodes_.resize(cell_first_[cell_count]);
+  std::vector<std::uint32_t> cursor(cell_first_.begin(), cell_first_.end() - 1);
+  for (std::size_t n = 0; n < clustering.size(); ++n)
+    for_each_cell(n, [&](std::size_t c) { cell_nodes_[cursor[c]++] = static_cast<std::uint32_t>(n); });
+}
+
+std::size_t ClusterLattices::points() const {
+  std::size_t total = 0;
+  for (const SpacingLattice& l : levels_) total += l.size();
+  return total;
+}
+
+std::size_t ClusterLattices::cell_axis(double coordinate, int axis) const {
+  const double u = std::floor((coordinate - origin_[axis]) * inverse_[axis]);
+  return static_cast<std::size_t>(std::clamp(u, 0.0, static_cast<double>(cells_[axis] - 1)));
+}
+
+std::size_t ClusterLattices::cell_of(const Vec3& p) const {
+  return (cell_axis(p.z, 2) * cells_[1] + cell_axis(p.y, 1)) * cells_[0] + cell_axis(p.x, 0);
+}
+
+const SpacingLattice* ClusterLattices::finest_containing(const Vec3& p) const {
+  if (levels_.empty()) return nullptr;
+  const std::size_t cell = cell_of(p);
+  const SpacingLattice* best = nullptr;
+  double best_interval = HUGE_VAL;
+  for (std::uint32_t e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
+    const std::uint32_t node = cell_nodes_[e];
+    for (std::uint32_t l = node_levels_[node]; l < node_levels_[node + 1]; ++l) {
+      const double interval = levels_[l].interval();
+      if (interval >= best_interval) break;  // this and the node's coarser levels: no finer
+      const Box3& b = boxes_[l];
+      if (p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z && p.z <= b.hi.z) {
+        best = &levels_[l];
+        best_interval = interval;
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace tetfront

@@ -1,0 +1,52 @@
+// ClusterLattices: the nested lattices of lattice_layout.hpp around every clustering node,
+// with an index that finds, in O(1 + nodes near p), the finest one containing a point.
+//
+// The index is a table over the cells of the global lattice: for each cell, the clustering
+// nodes whose outermost level overlaps it (CSR arrays, 4 bytes per global cell plus 4 per
+// entry). A query locates p's global cell (3 multiplications, clamped), then tests the levels
+// of the cell's nodes finest first, stopping at the first one no finer than the best found.
+// Ties between nodes (same interval): the node listed first in the deck. No allocation.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "geom/vec3.hpp"
+#include "sizing/lattice_layout.hpp"
+#include "sizing/spacing_lattice.hpp"
+#include "sizing/spacing_nodes.hpp"
+
+namespace tetfront {
+
+class ClusterLattices {
+ public:
+  ClusterLattices() = default;
+  // The levels of every node of `clustering` inside `global` (values 0: fill them through
+  // level()), each reaching `half_cells` intervals from its node.
+  ClusterLattices(std::span<const SpacingNode> clustering, const LatticeLayout& global, std::size_t half_cells);
+
+  bool empty() const { return levels_.empty(); }
+  std::size_t level_count() const { return levels_.size(); }
+  std::size_t points() const;
+  SpacingLattice& level(std::size_t i) { return levels_[i]; }
+  const SpacingLattice& level(std::size_t i) const { return levels_[i]; }
+
+  // The finest level whose (closed) box contains p, or nullptr when p is outside all levels.
+  const SpacingLattice* finest_containing(const Vec3& p) const;
+
+ private:
+  std::size_t cell_of(const Vec3& p) const;
+  std::size_t cell_axis(double coordinate, int axis) const;
+
+  std::vector<SpacingLattice> levels_;       // grouped by node, finest first within a node
+  std::vector<Box3> boxes_;                  // levels_[i]'s box
+  std::vector<std::uint32_t> node_levels_;   // node n's levels: [node_levels_[n], node_levels_[n + 1])
+  Vec3 origin_, inverse_;                    // global lattice origin and 1 / intervals
+  std::array<std::size_t, 3> cells_{1, 1, 1};
+  std::vector<std::uint32_t> cell_first_;    // CSR over global cells into cell_nodes_
+  std::vector<std::uint32_t> cell_nodes_;
+};
+
+}  // namespace tetfront
