@@ -29,6 +29,13 @@ struct InputLocation {
   std::optional<std::int64_t> element_id;    // 0-based id in the file's own numbering
 };
 
+// An InputLocation naming only a file (line and column unknown).
+inline InputLocation location_in(std::string file) {
+  InputLocation where;
+  where.file = std::move(file);
+  return where;
+}
+
 // Bad input: a deck or a mesh file the user has to fix. what() is the full one-line message
 // "file:line:col: message (hint)".
 class InputError : public std::runtime_error {

@@ -13,7 +13,8 @@ struct StageReport {
   std::string stage;                                    // "front", "seed", ...
   double seconds = 0.0;                                 // wall time, set by the pipeline
   std::vector<std::pair<std::string, double>> figures;  // name -> value, in the order added
-  std::vector<std::string> notes;                       // aggregated warnings, one line each
+  std::vector<std::string> notes;                       // remarks for the user (adjustments made,
+                                                        // aggregated warnings), one line each
   // Called by long stages with the fraction done in [0, 1]; may be empty. Never call it more
   // than a few hundred times per stage.
   std::function<void(double)> progress;

@@ -35,12 +35,6 @@ struct DeckMark {
   int column = 0;
 };
 
-// An InputLocation naming only a file (line and column unknown).
-inline InputLocation location_in(std::string file) {
-  InputLocation where;
-  where.file = std::move(file);
-  return where;
-}
 
 // ---------------------------------------------------------------------------------------------
 // domain: the volume to mesh

@@ -23,7 +23,7 @@ std::string system_reason(int error_number) { return std::strerror(error_number)
 }  // namespace
 
 WriteError::WriteError(const std::filesystem::path& target, std::string message)
-    : InputError(io_detail::file_location(target.string()), std::move(message)) {}
+    : InputError(location_in(target.string()), std::move(message)) {}
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
   if (target_.filename().empty()) throw WriteError(target_, "cannot write: the path names a folder, not a file");

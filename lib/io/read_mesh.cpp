@@ -25,7 +25,7 @@ TetMesh read_tet_mesh(const std::filesystem::path& path) {
     if (!ext.empty()) base.replace_extension();
     mesh = read_tetgen(base);
   } else {
-    throw InputError(io_detail::file_location(file), fmt::format("unknown tet mesh format '{}'", ext),
+    throw InputError(location_in(file), fmt::format("unknown tet mesh format '{}'", ext),
                      "known extensions: .msh .vtu .mesh .node .ele .face");
   }
   normalize_tags(mesh.tet_regions, mesh.region_names);

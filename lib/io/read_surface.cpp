@@ -29,7 +29,7 @@ SurfaceMesh read_surface(const std::filesystem::path& path) {
     surface.tags = std::move(mesh.boundary_tags);
     surface.tag_names = std::move(mesh.boundary_names);
   } else {
-    throw InputError(io_detail::file_location(file), fmt::format("unknown surface format '{}'", ext),
+    throw InputError(location_in(file), fmt::format("unknown surface format '{}'", ext),
                      "known extensions: .stl .obj .off .ply .mesh .msh");
   }
   normalize_tags(surface.tags, surface.tag_names);

@@ -65,12 +65,12 @@ void write_name_comments(TextSink& out, std::string_view kind, const std::vector
 MeshFormat format_from_path(const std::filesystem::path& path, std::string_view explicit_format) {
   if (!explicit_format.empty()) {
     if (const auto format = format_from_name(explicit_format)) return *format;
-    throw InputError(io_detail::file_location(path.string()), fmt::format("unknown mesh format '{}'", explicit_format),
+    throw InputError(location_in(path.string()), fmt::format("unknown mesh format '{}'", explicit_format),
                      fmt::format("known formats: {}", kKnownFormatNames));
   }
   if (const auto format = format_from_extension(path)) return *format;
   const std::string ext = io_detail::lower_extension(path);
-  throw InputError(io_detail::file_location(path.string()),
+  throw InputError(location_in(path.string()),
                    ext.empty() ? std::string("the output file has no extension")
                                : fmt::format("unknown mesh file extension '{}'", ext),
                    fmt::format("known extensions: {}", kKnownMeshExtensions));
@@ -111,7 +111,7 @@ void write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, Mesh
 
 void write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path, MeshFormat format) {
   if (format == MeshFormat::TetGen)
-    throw InputError(io_detail::file_location(path.string()), "TetGen files hold tet meshes, not surfaces",
+    throw InputError(location_in(path.string()), "TetGen files hold tet meshes, not surfaces",
                      "write the surface as .msh, .vtu or .mesh");
   const TagNames no_regions;
   write_view({surface.points, {}, {}, surface.triangles, surface.tags, &no_regions, &surface.tag_names}, path, format);

@@ -35,7 +35,7 @@ Outputs::Outputs(const deck::Deck& deck, const fs::path& output_dir) : deck_(dec
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) {
-    throw InputError(InputLocation{dir_.string()}, "cannot create the output folder: " + ec.message(),
+    throw InputError(location_in(dir_.string()), "cannot create the output folder: " + ec.message(),
                      "choose another folder with -o");
   }
 }
@@ -44,7 +44,7 @@ fs::path Outputs::dump_path(Stage stage) const {
   const fs::path folder = dir_ / "stages";
   std::error_code ec;
   fs::create_directories(folder, ec);
-  if (ec) throw InputError(InputLocation{folder.string()}, "cannot create the folder for --dump-stages: " + ec.message());
+  if (ec) throw InputError(location_in(folder.string()), "cannot create the folder for --dump-stages: " + ec.message());
   return folder / fmt::format("{:02}-{}.vtu", static_cast<int>(stage) + 1, stage_name(stage));
 }
 

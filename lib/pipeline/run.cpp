@@ -40,7 +40,7 @@ class StageRunner {
     std::string figures;
     for (const auto& [name, v] : report.figures) figures += fmt::format("{}{}={}", figures.empty() ? "" : ", ", name, format_figure(v));
     spdlog::info("{:<7} {:>8.3f} s  {}", stage_name(stage), report.seconds, figures);
-    for (const std::string& note : report.notes) spdlog::warn("{}: {}", stage_name(stage), note);
+    for (const std::string& note : report.notes) spdlog::info("{:<7} {}", stage_name(stage), note);
     result_.stages.push_back(std::move(report));
     result_.last_stage = stage;
     return value;

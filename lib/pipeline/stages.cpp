@@ -11,9 +11,8 @@
 #include "io/read_surface.hpp"
 #include "seed/seed_interior.hpp"
 #include "sizing/courant.hpp"
-#include "surface/check.hpp"
+#include "surface/prepare.hpp"
 #include "surface/shapes.hpp"
-#include "surface/weld.hpp"
 
 namespace tetfront::stages {
 namespace {
@@ -107,32 +106,12 @@ SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report) {
 }
 
 OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report) {
-  WeldReport weld;
-  const double tolerance = weld_tolerance_from_relative(surface, deck.domain.weld_tolerance_rel);
-  SurfaceMesh welded = weld_surface(surface, tolerance, weld);
-  welded.tag_names = surface.tag_names;
-  report.add("weld_tolerance", tolerance);
-  report.add("points_merged", static_cast<double>(weld.points_merged));
-  report.add("duplicate_facets_removed", static_cast<double>(weld.duplicate_facets_removed));
-  report.add("degenerate_facets_removed", static_cast<double>(weld.degenerate_facets_removed));
-  report.add("wall_facets_removed", static_cast<double>(weld.wall_facets_removed));
-  check_surface(welded);
-  OrderedSurface ordered = order_surface(welded);
-  ordered.mesh.tag_names = surface.tag_names;
-  std::size_t outer = 0, inner = 0;
-  for (const ShellInfo& shell : ordered.shells) (shell.kind == ShellKind::Outer ? outer : inner)++;
-  report.add("points", static_cast<double>(ordered.mesh.points.size()));
-  report.add("facets", static_cast<double>(ordered.mesh.triangles.size()));
-  report.add("facets_flipped", static_cast<double>(ordered.facets_flipped));
-  report.add("shells_outer", static_cast<double>(outer));
-  report.add("shells_inner", static_cast<double>(inner));
-  for (std::size_t s = 0; s < ordered.shells.size(); ++s) {
-    const ShellInfo& shell = ordered.shells[s];
-    spdlog::debug("order: shell {}: {} facets, {}, depth {}, genus {}, volume {:.9g}", s, shell.facet_count,
-                  to_string(shell.kind), shell.nesting_depth, shell.genus, shell.signed_volume);
-  }
-  report.add("enclosed_volume", enclosed_volume(ordered.mesh));
-  return ordered;
+  SurfaceOptions options;
+  options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
+  options.target_spacing = deck.sizing.default_spacing.value_or(0.0);
+  PreparedSurface prepared = prepare_surface(surface, options, report);
+  prepared.ordered.mesh.tag_names = surface.tag_names;
+  return std::move(prepared.ordered);
 }
 
 SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, StageReport& report) {
@@ -168,6 +147,8 @@ SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, Stage
   options.interpolation.points = sizing.interpolation.points;
   options.min_spacing = sizing.min_spacing.value_or(0.0);
   options.max_spacing = sizing.max_spacing.value_or(0.0);
+  // The coarse pass of section 3.1: the deck's interval, else the documented default (8 fine
+  // intervals of a quarter of the smallest spacing, i.e. twice the smallest spacing).
   if (deck.seeding.coarse_interval) options.coarse_interval = *deck.seeding.coarse_interval;
   return SizingField::build(ordered, clustering, regions, options, report);
 }

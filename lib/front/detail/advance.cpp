@@ -115,10 +115,9 @@ void Advancer::gather(Index face, const Vec3& centre, double radius, double leng
     if (squared_distance(x, centre) > radius2) return;
     for (Index done : checked_)
       if (done == q) return;
-    const double rho0 = radius_ratio_fast(c1, c3, c2, x);
-    if (rho0 <= 0.0) return;  // wrong side or flat in floating point: never a useful tet
-    // Future factors of the three new faces (as front faces: (P,c1,c2), (P,c3,c1), (P,c2,c3)).
-    double gamma = rho0;
+    if (orient3d(c1, c3, c2, x) != Orientation::Positive) return;  // not strictly on the inner side
+    // The paper's shape factor with the future tets' factors, for the deferral rule and the report.
+    double gamma = radius_ratio_fast(c1, c3, c2, x);
     const Index nf[3][2] = {{f[0], f[1]}, {f[2], f[0]}, {f[1], f[2]}};
     for (const auto& e : nf) {
       if (s_.on_front(q) && s_.find_face(q, e[0], e[1]) != kNoIndex) continue;  // closes: 1
@@ -126,28 +125,49 @@ void Advancer::gather(Index face, const Vec3& centre, double radius, double leng
     }
     candidates_.push_back({gamma, q});
   });
-  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
-    return a.gamma != b.gamma ? a.gamma > b.gamma : a.node < b.node;
-  });
+  // Sorted by id so that the Delaunay tournament below sees them in a fixed order.
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.node < b.node; });
+}
+
+std::size_t Advancer::delaunay_best(Index face) const {
+  // The candidate whose sphere through the face holds no other candidate: a scan that replaces
+  // the current best by any candidate strictly inside its sphere (exact insphere), ties to the
+  // lower id. With the face's points this is the gift-wrapping step of a Delaunay (constrained,
+  // once the validity test has removed the invisible candidates) tetrahedrization.
+  const TriangleIds f = s_.faces[face].v;
+  const Vec3& c1 = s_.points[f[0]];
+  const Vec3& c2 = s_.points[f[1]];
+  const Vec3& c3 = s_.points[f[2]];
+  std::size_t best = candidates_.size();
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    if (candidates_[i].node == kNoIndex) continue;
+    if (best == candidates_.size()) {
+      best = i;
+      continue;
+    }
+    const Orientation inside = insphere(c1, c3, c2, s_.points[candidates_[best].node], s_.points[candidates_[i].node]);
+    if (inside == Orientation::Positive) best = i;
+  }
+  return best;
 }
 
 Choice Advancer::best_candidate(Index face) {
   const auto c = s_.corners(face);
   const Vec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
-  const Vec3 normal = cross(c[1] - c[0], c[2] - c[0]);  // points away from the tet to build
-  const double normal_norm = norm(normal);
   const double edge = s_.face_mean_edge(face);
   const double h = s_.spacing(centroid);
   const double length = 0.5 * (edge + (h > 0.0 ? h : edge));
-  const Vec3 apex = normal_norm > 0.0 ? centroid - (kIdealHeight * length / normal_norm) * normal : centroid;
   double radius = s_.options.search_radius_factor * std::max(edge, h);
   checked_.clear();
   ++s_.counters.faces_tried;
   for (int growth = 0; growth <= s_.options.search_radius_growths; ++growth, radius *= 2.0) {
-    gather(face, apex, radius, length);
-    int budget = s_.options.max_candidates_checked;
-    for (const Candidate& cand : candidates_) {
-      if (budget-- <= 0) break;
+    gather(face, centroid, radius, length);
+    for (int budget = s_.options.max_candidates_checked; budget > 0; --budget) {
+      const std::size_t pick = delaunay_best(face);
+      if (pick == candidates_.size()) break;
+      const Candidate cand = candidates_[pick];
+      candidates_[pick].node = kNoIndex;  // tried
       ++s_.counters.candidates_examined;
       checked_.push_back(cand.node);
       switch (check_tet(face, cand.node)) {

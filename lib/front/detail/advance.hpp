@@ -41,6 +41,7 @@ class Advancer {
     Index node;
   };
   void gather(Index face, const Vec3& centre, double radius, double length);
+  std::size_t delaunay_best(Index face) const;  // index into candidates_, size() if none left
 
   FrontState& s_;
   std::vector<Candidate> candidates_;

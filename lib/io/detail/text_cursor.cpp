@@ -18,19 +18,19 @@ bool is_space(char c) { return is_blank(c) || c == '\n'; }
 std::string read_whole_file(const std::filesystem::path& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
-    throw InputError(io_detail::file_location(path.string()), "is a folder, not a mesh file");
+    throw InputError(location_in(path.string()), "is a folder, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const bool exists = std::filesystem::exists(path, error);
-    throw InputError(io_detail::file_location(path.string()), exists ? "cannot open the file for reading" : "file not found");
+    throw InputError(location_in(path.string()), exists ? "cannot open the file for reading" : "file not found");
   }
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(io_detail::file_location(path.string()), "cannot read the file");
+  if (size < 0) throw InputError(location_in(path.string()), "cannot read the file");
   in.seekg(0, std::ios::beg);
   std::string content(static_cast<std::size_t>(size), '\0');
   if (size > 0 && !in.read(content.data(), size))
-    throw InputError(io_detail::file_location(path.string()), "cannot read the file");
+    throw InputError(location_in(path.string()), "cannot read the file");
   return content;
 }
 
@@ -140,7 +140,7 @@ void TextCursor::check_count(std::uint64_t count, std::size_t min_bytes, std::st
 }
 
 InputLocation TextCursor::location() const {
-  InputLocation where = file_location(file_);
+  InputLocation where = location_in(file_);
   where.line = token_line_;
   where.column = token_column_;
   return where;

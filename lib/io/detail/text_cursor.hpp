@@ -22,11 +22,6 @@
 namespace tetfront::io_detail {
 
 // InputLocation builders (designated initializers that skip members warn under -Wextra).
-inline InputLocation file_location(std::string file) {
-  InputLocation where;
-  where.file = std::move(file);
-  return where;
-}
 inline InputLocation byte_location(std::string file, std::int64_t offset, std::optional<std::int64_t> element_id = {}) {
   InputLocation where;
   where.file = std::move(file);

@@ -1,0 +1,1 @@
+tetfront_add_test(mesh adjacency.cpp)
