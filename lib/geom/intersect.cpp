@@ -40,6 +40,19 @@
 namespace tetfront {
 namespace {
 
+// Orientation signs with coincident points settled without arithmetic: two elements of a mesh
+// share vertices, so asking on which side of a triangle's plane one of its own vertices lies is
+// the common case here, and an exact zero is what the floating-point filter can never certify:
+// without this every such call would take the slow exact path.
+int side(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  if (d == a || d == b || d == c || a == b || a == c || b == c) return 0;
+  return sign_of(orient3d(a, b, c, d));
+}
+int side2d(const Vec3& a, const Vec3& b, const Vec3& c, int axis) {
+  if (a == b || a == c || b == c) return 0;
+  return sign_of(orient2d_projected(a, b, c, axis));
+}
+
 // Where a point known to lie in a triangle's plane is, relative to the (closed) triangle.
 enum class Where { Outside, Interior, Edge, Vertex };
 
@@ -56,14 +69,14 @@ PlanarFrame planar_frame(const Triangle3& t) {
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&](int i, int j) { return std::fabs(n[i]) > std::fabs(n[j]); });
   for (int axis : order) {
-    const int s = sign_of(orient2d_projected(t[0], t[1], t[2], axis));
+    const int s = side2d(t[0], t[1], t[2], axis);
     if (s != 0) return {axis, s};
   }
   return {};
 }
 
 int orient2d(const PlanarFrame& f, const Vec3& a, const Vec3& b, const Vec3& c) {
-  return f.sign * sign_of(orient2d_projected(a, b, c, f.axis));
+  return f.sign * side2d(a, b, c, f.axis);
 }
 
 Where where_from_signs(int s0, int s1, int s2) {
@@ -79,9 +92,9 @@ Where locate_in_plane(const Vec3& x, const Triangle3& t, const PlanarFrame& f) {
 
 // Where segment pq crosses the plane of t; p and q must be strictly on opposite sides.
 Where locate_crossing(const Vec3& p, const Vec3& q, const Triangle3& t) {
-  const int s0 = sign_of(orient3d(p, q, t[0], t[1]));
-  const int s1 = sign_of(orient3d(p, q, t[1], t[2]));
-  const int s2 = sign_of(orient3d(p, q, t[2], t[0]));
+  const int s0 = side(p, q, t[0], t[1]);
+  const int s1 = side(p, q, t[1], t[2]);
+  const int s2 = side(p, q, t[2], t[0]);
   // The line pq is seen from one side: flip so that "inside" is all non-negative.
   const int flip = (s0 < 0 || s1 < 0 || s2 < 0) ? -1 : 1;
   return where_from_signs(flip * s0, flip * s1, flip * s2);
@@ -146,11 +159,11 @@ Contact coplanar_segment_triangle(const Vec3& p, const Vec3& q, const Triangle3&
 
 // Segment against a non-degenerate triangle with its frame.
 Contact segment_triangle(const Vec3& p, const Vec3& q, const Triangle3& t, const PlanarFrame& f) {
-  const int op = sign_of(orient3d(t[0], t[1], t[2], p));
+  const int op = side(t[0], t[1], t[2], p);
   if (p == q) return op != 0 ? Contact::Disjoint : contact_of_point(locate_in_plane(p, t, f));
   const int ip = vertex_index(p, t), iq = vertex_index(q, t);
   if (ip >= 0 && iq >= 0) return Contact::SharedEdge;
-  const int oq = sign_of(orient3d(t[0], t[1], t[2], q));
+  const int oq = side(t[0], t[1], t[2], q);
   if (op * oq > 0) return Contact::Disjoint;
   if (op * oq < 0) {
     switch (locate_crossing(p, q, t)) {
@@ -178,7 +191,7 @@ Contact touching_part_contact(const Triangle3& u, const int (&sides)[3], const T
 
 // Two non-degenerate coplanar triangles; f is t's frame (u is non-degenerate in it too).
 Contact coplanar_triangles(const Triangle3& t, const Triangle3& u, const PlanarFrame& f, int shared) {
-  const int u_sign = sign_of(orient2d_projected(u[0], u[1], u[2], f.axis));
+  const int u_sign = side2d(u[0], u[1], u[2], f.axis);
   const PlanarFrame fu{f.axis, u_sign};
   bool weak = false, strict = false;
   for (int pass = 0; pass < 2; ++pass) {
@@ -246,19 +259,25 @@ Contact classify_segment_triangle(const Segment3& s, const Triangle3& t) {
 }
 
 Contact classify_triangles(const Triangle3& t, const Triangle3& u) {
+  // Most pairs a mesher asks about lie strictly on one side of each other's plane: settle those
+  // with six filtered orientations before any planar work. (A zero-area triangle gives all
+  // zeros, so it never takes this exit and reaches its own rule below.)
+  int u_sides[3], t_sides[3];
+  for (int k = 0; k < 3; ++k) u_sides[k] = side(t[0], t[1], t[2], u[k]);
+  if (u_sides[0] == u_sides[1] && u_sides[1] == u_sides[2] && u_sides[0] != 0) return Contact::Disjoint;
+  for (int k = 0; k < 3; ++k) t_sides[k] = side(u[0], u[1], u[2], t[k]);
+  if (t_sides[0] == t_sides[1] && t_sides[1] == t_sides[2] && t_sides[0] != 0) return Contact::Disjoint;
+
   const PlanarFrame ft = planar_frame(t), fu = planar_frame(u);
   if (ft.axis < 0 || fu.axis < 0) return degenerate_contact(box_of({t[0], t[1], t[2]}), box_of({u[0], u[1], u[2]}));
   int shared = 0;
   for (const Vec3& v : u) shared += vertex_index(v, t) >= 0;
   if (shared == 3) return Contact::CoplanarOverlap;
 
-  int u_sides[3], t_sides[3];
-  for (int k = 0; k < 3; ++k) u_sides[k] = sign_of(orient3d(t[0], t[1], t[2], u[k]));
   if (u_sides[0] == 0 && u_sides[1] == 0 && u_sides[2] == 0) return coplanar_triangles(t, u, ft, shared);
   // Not coplanar: with a shared edge the planes meet in its line, and each triangle meets that
   // line in exactly the edge.
   if (shared == 2) return Contact::SharedEdge;
-  for (int k = 0; k < 3; ++k) t_sides[k] = sign_of(orient3d(u[0], u[1], u[2], t[k]));
   if (!has_positive(u_sides) || !has_negative(u_sides)) {
     if (!has_positive(u_sides) && !has_negative(u_sides)) return Contact::Disjoint;  // unreachable: coplanar
     if ((u_sides[0] != 0 && u_sides[1] != 0 && u_sides[2] != 0)) return Contact::Disjoint;
@@ -291,9 +310,9 @@ constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0
 bool face_separates(const Tetrahedron3& a, const Tetrahedron3& b) {
   for (const auto& f : kFaces) {
     const Vec3 &p = a[f[0]], &q = a[f[1]], &r = a[f[2]];
-    const int inner = sign_of(orient3d(p, q, r, a[f[3]]));
+    const int inner = side(p, q, r, a[f[3]]);
     bool all_outside = true;
-    for (const Vec3& v : b) all_outside = all_outside && inner * sign_of(orient3d(p, q, r, v)) <= 0;
+    for (const Vec3& v : b) all_outside = all_outside && inner * side(p, q, r, v) <= 0;
     if (all_outside) return true;
   }
   return false;

@@ -158,6 +158,7 @@ std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered,
   SeedOptions options;
   options.interval = deck.seeding.interval.value_or(0.0);
   options.boundary_clearance = deck.seeding.boundary_clearance;
+  options.random_seed = deck.seed;
   return seed_interior(ordered, sizing, options, report).nodes;
 }
 

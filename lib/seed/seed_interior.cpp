@@ -24,6 +24,8 @@ double seconds_since(Clock::time_point start) {
 
 void check_options(const SeedOptions& o) {
   if (!(o.interval >= 0.0 && std::isfinite(o.interval))) throw std::invalid_argument("seed: interval must be >= 0");
+  if (!(o.jitter_fraction >= 0.0 && o.jitter_fraction <= 0.4))
+    throw std::invalid_argument("seed: jitter_fraction must be in [0, 0.4]");
   if (!(o.exclusion_fraction > 0.0 && o.exclusion_fraction <= 2.0))
     throw std::invalid_argument("seed: exclusion_fraction must be in (0, 2]");
   if (!(o.boundary_clearance >= 0.0 && o.boundary_clearance <= 2.0))
@@ -119,6 +121,30 @@ SpacingRatioStats spacing_ratio_stats(const std::vector<Vec3>& surface_points, c
   return stats;
 }
 
+namespace {
+
+// A deterministic pseudo-random number in [-1, 1) from a key (splitmix64).
+double unit_noise(std::uint64_t key) {
+  key += 0x9E3779B97F4A7C15ull;
+  key = (key ^ (key >> 30)) * 0xBF58476D1CE4E5B9ull;
+  key = (key ^ (key >> 27)) * 0x94D049BB133111EBull;
+  key ^= key >> 31;
+  return static_cast<double>(key >> 11) * 0x1.0p-52 - 1.0;
+}
+
+// Moves a lattice point by up to jitter_fraction * delta per axis, from the point's lattice index
+// and the run's seed: the nodes keep the spacing but lose the lattice's exact coplanar and
+// cospherical configurations, which would otherwise send most predicate calls of the front to
+// their slow exact path and leave it ties to break.
+Vec3 jittered(const Vec3& p, std::uint64_t lattice_index, const SeedOptions& options, double delta) {
+  if (options.jitter_fraction <= 0.0) return p;
+  const double amplitude = options.jitter_fraction * delta;
+  const std::uint64_t key = lattice_index * 3 + (options.random_seed << 40);
+  return {p.x + amplitude * unit_noise(key), p.y + amplitude * unit_noise(key + 1), p.z + amplitude * unit_noise(key + 2)};
+}
+
+}  // namespace
+
 SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, const SeedOptions& options,
                          StageReport& report) {
   check_options(options);
@@ -172,8 +198,9 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
       const double s = field.spacing_at(p);
       if (points.any_within(p, alpha * s)) continue;
       if (clearance > 0.0 && facets.any_facet_within(p, clearance * s)) continue;
-      points.insert(p);
-      result.nodes.push_back(p);
+      const Vec3 node = jittered(p, k * columns + c, options, delta);
+      points.insert(node);
+      result.nodes.push_back(node);
       result.target_spacing.push_back(s);
     }
     if (k % progress_every == 0) report.report_progress(static_cast<double>(k + 1) / static_cast<double>(grid.n[2]));

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/stage_report.hpp"
@@ -35,6 +36,11 @@ struct SeedOptions {
                                      //   the field's minimum spacing / 3; range >= 0
   double exclusion_fraction = 0.95;  // radius of the empty sphere, as a fraction of the local
                                      //   spacing; range (0, 2]; 0.95 gives nn/target ~ 1
+  double jitter_fraction = 0.25;     // each node moves off its lattice point by up to this
+                                     //   fraction of delta per axis (deterministic, from
+                                     //   random_seed); range [0, 0.4]; 0 = on the lattice.
+                                     //   Safe: the clearance keeps nodes >= 1.5 delta inside
+  std::uint64_t random_seed = 1;     // seed of the jitter (the deck's `seed`)
   double boundary_clearance = 0.5;   // minimum distance to the surface facets, as a fraction
                                      //   of the local spacing; range [0, 2]
   double max_interrogation_points = 2.0e9;  // cap on the grid size; delta is enlarged (and a

@@ -101,7 +101,20 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   return crossing ? Verdict::Intersection : Verdict::Valid;
 }
 
-void Advancer::gather(Index face, const Vec3& centre, double radius, double length) {
+double Advancer::gamma(Index face, Index q, double length) const {
+  // The paper's shape factor with the future tets' factors: for the deferral rule and the report.
+  const TriangleIds f = s_.faces[face].v;
+  const Vec3& x = s_.points[q];
+  double gamma = radius_ratio_fast(s_.points[f[0]], s_.points[f[2]], s_.points[f[1]], x);
+  const Index nf[3][2] = {{f[0], f[1]}, {f[2], f[0]}, {f[1], f[2]}};
+  for (const auto& e : nf) {
+    if (s_.on_front(q) && s_.find_face(q, e[0], e[1]) != kNoIndex) continue;  // closes: 1
+    gamma *= future_ratio(x, s_.points[e[0]], s_.points[e[1]], length);
+  }
+  return gamma;
+}
+
+void Advancer::gather(Index face, const Vec3& centre, double radius) {
   candidates_.clear();
   const TriangleIds f = s_.faces[face].v;
   const Vec3& c1 = s_.points[f[0]];
@@ -116,14 +129,7 @@ void Advancer::gather(Index face, const Vec3& centre, double radius, double leng
     for (Index done : checked_)
       if (done == q) return;
     if (orient3d(c1, c3, c2, x) != Orientation::Positive) return;  // not strictly on the inner side
-    // The paper's shape factor with the future tets' factors, for the deferral rule and the report.
-    double gamma = radius_ratio_fast(c1, c3, c2, x);
-    const Index nf[3][2] = {{f[0], f[1]}, {f[2], f[0]}, {f[1], f[2]}};
-    for (const auto& e : nf) {
-      if (s_.on_front(q) && s_.find_face(q, e[0], e[1]) != kNoIndex) continue;  // closes: 1
-      gamma *= future_ratio(x, s_.points[e[0]], s_.points[e[1]], length);
-    }
-    candidates_.push_back({gamma, q});
+    candidates_.push_back({0.0, q});
   });
   // Sorted by id so that the Delaunay tournament below sees them in a fixed order.
   std::sort(candidates_.begin(), candidates_.end(),
@@ -162,7 +168,7 @@ Choice Advancer::best_candidate(Index face) {
   checked_.clear();
   ++s_.counters.faces_tried;
   for (int growth = 0; growth <= s_.options.search_radius_growths; ++growth, radius *= 2.0) {
-    gather(face, centroid, radius, length);
+    gather(face, centroid, radius);
     for (int budget = s_.options.max_candidates_checked; budget > 0; --budget) {
       const std::size_t pick = delaunay_best(face);
       if (pick == candidates_.size()) break;
@@ -172,7 +178,7 @@ Choice Advancer::best_candidate(Index face) {
       checked_.push_back(cand.node);
       switch (check_tet(face, cand.node)) {
         case Verdict::Valid:
-          return {cand.node, cand.gamma};
+          return {cand.node, gamma(face, cand.node, length)};
         case Verdict::WrongSide:
           ++s_.counters.rejected_wrong_side;
           break;

@@ -40,7 +40,8 @@ class Advancer {
     double gamma;
     Index node;
   };
-  void gather(Index face, const Vec3& centre, double radius, double length);
+  void gather(Index face, const Vec3& centre, double radius);
+  double gamma(Index face, Index q, double length) const;
   std::size_t delaunay_best(Index face) const;  // index into candidates_, size() if none left
 
   FrontState& s_;
