@@ -32,6 +32,12 @@ constexpr double kEps = 0x1p-53;  // half an ulp of 1: the unit roundoff of roun
 constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
 constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
+// The adaptive stages' bounds (Shewchuk 1997, section 4: o3derrboundB, o3derrboundC,
+// resulterrbound, isperrboundB).
+constexpr double kOrient3dBoundB = (3.0 + 28.0 * kEps) * kEps;
+constexpr double kOrient3dBoundC = (26.0 + 288.0 * kEps) * kEps;
+constexpr double kResultBound = (3.0 + 8.0 * kEps) * kEps;
+constexpr double kInsphereBoundB = (5.0 + 72.0 * kEps) * kEps;
 
 constexpr Orientation to_orientation(int s) {
   return s > 0 ? Orientation::Positive : (s < 0 ? Orientation::Negative : Orientation::Zero);
@@ -53,14 +59,146 @@ Expansion exact_det3(const ExactVec& u, const ExactVec& v, const ExactVec& w) {
   return u.x * minor_x + u.y * minor_y + u.z * minor_z;
 }
 
-[[gnu::noinline, gnu::cold]] Orientation orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c,
-                                                        const Vec3& d) {
-  return to_orientation(exact_det3(exact_difference(b, a), exact_difference(c, a), exact_difference(d, a)).sign());
+// A difference vector p - q as rounded values and their roundoffs: p - q == (x + xt, ...).
+struct DiffVec {
+  double x, y, z, xt, yt, zt;
+  bool exact() const { return xt == 0.0 && yt == 0.0 && zt == 0.0; }
+};
+
+DiffVec rounded_difference(const Vec3& p, const Vec3& q) {
+  DiffVec r;
+  detail::two_diff(p.x, q.x, r.x, r.xt);
+  detail::two_diff(p.y, q.y, r.y, r.yt);
+  detail::two_diff(p.z, q.z, r.z, r.zt);
+  return r;
+}
+
+// det[u; v; w] of the rounded values exactly, expanded along z: three 2x2 minors of
+// error-free products (4 components), scaled (8) and summed (24). h has room for 24.
+int det3_of_doubles(const DiffVec& u, const DiffVec& v, const DiffVec& w, double* h) {
+  double vw[4], wu[4], uv[4];
+  detail::two_by_two_minor(v.x, w.y, v.y, w.x, vw);
+  detail::two_by_two_minor(w.x, u.y, w.y, u.x, wu);
+  detail::two_by_two_minor(u.x, v.y, u.y, v.x, uv);
+  double t1[8], t2[8], t3[8], t12[16];
+  const int n1 = detail::scale_zeroelim(vw, 4, u.z, t1);
+  const int n2 = detail::scale_zeroelim(wu, 4, v.z, t2);
+  const int n3 = detail::scale_zeroelim(uv, 4, w.z, t3);
+  const int n12 = detail::sum_zeroelim(t1, n1, t2, n2, t12);
+  return detail::sum_zeroelim(t12, n12, t3, n3, h);
+}
+
+// Room for the stage-B insphere computation (about 30 KB of stack; no allocation). The
+// capacities are the worst cases before compression: a 3x3 minor has 24 components, a lift 6,
+// their product 2 * 6 * 24, the sum of four products four times that.
+struct InsphereScratch {
+  double minor[4][24];
+  double lift[4][6];
+  double product[4][288];
+  double spare[288];
+  double pair[2][576];
+  double result[1152];
+};
+
+// z-expansion of a 3x3 minor from three 2x2 (x, y) minors: p z1 + q z2 + r z3, compressed.
+int minor3(const double* p, double z1, const double* q, double z2, const double* r, double z3, double* h) {
+  double t1[8], t2[8], t3[8], t12[16];
+  const int n1 = detail::scale_zeroelim(p, 4, z1, t1);
+  const int n2 = detail::scale_zeroelim(q, 4, z2, t2);
+  const int n3 = detail::scale_zeroelim(r, 4, z3, t3);
+  const int n12 = detail::sum_zeroelim(t1, n1, t2, n2, t12);
+  const int n = detail::sum_zeroelim(t12, n12, t3, n3, h);
+  return detail::compress(h, n, h);
+}
+
+// |r|^2 exactly, compressed (room 6).
+int lift_of(const DiffVec& r, double* h) {
+  double xx[2], yy[2], zz[2], xy[4];
+  detail::square(r.x, xx[1], xx[0]);
+  detail::square(r.y, yy[1], yy[0]);
+  detail::square(r.z, zz[1], zz[0]);
+  // square() leaves zero low parts in place: drop them so the sums see clean expansions.
+  auto clean = [](double* e) { return e[0] == 0.0 ? (e[0] = e[1], e[1] != 0.0 ? 1 : 0) : (e[1] != 0.0 ? 2 : 1); };
+  const int nx = clean(xx), ny = clean(yy), nz = clean(zz);
+  const int nxy = detail::sum_zeroelim(xx, nx, yy, ny, xy);
+  const int n = detail::sum_zeroelim(xy, nxy, zz, nz, h);
+  return detail::compress(h, n, h);
+}
+
+// The lifted determinant (dlift abc - clift dab) + (blift cda - alift bcd) of the rounded
+// differences r[0..3] = a - e, ..., d - e, exactly, into s.result; returns its length.
+int lifted_det_of_doubles(const DiffVec (&r)[4], InsphereScratch& s) {
+  const DiffVec &a = r[0], &b = r[1], &c = r[2], &d = r[3];
+  double ab[4], bc[4], cd[4], da[4], ac[4], bd[4];
+  detail::two_by_two_minor(a.x, b.y, b.x, a.y, ab);
+  detail::two_by_two_minor(b.x, c.y, c.x, b.y, bc);
+  detail::two_by_two_minor(c.x, d.y, d.x, c.y, cd);
+  detail::two_by_two_minor(d.x, a.y, a.x, d.y, da);
+  detail::two_by_two_minor(a.x, c.y, c.x, a.y, ac);
+  detail::two_by_two_minor(b.x, d.y, d.x, b.y, bd);
+  int minor_len[4], lift_len[4], product_len[4];
+  minor_len[0] = minor3(bc, a.z, ac, -b.z, ab, c.z, s.minor[0]);  // abc
+  minor_len[1] = minor3(cd, b.z, bd, -c.z, bc, d.z, s.minor[1]);  // bcd
+  minor_len[2] = minor3(da, c.z, ac, d.z, cd, a.z, s.minor[2]);   // cda
+  minor_len[3] = minor3(ab, d.z, bd, a.z, da, b.z, s.minor[3]);   // dab
+  for (int k = 0; k < 4; ++k) lift_len[k] = lift_of(r[k], s.lift[k]);
+  // Terms: +dlift abc, -clift dab, +blift cda, -alift bcd (negate the lift of the minus terms).
+  const int lift_of_term[4] = {3, 2, 1, 0}, minor_of_term[4] = {0, 3, 2, 1};
+  for (int t = 0; t < 4; ++t) {
+    double* lift = s.lift[lift_of_term[t]];
+    const int nl = lift_len[lift_of_term[t]];
+    if (t % 2 == 1)
+      for (int k = 0; k < nl; ++k) lift[k] = -lift[k];
+    product_len[t] = detail::product_zeroelim(lift, nl, s.minor[minor_of_term[t]], minor_len[minor_of_term[t]],
+                                              s.product[t], s.spare);
+  }
+  const int n01 = detail::sum_zeroelim(s.product[0], product_len[0], s.product[1], product_len[1], s.pair[0]);
+  const int n23 = detail::sum_zeroelim(s.product[2], product_len[2], s.product[3], product_len[3], s.pair[1]);
+  return detail::sum_zeroelim(s.pair[0], n01, s.pair[1], n23, s.result);
+}
+
+// Full exact evaluation (stage D): the determinant of the exact coordinate differences, each a
+// two-component expansion. Reached only when a difference has a non-zero roundoff and the
+// cheaper stages could not decide.
+int det3_full_exact(const Vec3& u_to, const Vec3& u_from, const Vec3& v_to, const Vec3& v_from, const Vec3& w_to,
+                    const Vec3& w_from) {
+  return exact_det3(exact_difference(u_to, u_from), exact_difference(v_to, v_from), exact_difference(w_to, w_from))
+      .sign();
+}
+
+// The sign of det[u; v; w] for u = u_to - u_from etc., after the filter failed with the given
+// permanent (Shewchuk's orient3dadapt, stages B to D). Shared by orient3d and the edge pair:
+// both are 3x3 determinants of independent rounded differences, so the same bounds hold.
+int det3_adaptive(const Vec3& u_to, const Vec3& u_from, const Vec3& v_to, const Vec3& v_from, const Vec3& w_to,
+                  const Vec3& w_from, double permanent) {
+  const DiffVec u = rounded_difference(u_to, u_from);
+  const DiffVec v = rounded_difference(v_to, v_from);
+  const DiffVec w = rounded_difference(w_to, w_from);
+  // Stage B: the determinant of the rounded differences, exactly.
+  double exact[24];
+  const int n = det3_of_doubles(u, v, w, exact);
+  // Exact differences (Sterbenz: nearby points; lattices; integers): stage B is the answer.
+  if (u.exact() && v.exact() && w.exact()) return detail::expansion_sign(exact, n);
+  double det = detail::expansion_estimate(exact, n);
+  double bound = kOrient3dBoundB * permanent;
+  if (det >= bound || -det >= bound) return det > 0.0 ? 1 : -1;
+  // Stage C: first-order correction by the roundoffs of the differences.
+  bound = kOrient3dBoundC * permanent + kResultBound * std::fabs(det);
+  det += (u.z * ((v.x * w.yt + w.y * v.xt) - (v.y * w.xt + w.x * v.yt)) + u.zt * (v.x * w.y - v.y * w.x)) +
+         (v.z * ((w.x * u.yt + u.y * w.xt) - (w.y * u.xt + u.x * w.yt)) + v.zt * (w.x * u.y - w.y * u.x)) +
+         (w.z * ((u.x * v.yt + v.y * u.xt) - (u.y * v.xt + v.x * u.yt)) + w.zt * (u.x * v.y - u.y * v.x));
+  if (det >= bound || -det >= bound) return det > 0.0 ? 1 : -1;
+  return det3_full_exact(u_to, u_from, v_to, v_from, w_to, w_from);
+}
+
+[[gnu::noinline, gnu::cold]] Orientation orient3d_exact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                                                        double permanent) {
+  return to_orientation(det3_adaptive(b, a, c, a, d, a, permanent));
 }
 
 [[gnu::noinline, gnu::cold]] Orientation edge_pair_exact(const Vec3& p, const Vec3& q, const Vec3& r,
-                                                         const Vec3& s, const Vec3& x) {
-  return to_orientation(exact_det3(exact_difference(q, p), exact_difference(s, r), exact_difference(x, p)).sign());
+                                                         const Vec3& s, const Vec3& x, double permanent) {
+  return to_orientation(det3_adaptive(q, p, s, r, x, p, permanent));
 }
 
 [[gnu::noinline, gnu::cold]] Orientation orient2d_exact(double ai, double aj, double bi, double bj, double ci,
@@ -70,10 +208,10 @@ Expansion exact_det3(const ExactVec& u, const ExactVec& v, const ExactVec& w) {
   return to_orientation(det.sign());
 }
 
-// The 4x4 determinant D with rows (p - e, |p - e|^2) for p = a, b, c, d; insphere is -sign(D)
-// (D is positive for e inside when det[a-d, b-d, c-d] > 0, the opposite of our orient3d).
-[[gnu::noinline, gnu::cold]] Orientation insphere_exact(const Vec3& a, const Vec3& b, const Vec3& c,
-                                                        const Vec3& d, const Vec3& e) {
+// Stage D of insphere: the 4x4 determinant D with rows (p - e, |p - e|^2) for p = a, b, c, d
+// from the exact differences (two-component expansions); insphere is -sign(D) (D is positive
+// for e inside when det[a-d, b-d, c-d] > 0, the opposite of our orient3d).
+int insphere_full_exact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& e) {
   const ExactVec ra = exact_difference(a, e), rb = exact_difference(b, e);
   const ExactVec rc = exact_difference(c, e), rd = exact_difference(d, e);
   auto lift = [](const ExactVec& r) { return r.x * r.x + r.y * r.y + r.z * r.z; };
@@ -82,7 +220,25 @@ Expansion exact_det3(const ExactVec& u, const ExactVec& v, const ExactVec& w) {
   const Expansion cda = exact_det3(rc, rd, ra);
   const Expansion dab = exact_det3(rd, ra, rb);
   const Expansion det = (lift(rd) * abc - lift(rc) * dab) + (lift(rb) * cda - lift(ra) * bcd);
-  return -to_orientation(det.sign());
+  return -det.sign();
+}
+
+// insphere after the filter failed (Shewchuk's insphereadapt, stages B and D): the lifted
+// determinant of the rounded differences exactly; it is the answer when every difference is
+// exact, and settles the sign when it clears the stage-B bound; else stage D.
+[[gnu::noinline, gnu::cold]] Orientation insphere_exact(const Vec3& a, const Vec3& b, const Vec3& c,
+                                                        const Vec3& d, const Vec3& e, double permanent) {
+  const DiffVec r[4] = {rounded_difference(a, e), rounded_difference(b, e), rounded_difference(c, e),
+                        rounded_difference(d, e)};
+  InsphereScratch scratch;
+  const int n = lifted_det_of_doubles(r, scratch);
+  const double* det = scratch.result;
+  if (r[0].exact() && r[1].exact() && r[2].exact() && r[3].exact())
+    return to_orientation(-detail::expansion_sign(det, n));
+  const double estimate = detail::expansion_estimate(det, n);
+  const double bound = kInsphereBoundB * permanent;
+  if (estimate >= bound || -estimate >= bound) return estimate > 0.0 ? Orientation::Negative : Orientation::Positive;
+  return to_orientation(insphere_full_exact(a, b, c, d, e));
 }
 
 // Filtered 3x3 determinant of three difference vectors; permanent returned alongside.
@@ -115,7 +271,7 @@ Orientation orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
       det3_with_permanent(b.x - a.x, b.y - a.y, b.z - a.z, c.x - a.x, c.y - a.y, c.z - a.z, d.x - a.x, d.y - a.y, d.z - a.z);
   const int s = certified_sign(f.value, kOrient3dBound * f.permanent);
   if (s != 0) [[likely]] return static_cast<Orientation>(s);
-  return orient3d_exact(a, b, c, d);
+  return orient3d_exact(a, b, c, d, f.permanent);
 }
 
 Orientation orient3d_edge_pair(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, const Vec3& x) {
@@ -123,7 +279,7 @@ Orientation orient3d_edge_pair(const Vec3& p, const Vec3& q, const Vec3& r, cons
       det3_with_permanent(q.x - p.x, q.y - p.y, q.z - p.z, s.x - r.x, s.y - r.y, s.z - r.z, x.x - p.x, x.y - p.y, x.z - p.z);
   const int sign = certified_sign(f.value, kOrient3dBound * f.permanent);
   if (sign != 0) [[likely]] return static_cast<Orientation>(sign);
-  return edge_pair_exact(p, q, r, s, x);
+  return edge_pair_exact(p, q, r, s, x, f.permanent);
 }
 
 Orientation orient2d_projected(const Vec3& a, const Vec3& b, const Vec3& c, int drop_axis) {
@@ -174,7 +330,7 @@ Orientation insphere(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
   const double permanent = dlift * abc_abs + clift * dab_abs + blift * cda_abs + alift * bcd_abs;
   const int s = certified_sign(det, kInsphereBound * permanent);
   if (s != 0) [[likely]] return static_cast<Orientation>(-s);
-  return insphere_exact(a, b, c, d, e);
+  return insphere_exact(a, b, c, d, e, permanent);
 }
 
 double orient3d_fast(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
