@@ -44,13 +44,16 @@ namespace tetfront {
 using SpacingFn = std::function<double(const Vec3&)>;
 
 struct FrontOptions {
-  // Radius of the candidate ball around a face's ideal apex, as a multiple of the face's
-  // reference length L = max(mean edge, spacing at its centroid). Unit: 1. Default 1.6,
-  // range [0.5, 10]. Larger finds more candidates (slower, rarely better).
-  double search_radius_factor = 1.6;
-  // How many times the ball is doubled for a face that found no valid candidate, before the
-  // face is deferred. Default 2, range [0, 6].
-  int search_radius_growths = 2;
+  // Radius of the first candidate ball around a face's centroid, as a multiple of the face's
+  // reference length L = max(mean edge, spacing at its centroid). Unit: 1. Default 0.8, range
+  // [0.5, 10]. The ball is widened to hold the sphere of the chosen tet, so that the choice is
+  // the Delaunay one among all nodes, not only among those gathered: this sets speed, not the
+  // result (up to the cap below).
+  double search_radius_factor = 0.8;
+  // The ball may grow to search_radius_factor * 2^search_radius_growths * L, for the Delaunay
+  // test above and for a face with no valid candidate before it is deferred. Default 3, range
+  // [0, 6].
+  int search_radius_growths = 3;
   // At most this many candidates (best gamma first) get the exact validity checks per ball.
   // Default 64, range [1, 4096].
   int max_candidates_checked = 64;

@@ -258,15 +258,44 @@ Contact classify_segment_triangle(const Segment3& s, const Triangle3& t) {
   return segment_triangle(s[0], s[1], t, f);
 }
 
+namespace {
+
+// When every vertex of `a` that is not shared with `b` lies strictly on one side of b's plane,
+// `a` meets that plane only in its shared vertices, which are vertices of b too: the contact is
+// decided (Disjoint, SharedVertex or SharedEdge by the number shared). Returns false otherwise.
+// A zero-area b gives only zero sides, so it never decides here.
+bool one_sided_contact(const int sides[3], const bool shared[3], Contact& contact) {
+  int sign = 0, count = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (shared[k]) {
+      ++count;
+      continue;
+    }
+    if (sides[k] == 0 || (sign != 0 && sides[k] != sign)) return false;
+    sign = sides[k];
+  }
+  if (count == 3) return false;
+  contact = count == 0 ? Contact::Disjoint : (count == 1 ? Contact::SharedVertex : Contact::SharedEdge);
+  return true;
+}
+
+}  // namespace
+
 Contact classify_triangles(const Triangle3& t, const Triangle3& u) {
-  // Most pairs a mesher asks about lie strictly on one side of each other's plane: settle those
-  // with six filtered orientations before any planar work. (A zero-area triangle gives all
-  // zeros, so it never takes this exit and reaches its own rule below.)
+  // Most pairs a mesher asks about are mesh neighbours that lie on one side of each other's
+  // plane but for their shared vertices: settle those with at most six filtered orientations
+  // before any planar work.
+  bool u_shared[3], t_shared[3];
+  for (int k = 0; k < 3; ++k) {
+    u_shared[k] = vertex_index(u[k], t) >= 0;
+    t_shared[k] = vertex_index(t[k], u) >= 0;
+  }
   int u_sides[3], t_sides[3];
-  for (int k = 0; k < 3; ++k) u_sides[k] = side(t[0], t[1], t[2], u[k]);
-  if (u_sides[0] == u_sides[1] && u_sides[1] == u_sides[2] && u_sides[0] != 0) return Contact::Disjoint;
-  for (int k = 0; k < 3; ++k) t_sides[k] = side(u[0], u[1], u[2], t[k]);
-  if (t_sides[0] == t_sides[1] && t_sides[1] == t_sides[2] && t_sides[0] != 0) return Contact::Disjoint;
+  Contact decided = Contact::Disjoint;
+  for (int k = 0; k < 3; ++k) u_sides[k] = u_shared[k] ? 0 : side(t[0], t[1], t[2], u[k]);
+  if (one_sided_contact(u_sides, u_shared, decided)) return decided;
+  for (int k = 0; k < 3; ++k) t_sides[k] = t_shared[k] ? 0 : side(u[0], u[1], u[2], t[k]);
+  if (one_sided_contact(t_sides, t_shared, decided)) return decided;
 
   const PlanarFrame ft = planar_frame(t), fu = planar_frame(u);
   if (ft.axis < 0 || fu.axis < 0) return degenerate_contact(box_of({t[0], t[1], t[2]}), box_of({u[0], u[1], u[2]}));

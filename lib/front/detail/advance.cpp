@@ -158,6 +158,20 @@ std::size_t Advancer::delaunay_best(Index face) const {
   return best;
 }
 
+namespace {
+
+// How far from `centre` the circumsphere of (a, b, c, d) reaches: |circumcentre - centre| + R, in
+// floating point (it only sizes a search). Infinite for a flat tet.
+double sphere_reach(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& centre) {
+  const Vec3 u = b - a, v = c - a, w = d - a;
+  const double det = 2.0 * dot(u, cross(v, w));
+  if (det == 0.0) return HUGE_VAL;
+  const Vec3 offset = (squared_norm(u) * cross(v, w) + squared_norm(v) * cross(w, u) + squared_norm(w) * cross(u, v)) / det;
+  return distance(a + offset, centre) + norm(offset);
+}
+
+}  // namespace
+
 Choice Advancer::best_candidate(Index face) {
   const auto c = s_.corners(face);
   const Vec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
@@ -165,14 +179,25 @@ Choice Advancer::best_candidate(Index face) {
   const double h = s_.spacing(centroid);
   const double length = 0.5 * (edge + (h > 0.0 ? h : edge));
   double radius = s_.options.search_radius_factor * std::max(edge, h);
+  const double max_radius = std::ldexp(radius, s_.options.search_radius_growths);
   checked_.clear();
   ++s_.counters.faces_tried;
-  for (int growth = 0; growth <= s_.options.search_radius_growths; ++growth, radius *= 2.0) {
+  for (;;) {
     gather(face, centroid, radius);
+    bool widened = false;
     for (int budget = s_.options.max_candidates_checked; budget > 0; --budget) {
       const std::size_t pick = delaunay_best(face);
       if (pick == candidates_.size()) break;
       const Candidate cand = candidates_[pick];
+      // The pick is the Delaunay choice among all nodes, not only among those gathered, when its
+      // sphere lies inside the searched ball: otherwise search the ball that holds the sphere.
+      // A choice that is Delaunay only locally is what jams a gift-wrapping front.
+      const double reach = sphere_reach(c[0], c[2], c[1], s_.points[cand.node], centroid);
+      if (reach > radius && radius < max_radius) {
+        radius = std::min(max_radius, 1.01 * reach);
+        widened = true;
+        break;
+      }
       candidates_[pick].node = kNoIndex;  // tried
       ++s_.counters.candidates_examined;
       checked_.push_back(cand.node);
@@ -190,8 +215,10 @@ Choice Advancer::best_candidate(Index face) {
           break;
       }
     }
+    if (widened) continue;
+    if (radius >= max_radius) return {};
+    radius = std::min(max_radius, 2.0 * radius);
   }
-  return {};
 }
 
 }  // namespace tetfront::front_detail
