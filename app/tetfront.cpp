@@ -114,6 +114,10 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Validate a tet mesh: orientation, conformity, boundary, volume, overlaps");
   check->add_option("mesh", mesh_file, "Mesh file (.msh, .vtu, .mesh, .node/.ele)")->required();
   check->add_option("--surface", surface_file, "The surface the mesh must be bounded by, exactly");
+  double match_tolerance = 0.0;
+  check->add_option("--tolerance", match_tolerance,
+                    "Match surface points within this fraction of the bounding-box diagonal (default 0: bit-exact)")
+      ->check(CLI::Range(0.0, 1e-3));
   bool skip_overlaps = false;
   check->add_flag("--no-overlaps", skip_overlaps, "Skip the pairwise overlap test (implied by the others)");
 
@@ -157,7 +161,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*check) {
-      const CheckOutcome outcome = check_mesh_file(mesh_file, surface_file, !skip_overlaps);
+      const CheckOutcome outcome = check_mesh_file(mesh_file, surface_file, !skip_overlaps, match_tolerance);
       std::fputs(outcome.text.c_str(), stdout);
       return outcome.valid ? 0 : static_cast<int>(ExitCode::CheckFailed);
     }

@@ -22,12 +22,14 @@ void write_text_file(const fs::path& file, const std::string& text) {
 }
 }  // namespace
 
-CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_file, bool check_overlaps) {
+CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_file, bool check_overlaps,
+                             double match_tolerance_rel) {
   const TetMesh mesh = read_tet_mesh(mesh_file);
   std::optional<SurfaceMesh> surface;
   if (!surface_file.empty()) surface = read_surface(surface_file);
   ValidateOptions options;
   options.check_overlaps = check_overlaps;
+  options.surface_match_tolerance_rel = match_tolerance_rel;
   const ValidationReport report = validate_mesh(mesh, surface ? &*surface : nullptr, options);
   CheckOutcome outcome;
   outcome.valid = report.valid();

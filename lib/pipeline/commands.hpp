@@ -14,7 +14,7 @@ struct CheckOutcome {
 
 // Reads a tet mesh (and optionally the surface it must be bounded by) and validates it.
 CheckOutcome check_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& surface_file,
-                             bool check_overlaps);
+                             bool check_overlaps, double match_tolerance_rel = 0.0);
 
 // Quality statistics of a mesh file as a table; writes JSON and SVG where paths are given.
 std::string quality_of_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& json_file,

@@ -205,16 +205,52 @@ std::vector<TriangleIds> check_faces(const TetMesh& mesh, DefectLog& log, Valida
 }
 
 // Check 5: the given surface's facets are exactly the mesh boundary faces.
+// Matches each unmatched surface point to the nearest mesh point within `tolerance` (absolute),
+// through a hash of cells of that size: for files written by other tools with fewer digits.
+void match_within(const std::vector<Vec3>& mesh_points, const std::vector<Vec3>& surface_points, double tolerance,
+                  std::vector<Index>& to_mesh) {
+  using Cell = std::array<std::int64_t, 3>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      return static_cast<std::size_t>((c[0] * 73856093) ^ (c[1] * 19349663) ^ (c[2] * 83492791));
+    }
+  };
+  const auto cell_of = [tolerance](const Vec3& p) {
+    return Cell{static_cast<std::int64_t>(std::floor(p.x / tolerance)), static_cast<std::int64_t>(std::floor(p.y / tolerance)),
+                static_cast<std::int64_t>(std::floor(p.z / tolerance))};
+  };
+  std::unordered_map<Cell, std::vector<Index>, CellHash> cells;
+  for (Index p = 0; p < mesh_points.size(); ++p) cells[cell_of(mesh_points[p])].push_back(p);
+  for (Index p = 0; p < surface_points.size(); ++p) {
+    if (to_mesh[p] != kNoPoint) continue;
+    const Cell c = cell_of(surface_points[p]);
+    double best = tolerance * tolerance;
+    for (std::int64_t dz = -1; dz <= 1; ++dz)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (Index q : it->second) {
+            const double d2 = squared_distance(mesh_points[q], surface_points[p]);
+            if (d2 <= best) best = d2, to_mesh[p] = q;
+          }
+        }
+  }
+}
+
 void check_against_surface(const TetMesh& mesh, const SurfaceMesh& surface,
-                           const std::vector<TriangleIds>& one_tet_faces, DefectLog& log) {
+                           const std::vector<TriangleIds>& one_tet_faces, double match_tolerance, DefectLog& log) {
   std::unordered_map<std::array<std::uint64_t, 3>, Index, PointBitsHash> by_bits;
   by_bits.reserve(mesh.points.size());
   for (Index p = 0; p < mesh.points.size(); ++p) by_bits.emplace(point_bits(mesh.points[p]), p);
   std::vector<Index> to_mesh(surface.points.size(), kNoPoint);
+  bool all_found = true;
   for (Index p = 0; p < surface.points.size(); ++p) {
     const auto it = by_bits.find(point_bits(surface.points[p]));
     if (it != by_bits.end()) to_mesh[p] = it->second;
+    all_found = all_found && it != by_bits.end();
   }
+  if (!all_found && match_tolerance > 0.0) match_within(mesh.points, surface.points, match_tolerance, to_mesh);
   std::vector<FaceKey> surface_keys;
   surface_keys.reserve(surface.triangles.size());
   for (Index f = 0; f < surface.triangles.size(); ++f) {
@@ -286,7 +322,9 @@ ValidationReport validate_mesh(const TetMesh& mesh, const SurfaceMesh* surface, 
   check_duplicate_tets(mesh, log);
   const std::vector<TriangleIds> one_tet_faces = check_faces(mesh, log, report);
   if (surface != nullptr) {
-    check_against_surface(mesh, *surface, one_tet_faces, log);
+    Box3 box;
+    for (const Vec3& p : mesh.points) box.add(p);
+    check_against_surface(mesh, *surface, one_tet_faces, options.surface_match_tolerance_rel * box.diagonal(), log);
   }
   check_points(mesh, log);
 

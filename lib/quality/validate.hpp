@@ -10,7 +10,8 @@
 //   4. the stored boundary triangles are exactly the faces used by one tet, with the same
 //      orientation (a flipped stored face, or a one-tet face not stored, is a hole or a gap);
 //   5. with a surface: its triangles are exactly the mesh's one-tet faces (points matched by
-//      bit-equal coordinates; orientation not compared, since input files are often unordered);
+//      bit-equal coordinates, or within a tolerance if asked; orientation not compared, since
+//      input files are often unordered);
 //   6. no duplicated points, no unused points;
 //   7. the tet volumes sum to the volume enclosed by the boundary to 1e-9 relative;
 //   8. no two tets that do not share a face overlap (exact, pairs found through a uniform grid
@@ -61,6 +62,10 @@ struct Defect {
 struct ValidateOptions {
   bool check_overlaps = true;     // run check 8
   double volume_tolerance_rel = 1e-9;
+  // Check 5 matches surface points to mesh points by bit-equal coordinates; a tolerance > 0
+  // (relative to the mesh's bounding-box diagonal) also accepts the nearest point within it, for
+  // meshes written by tools that print fewer digits than a double needs. Default 0, range [0, 1e-3].
+  double surface_match_tolerance_rel = 0.0;
   std::size_t max_defects_per_kind = 20;  // defects listed per kind; all are counted
 };
 

@@ -143,3 +143,15 @@ TEST_CASE("validate_mesh: out-of-range point ids stop the check with the element
   CHECK(r.count(DefectKind::PointIdOutOfRange) == 1);
   CHECK(reports(r, DefectKind::PointIdOutOfRange, 3));
 }
+
+TEST_CASE("validate_mesh: surface points written with fewer digits match within a tolerance", "[quality][validate]") {
+  const TetMesh mesh = test::box_mesh(2);
+  SurfaceMesh surface = boundary_surface(mesh);
+  for (Vec3& p : surface.points) p += Vec3{1e-12, -1e-12, 1e-12};  // as if printed with 12 digits
+  CHECK(validate_mesh(mesh, &surface).count(DefectKind::SurfacePointMissing) > 0);
+  ValidateOptions options;
+  options.surface_match_tolerance_rel = 1e-9;
+  const ValidationReport r = validate_mesh(mesh, &surface, options);
+  INFO(r.summary());
+  CHECK(r.valid());
+}
