@@ -33,15 +33,21 @@ constexpr double kOrient2dBound = (3.0 + 16.0 * kEps) * kEps;
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEps) * kEps;
 constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
 // The adaptive stages' bounds (Shewchuk 1997, section 4: o3derrboundB, o3derrboundC,
-// resulterrbound, isperrboundB).
+// resulterrbound, isperrboundB, isperrboundC). The C bounds are second order in eps: stage C
+// adds the first-order effect of the difference roundoffs (each relatively eps) to the exact B.
 constexpr double kOrient3dBoundB = (3.0 + 28.0 * kEps) * kEps;
-constexpr double kOrient3dBoundC = (26.0 + 288.0 * kEps) * kEps;
+constexpr double kOrient3dBoundC = (26.0 + 288.0 * kEps) * kEps * kEps;
 constexpr double kResultBound = (3.0 + 8.0 * kEps) * kEps;
 constexpr double kInsphereBoundB = (5.0 + 72.0 * kEps) * kEps;
+constexpr double kInsphereBoundC = (71.0 + 1408.0 * kEps) * kEps * kEps;
 
 constexpr Orientation to_orientation(int s) {
   return s > 0 ? Orientation::Positive : (s < 0 ? Orientation::Negative : Orientation::Zero);
 }
+
+// -1, 0 or +1. A stage's bound is zero when every monomial of the rounded differences is zero,
+// and then the value it certifies is exactly zero.
+constexpr int sign_of_value(double v) { return int(v > 0.0) - int(v < 0.0); }
 
 struct ExactVec {
   Expansion x, y, z;
@@ -98,14 +104,17 @@ struct InsphereScratch {
   double spare[288];
   double pair[2][576];
   double result[1152];
+  // The largest component of each 2x2 (x, y) minor: ab, bc, cd, da, ac, bd (for stage C).
+  double ab3, bc3, cd3, da3, ac3, bd3;
 };
 
 // z-expansion of a 3x3 minor from three 2x2 (x, y) minors: p z1 + q z2 + r z3, compressed.
+// The 2x2 minors come compressed (length in index 4 of each 5-slot array).
 int minor3(const double* p, double z1, const double* q, double z2, const double* r, double z3, double* h) {
   double t1[8], t2[8], t3[8], t12[16];
-  const int n1 = detail::scale_zeroelim(p, 4, z1, t1);
-  const int n2 = detail::scale_zeroelim(q, 4, z2, t2);
-  const int n3 = detail::scale_zeroelim(r, 4, z3, t3);
+  const int n1 = detail::scale_zeroelim(p, static_cast<int>(p[4]), z1, t1);
+  const int n2 = detail::scale_zeroelim(q, static_cast<int>(q[4]), z2, t2);
+  const int n3 = detail::scale_zeroelim(r, static_cast<int>(r[4]), z3, t3);
   const int n12 = detail::sum_zeroelim(t1, n1, t2, n2, t12);
   const int n = detail::sum_zeroelim(t12, n12, t3, n3, h);
   return detail::compress(h, n, h);
@@ -129,13 +138,15 @@ int lift_of(const DiffVec& r, double* h) {
 // differences r[0..3] = a - e, ..., d - e, exactly, into s.result; returns its length.
 int lifted_det_of_doubles(const DiffVec (&r)[4], InsphereScratch& s) {
   const DiffVec &a = r[0], &b = r[1], &c = r[2], &d = r[3];
-  double ab[4], bc[4], cd[4], da[4], ac[4], bd[4];
+  double ab[5], bc[5], cd[5], da[5], ac[5], bd[5];
   detail::two_by_two_minor(a.x, b.y, b.x, a.y, ab);
   detail::two_by_two_minor(b.x, c.y, c.x, b.y, bc);
   detail::two_by_two_minor(c.x, d.y, d.x, c.y, cd);
   detail::two_by_two_minor(d.x, a.y, a.x, d.y, da);
   detail::two_by_two_minor(a.x, c.y, c.x, a.y, ac);
   detail::two_by_two_minor(b.x, d.y, d.x, b.y, bd);
+  s.ab3 = ab[3], s.bc3 = bc[3], s.cd3 = cd[3], s.da3 = da[3], s.ac3 = ac[3], s.bd3 = bd[3];
+  for (double* m : {ab, bc, cd, da, ac, bd}) m[4] = detail::compress(m, 4, m);
   int minor_len[4], lift_len[4], product_len[4];
   minor_len[0] = minor3(bc, a.z, ac, -b.z, ab, c.z, s.minor[0]);  // abc
   minor_len[1] = minor3(cd, b.z, bd, -c.z, bc, d.z, s.minor[1]);  // bcd
@@ -151,6 +162,7 @@ int lifted_det_of_doubles(const DiffVec (&r)[4], InsphereScratch& s) {
       for (int k = 0; k < nl; ++k) lift[k] = -lift[k];
     product_len[t] = detail::product_zeroelim(lift, nl, s.minor[minor_of_term[t]], minor_len[minor_of_term[t]],
                                               s.product[t], s.spare);
+    product_len[t] = detail::compress(s.product[t], product_len[t], s.product[t]);
   }
   const int n01 = detail::sum_zeroelim(s.product[0], product_len[0], s.product[1], product_len[1], s.pair[0]);
   const int n23 = detail::sum_zeroelim(s.product[2], product_len[2], s.product[3], product_len[3], s.pair[1]);
@@ -181,13 +193,13 @@ int det3_adaptive(const Vec3& u_to, const Vec3& u_from, const Vec3& v_to, const 
   if (u.exact() && v.exact() && w.exact()) return detail::expansion_sign(exact, n);
   double det = detail::expansion_estimate(exact, n);
   double bound = kOrient3dBoundB * permanent;
-  if (det >= bound || -det >= bound) return det > 0.0 ? 1 : -1;
+  if (det >= bound || -det >= bound) return sign_of_value(det);
   // Stage C: first-order correction by the roundoffs of the differences.
   bound = kOrient3dBoundC * permanent + kResultBound * std::fabs(det);
   det += (u.z * ((v.x * w.yt + w.y * v.xt) - (v.y * w.xt + w.x * v.yt)) + u.zt * (v.x * w.y - v.y * w.x)) +
          (v.z * ((w.x * u.yt + u.y * w.xt) - (w.y * u.xt + u.x * w.yt)) + v.zt * (w.x * u.y - w.y * u.x)) +
          (w.z * ((u.x * v.yt + v.y * u.xt) - (u.y * v.xt + v.x * u.yt)) + w.zt * (u.x * v.y - u.y * v.x));
-  if (det >= bound || -det >= bound) return det > 0.0 ? 1 : -1;
+  if (det >= bound || -det >= bound) return sign_of_value(det);
   return det3_full_exact(u_to, u_from, v_to, v_from, w_to, w_from);
 }
 
@@ -223,21 +235,54 @@ int insphere_full_exact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
   return -det.sign();
 }
 
-// insphere after the filter failed (Shewchuk's insphereadapt, stages B and D): the lifted
+// Stage C of insphere: the first-order effect of the difference roundoffs on the lifted
+// determinant, in doubles (Shewchuk's insphereadapt, the same grouping as his so that his
+// isperrboundC applies).
+double insphere_first_order_tails(const DiffVec (&r)[4], const InsphereScratch& s) {
+  const double aex = r[0].x, aey = r[0].y, aez = r[0].z, aext = r[0].xt, aeyt = r[0].yt, aezt = r[0].zt;
+  const double bex = r[1].x, bey = r[1].y, bez = r[1].z, bext = r[1].xt, beyt = r[1].yt, bezt = r[1].zt;
+  const double cex = r[2].x, cey = r[2].y, cez = r[2].z, cext = r[2].xt, ceyt = r[2].yt, cezt = r[2].zt;
+  const double dex = r[3].x, dey = r[3].y, dez = r[3].z, dext = r[3].xt, deyt = r[3].yt, dezt = r[3].zt;
+  const double ab3 = s.ab3, bc3 = s.bc3, cd3 = s.cd3, da3 = s.da3, ac3 = s.ac3, bd3 = s.bd3;
+  const double abeps = (aex * beyt + bey * aext) - (aey * bext + bex * aeyt);
+  const double bceps = (bex * ceyt + cey * bext) - (bey * cext + cex * beyt);
+  const double cdeps = (cex * deyt + dey * cext) - (cey * dext + dex * ceyt);
+  const double daeps = (dex * aeyt + aey * dext) - (dey * aext + aex * deyt);
+  const double aceps = (aex * ceyt + cey * aext) - (aey * cext + cex * aeyt);
+  const double bdeps = (bex * deyt + dey * bext) - (bey * dext + dex * beyt);
+  return (((bex * bex + bey * bey + bez * bez) *
+               ((cez * daeps + dez * aceps + aez * cdeps) + (cezt * da3 + dezt * ac3 + aezt * cd3)) +
+           (dex * dex + dey * dey + dez * dez) *
+               ((aez * bceps - bez * aceps + cez * abeps) + (aezt * bc3 - bezt * ac3 + cezt * ab3))) -
+          ((aex * aex + aey * aey + aez * aez) *
+               ((bez * cdeps - cez * bdeps + dez * bceps) + (bezt * cd3 - cezt * bd3 + dezt * bc3)) +
+           (cex * cex + cey * cey + cez * cez) *
+               ((dez * abeps + aez * bdeps + bez * daeps) + (dezt * ab3 + aezt * bd3 + bezt * da3)))) +
+         2.0 * (((bex * bext + bey * beyt + bez * bezt) * (cez * da3 + dez * ac3 + aez * cd3) +
+                 (dex * dext + dey * deyt + dez * dezt) * (aez * bc3 - bez * ac3 + cez * ab3)) -
+                ((aex * aext + aey * aeyt + aez * aezt) * (bez * cd3 - cez * bd3 + dez * bc3) +
+                 (cex * cext + cey * ceyt + cez * cezt) * (dez * ab3 + aez * bd3 + bez * da3)));
+}
+
+// insphere after the filter failed (Shewchuk's insphereadapt, stages B to D): the lifted
 // determinant of the rounded differences exactly; it is the answer when every difference is
-// exact, and settles the sign when it clears the stage-B bound; else stage D.
+// exact, and settles the sign when it clears the stage-B bound; then the first-order
+// correction by the roundoffs (stage C); else the full exact evaluation (stage D).
 [[gnu::noinline, gnu::cold]] Orientation insphere_exact(const Vec3& a, const Vec3& b, const Vec3& c,
                                                         const Vec3& d, const Vec3& e, double permanent) {
   const DiffVec r[4] = {rounded_difference(a, e), rounded_difference(b, e), rounded_difference(c, e),
                         rounded_difference(d, e)};
   InsphereScratch scratch;
   const int n = lifted_det_of_doubles(r, scratch);
-  const double* det = scratch.result;
+  const double* exact = scratch.result;
   if (r[0].exact() && r[1].exact() && r[2].exact() && r[3].exact())
-    return to_orientation(-detail::expansion_sign(det, n));
-  const double estimate = detail::expansion_estimate(det, n);
-  const double bound = kInsphereBoundB * permanent;
-  if (estimate >= bound || -estimate >= bound) return estimate > 0.0 ? Orientation::Negative : Orientation::Positive;
+    return to_orientation(-detail::expansion_sign(exact, n));
+  double det = detail::expansion_estimate(exact, n);
+  double bound = kInsphereBoundB * permanent;
+  if (det >= bound || -det >= bound) return to_orientation(-sign_of_value(det));
+  bound = kInsphereBoundC * permanent + kResultBound * std::fabs(det);
+  det += insphere_first_order_tails(r, scratch);
+  if (det >= bound || -det >= bound) return to_orientation(-sign_of_value(det));
   return to_orientation(insphere_full_exact(a, b, c, d, e));
 }
 
