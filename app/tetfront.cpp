@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   app.footer(kExamples);
   app.set_version_flag("--version", std::string("tetfront ") + TETFRONT_VERSION);
   app.require_subcommand(1);
+  app.fallthrough();  // -q / -v work after the subcommand too: `tetfront run deck.yaml -q`
   bool quiet = false;
   int verbosity = 0;
   app.add_flag("-q,--quiet", quiet, "Only warnings and errors");

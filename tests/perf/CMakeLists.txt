@@ -1,5 +1,5 @@
 # Performance programs: plain executables, not ctest tests (run by hand or by scripts/bench).
-# Wire-up (top level or tests/CMakeLists.txt): add_subdirectory(perf) when TETFRONT_BUILD_BENCH.
+# Built with TETFRONT_BUILD_BENCH (the default); scripts/bench runs the whole-mesher comparison.
 add_executable(seed_bench seed_bench.cpp ../unit/seed/test_surfaces.cpp)
 target_include_directories(seed_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/seed)
 target_link_libraries(seed_bench PRIVATE tetfront_seed tetfront_sizing tetfront_warnings)
@@ -10,3 +10,8 @@ add_executable(sizing_bench sizing_bench.cpp ../unit/seed/test_surfaces.cpp)
 target_include_directories(sizing_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/seed)
 target_link_libraries(sizing_bench PRIVATE tetfront_sizing tetfront_warnings)
 target_compile_definitions(sizing_bench PRIVATE TETFRONT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
+# validate_bench: the validator on a ~1M-tet structured mesh.
+add_executable(validate_bench validate_bench.cpp)
+target_include_directories(validate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/quality)
+target_link_libraries(validate_bench PRIVATE tetfront_quality tetfront_warnings)

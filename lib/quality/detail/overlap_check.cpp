@@ -31,6 +31,10 @@ Box3 tet_box(const TetMesh& mesh, Index t) {
   return box;
 }
 
+bool interiors_overlap(const Box3& a, const Box3& b) {
+  return a.lo.x < b.hi.x && b.lo.x < a.hi.x && a.lo.y < b.hi.y && b.lo.y < a.hi.y && a.lo.z < b.hi.z && b.lo.z < a.hi.z;
+}
+
 int shared_vertices(const TetIds& a, const TetIds& b) {
   int shared = 0;
   for (Index v : a)
@@ -88,7 +92,9 @@ std::size_t find_overlapping_tets(const TetMesh& mesh, const std::function<void(
       const Index t = members[a];
       for (Index b = a + 1; b < end; ++b) {
         const Index u = members[b];
-        if (!boxes[t].overlaps(boxes[u])) continue;
+        // Tets whose interiors meet have boxes whose interiors meet: boxes that only touch (the
+        // common case for neighbours sharing a vertex) are skipped.
+        if (!interiors_overlap(boxes[t], boxes[u])) continue;
         // Test each pair once: in the cell holding the low corner of the boxes' intersection.
         const Vec3 low{std::max(boxes[t].lo.x, boxes[u].lo.x), std::max(boxes[t].lo.y, boxes[u].lo.y),
                        std::max(boxes[t].lo.z, boxes[u].lo.z)};
