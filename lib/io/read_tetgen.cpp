@@ -102,6 +102,8 @@ TetMesh read_tetgen(const std::filesystem::path& base) {
     for (int k = 0; k < 3; ++k)
       mesh.boundary[f][static_cast<std::size_t>(k)] =
           point_index(face, index_base, point_count, "face", f + index_base, "3 point numbers after the face number");
+    // TetGen's faces point into the mesh; tetfront's boundary points out.
+    std::swap(mesh.boundary[f][1], mesh.boundary[f][2]);
     if (markers > 0) mesh.boundary_tags[f] = face.int_on_line<Tag>("the boundary marker");
     face.next_line();
   }

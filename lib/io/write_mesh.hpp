@@ -19,7 +19,8 @@
 //   Medit   .mesh ASCII (MeshVersionFormatted 2): Vertices (ref 0), Triangles (boundary tag
 //           as ref), Tetrahedra (region as ref), End; names as "# tetfront boundary|region
 //           <tag> <name>" comment lines (Medit has no names; readers skip comments).
-//   TetGen  base.node, base.ele (region attribute) and base.face (boundary marker), 1-based
+//   TetGen  base.node, base.ele (region attribute) and base.face (boundary marker; faces listed
+//           with normals into the mesh as tetgen writes them, reversed back by the reader), 1-based
 //           like tetgen; names as "# tetfront ..." comments at the top of .ele and .face.
 // Coordinates are printed with "{:.17g}" in the text formats, so reading back is bit-exact.
 // Every file goes through AtomicFile: an error leaves the target as it was (TetGen: the three

@@ -40,7 +40,9 @@ void write_tetgen(const MeshView& mesh, const std::filesystem::path& base) {
     out.print("{} 1\n", mesh.triangles.size());
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
       const TriangleIds& f = mesh.triangles[i];
-      out.print("{} {} {} {} {}\n", i + 1, f[0] + 1, f[1] + 1, f[2] + 1, mesh.triangle_tags[i]);
+      // TetGen lists boundary faces with their normal pointing into the mesh: reversed here,
+      // and again by the reader, so files match tetgen's own and round trips are exact.
+      out.print("{} {} {} {} {}\n", i + 1, f[0] + 1, f[2] + 1, f[1] + 1, mesh.triangle_tags[i]);
     }
     out.flush();
   }

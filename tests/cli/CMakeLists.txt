@@ -35,3 +35,15 @@ cli_test(check_inverted_tet ${expect} 6 "inverted tet" -- ${exe} check ${PROJECT
 cli_test(check_good_mesh ${expect} 0 "valid" -- ${exe} check ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh)
 cli_test(run_small_sphere_valid_and_deterministic
          ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${decks}/small_sphere.yaml ${work}/small_sphere)
+cli_test(check_passes_gmsh_and_tetgen_meshes
+         ${CMAKE_CURRENT_SOURCE_DIR}/anchors_validate.sh ${exe} ${PROJECT_SOURCE_DIR}/tests/data/corpus/sphere.stl
+         ${work}/anchors)
+set_tests_properties(cli.check_passes_gmsh_and_tetgen_meshes PROPERTIES LABELS "cli;interop")
+
+# Every example deck runs in CI: meshed twice, byte-identical, valid in every format it writes.
+file(GLOB example_decks ${PROJECT_SOURCE_DIR}/decks/*.yaml)
+foreach(deck IN LISTS example_decks)
+  get_filename_component(name ${deck} NAME_WE)
+  cli_test(deck_${name} ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${deck} ${work}/deck_${name})
+  set_tests_properties(cli.deck_${name} PROPERTIES LABELS "cli;slow" TIMEOUT 600)
+endforeach()
