@@ -130,13 +130,13 @@ const KeyInfo kSchema[] = {
 
   {"front", Map, "-", "all defaults", any(), "", "the advancing-front tetrahedrization"},
   {"front.max_candidates", Integer, "-", "32", closed(4, 1024), "",
-   "candidate nodes examined per front face, nearest first"},
-  {"front.max_deferrals", Integer, "-", "3", closed(0, 100), "",
+   "candidate nodes given the exact validity test per front face, best Delaunay choice first"},
+  {"front.max_deferrals", Integer, "-", "3", closed(0, 50), "",
    "times a face whose best candidate is below defer_below_quality is put back in the queue"},
   {"front.defer_below_quality", Number, "-", "0.05", closed(0, 1), "",
    "quality gamma = rho0 rho1 rho2 rho3 under which a face is deferred"},
-  {"front.regeneration_attempts", Integer, "-", "8", closed(0, 100), "",
-   "tries to dig out and remesh an unclosed gap, each with a larger cavity and new perturbation"},
+  {"front.regeneration_attempts", Integer, "-", "8", closed(0, 20), "",
+   "tries to dig out and remesh an unclosed gap, each with a larger cavity"},
   {"front.allow_steiner", Boolean, "-", "true", any(), "",
    "as a last resort, insert new nodes to close a gap (counted in the report)"},
 
