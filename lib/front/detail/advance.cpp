@@ -15,8 +15,8 @@ struct TriBox {
   Vec3 lo, hi;
 };
 TriBox box_of(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return {{std::fmin(a.x, std::fmin(b.x, c.x)), std::fmin(a.y, std::fmin(b.y, c.y)), std::fmin(a.z, std::fmin(b.z, c.z))},
-          {std::fmax(a.x, std::fmax(b.x, c.x)), std::fmax(a.y, std::fmax(b.y, c.y)), std::fmax(a.z, std::fmax(b.z, c.z))}};
+  return {{std::min(a.x, std::min(b.x, c.x)), std::min(a.y, std::min(b.y, c.y)), std::min(a.z, std::min(b.z, c.z))},
+          {std::max(a.x, std::max(b.x, c.x)), std::max(a.y, std::max(b.y, c.y)), std::max(a.z, std::max(b.z, c.z))}};
 }
 bool overlap(const TriBox& a, const TriBox& b) {
   return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
@@ -44,8 +44,8 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   // The tet, positively oriented: (c1, c3, c2, P).
   const TriBox tet_box = [&] {
     TriBox b = box_of(c1, c2, c3);
-    b.lo = {std::fmin(b.lo.x, pp.x), std::fmin(b.lo.y, pp.y), std::fmin(b.lo.z, pp.z)};
-    b.hi = {std::fmax(b.hi.x, pp.x), std::fmax(b.hi.y, pp.y), std::fmax(b.hi.z, pp.z)};
+    b.lo = {std::min(b.lo.x, pp.x), std::min(b.lo.y, pp.y), std::min(b.lo.z, pp.z)};
+    b.hi = {std::max(b.hi.x, pp.x), std::max(b.hi.y, pp.y), std::max(b.hi.z, pp.z)};
     return b;
   }();
 
