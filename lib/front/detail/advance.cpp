@@ -136,15 +136,41 @@ void Advancer::gather(Index face, const Vec3& centre, double radius) {
             [](const Candidate& a, const Candidate& b) { return a.node < b.node; });
 }
 
+bool Advancer::inside_perturbed(const Index (&v)[5]) const {
+  // Exact insphere with a symbolic perturbation for exact ties: every point's lifted coordinate
+  // |p|^2 is raised by eps^(rank of its id), lower ids by more. Cospherical points (a lattice, the
+  // corners of a voxel, a sphere's own surface) then still have one Delaunay choice, the same
+  // whichever face asks; without it two faces can pick different tets on one sphere, and the
+  // front jams. When the exact sign is zero the sign is that of the derivative for the most
+  // perturbed point with a non-zero one: d/dw_4 = -orient3d(p0, p1, p2, p3) and, for k < 4,
+  // d/dw_k = orient3d of (p0..p3) with p_k replaced by p_4 (the determinant is alternating).
+  // (p0, p1, p2, p3) is positive, so the query point p_4 always settles it.
+  const Vec3* p[5] = {&s_.points[v[0]], &s_.points[v[1]], &s_.points[v[2]], &s_.points[v[3]], &s_.points[v[4]]};
+  const Orientation exact = insphere(*p[0], *p[1], *p[2], *p[3], *p[4]);
+  if (exact != Orientation::Zero) return exact == Orientation::Positive;
+  int order[5] = {0, 1, 2, 3, 4};
+  std::sort(order, order + 5, [&v](int a, int b) { return v[a] < v[b]; });
+  for (int k : order) {
+    Orientation derivative;
+    if (k == 4) {
+      derivative = -orient3d(*p[0], *p[1], *p[2], *p[3]);
+    } else {
+      const Vec3* q[4] = {p[0], p[1], p[2], p[3]};
+      q[k] = p[4];
+      derivative = orient3d(*q[0], *q[1], *q[2], *q[3]);
+    }
+    if (derivative != Orientation::Zero) return derivative == Orientation::Positive;
+  }
+  return false;  // unreachable: (p0, p1, p2, p3) is not flat
+}
+
 std::size_t Advancer::delaunay_best(Index face) const {
   // The candidate whose sphere through the face holds no other candidate: a scan that replaces
-  // the current best by any candidate strictly inside its sphere (exact insphere), ties to the
-  // lower id. With the face's points this is the gift-wrapping step of a Delaunay (constrained,
-  // once the validity test has removed the invisible candidates) tetrahedrization.
+  // the current best by any candidate inside its sphere (exact insphere, exact ties broken by
+  // the symbolic perturbation). With the face's points this is the gift-wrapping step of a
+  // Delaunay (constrained, once the validity test has removed the invisible candidates)
+  // tetrahedrization.
   const TriangleIds f = s_.faces[face].v;
-  const Vec3& c1 = s_.points[f[0]];
-  const Vec3& c2 = s_.points[f[1]];
-  const Vec3& c3 = s_.points[f[2]];
   std::size_t best = candidates_.size();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     if (candidates_[i].node == kNoIndex) continue;
@@ -152,8 +178,8 @@ std::size_t Advancer::delaunay_best(Index face) const {
       best = i;
       continue;
     }
-    const Orientation inside = insphere(c1, c3, c2, s_.points[candidates_[best].node], s_.points[candidates_[i].node]);
-    if (inside == Orientation::Positive) best = i;
+    const Index tet[5] = {f[0], f[2], f[1], candidates_[best].node, candidates_[i].node};
+    if (inside_perturbed(tet)) best = i;
   }
   return best;
 }

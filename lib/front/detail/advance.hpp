@@ -43,6 +43,8 @@ class Advancer {
   void gather(Index face, const Vec3& centre, double radius);
   double gamma(Index face, Index q, double length) const;
   std::size_t delaunay_best(Index face) const;  // index into candidates_, size() if none left
+  // Whether v[4] lies inside the sphere of the positive tet v[0..3], ties broken symbolically.
+  bool inside_perturbed(const Index (&v)[5]) const;
 
   FrontState& s_;
   std::vector<Candidate> candidates_;
