@@ -49,9 +49,14 @@ fs::path Outputs::dump_path(Stage stage) const {
 }
 
 fs::path Outputs::dump_surface(Stage stage, const SurfaceMesh& surface) const {
+  // VTU for ParaView, and MSH 2.2 beside it for Gmsh, which does not read VTU.
   const fs::path file = dump_path(stage);
   write_surface_mesh(surface, file, MeshFormat::Vtu);
   log_written(file);
+  fs::path msh = file;
+  msh.replace_extension(".msh");
+  write_surface_mesh(surface, msh, MeshFormat::Msh22);
+  log_written(msh);
   return file;
 }
 

@@ -21,7 +21,7 @@ class Outputs {
   // Creates the output folder if needed; throws InputError if it cannot.
   Outputs(const deck::Deck& deck, const std::filesystem::path& output_dir);
 
-  // --dump-stages files, in output_dir/stages/: NN-<stage>.vtu.
+  // --dump-stages files, in output_dir/stages/: NN-<stage>.vtu (surfaces also NN-<stage>.msh).
   std::filesystem::path dump_surface(Stage stage, const SurfaceMesh& surface) const;
   std::filesystem::path dump_points(Stage stage, const std::vector<Vec3>& points, const SizingField& sizing) const;
   std::filesystem::path dump_mesh(Stage stage, const TetMesh& mesh) const;
