@@ -148,15 +148,13 @@ struct SizingOptions {
 // seeding, front, repair, smooth
 
 struct SeedOptions {
-  // Interrogation interval delta (length > 0). nullopt: the seed stage derives it as
-  // kDefaultIntervalFraction times the smallest spacing of the sizing field, and logs it.
+  // Interrogation interval delta (length > 0). nullopt: the seed stage derives it as a third
+  // of the smallest spacing of the sizing field (seed/seed_interior.hpp), and logs it.
   std::optional<double> interval;
-  // Coarse-pass interval (length > 0, >= interval). nullopt: kDefaultCoarseFactor * interval.
+  // Coarse-pass interval (length > 0, >= interval). nullopt: chosen by the size stage
+  // (sizing/lattice_layout.hpp: from the median surface spacing and the bounding box).
   std::optional<double> coarse_interval;
   double boundary_clearance = 0.5;  // fraction of the local spacing, [0, 2]
-
-  static constexpr double kDefaultIntervalFraction = 0.25;
-  static constexpr double kDefaultCoarseFactor = 8.0;
 };
 
 struct FrontOptions {

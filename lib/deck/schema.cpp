@@ -121,9 +121,9 @@ const KeyInfo kSchema[] = {
 
   {"seeding", Map, "-", "all defaults", any(), "",
    "interior nodes placed on the interrogation grid (paper section 3)"},
-  {"seeding.interval", Number, "length", "1/4 of the smallest spacing (set by the seed stage)",
+  {"seeding.interval", Number, "length", "1/3 of the smallest spacing (set by the seed stage)",
    positive(), "", "interrogation interval: grid step of the fine pass"},
-  {"seeding.coarse_interval", Number, "length", "8 x seeding.interval", positive(), "",
+  {"seeding.coarse_interval", Number, "length", "automatic (set by the size stage)", positive(), "",
    "grid step of the first (coarse) spacing pass; at least seeding.interval"},
   {"seeding.boundary_clearance", Number, "fraction of the local spacing", "0.5", closed(0, 2), "",
    "interior nodes stay at least this fraction of the local spacing away from the boundary"},

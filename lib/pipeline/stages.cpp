@@ -147,8 +147,7 @@ SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, Stage
   options.interpolation.points = sizing.interpolation.points;
   options.min_spacing = sizing.min_spacing.value_or(0.0);
   options.max_spacing = sizing.max_spacing.value_or(0.0);
-  // The coarse pass of section 3.1: the deck's interval, else the documented default (8 fine
-  // intervals of a quarter of the smallest spacing, i.e. twice the smallest spacing).
+  // The coarse pass of section 3.1: the deck's interval, else the size stage's own choice.
   if (deck.seeding.coarse_interval) options.coarse_interval = *deck.seeding.coarse_interval;
   return SizingField::build(ordered, clustering, regions, options, report);
 }
