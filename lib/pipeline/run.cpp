@@ -76,6 +76,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   const Outputs outputs(deck, options.output_dir);
   spdlog::info("deck {} ({}), seed {}", deck.name, deck.deck_file.string(), deck.seed);
   spdlog::debug("{}", deck::describe_deck(deck));
+  if (options.threads > 1) spdlog::info("--threads {}: the stages are serial in this version; running on one", options.threads);
 
   const SurfaceMesh surface = stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, r); });
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Surface, surface));
