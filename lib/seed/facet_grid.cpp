@@ -1,5 +1,7 @@
 #include "seed/facet_grid.hpp"
 
+#include "geom/grid_layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -48,18 +50,11 @@ FacetGrid::FacetGrid(const SurfaceMesh& surface, double cell, std::size_t max_ce
     start_.assign(2, 0);
     return;
   }
-  origin_ = box.lo;
-  const Vec3 extent = box.hi - box.lo;
-  for (;;) {
-    std::size_t total = 1;
-    for (int a = 0; a < 3; ++a) {
-      dims_[a] = static_cast<std::size_t>(std::floor(extent[a] / cell_)) + 1;
-      total *= dims_[a];
-    }
-    if (total <= std::max<std::size_t>(max_cells, 1)) break;
-    cell_ *= 1.25;
-  }
-  const std::size_t cells = dims_[0] * dims_[1] * dims_[2];
+  const GridLayout layout = fit_grid(box, cell_, max_cells);
+  origin_ = layout.origin;
+  cell_ = layout.cell;
+  for (int a = 0; a < 3; ++a) dims_[a] = layout.dims[a];
+  const std::size_t cells = layout.cell_count();
   auto for_each_cell = [&](Index t, auto&& visit) {
     Box3 fb;
     for (const Vec3& p : surface.corners(t)) fb.add(p);

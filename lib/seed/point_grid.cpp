@@ -1,22 +1,18 @@
 #include "seed/point_grid.hpp"
 
+#include "geom/grid_layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace tetfront {
 
-PointGrid::PointGrid(const Box3& box, double cell, std::size_t max_cells) : origin_(box.lo), cell_(cell) {
-  const Vec3 extent = box.hi - box.lo;
-  for (;;) {
-    std::size_t total = 1;
-    for (int a = 0; a < 3; ++a) {
-      dims_[a] = static_cast<std::size_t>(std::floor(extent[a] / cell_)) + 1;
-      total *= dims_[a];
-    }
-    if (total <= std::max<std::size_t>(max_cells, 1)) break;
-    cell_ *= 1.25;
-  }
-  head_.assign(dims_[0] * dims_[1] * dims_[2], kNoIndex);
+PointGrid::PointGrid(const Box3& box, double cell, std::size_t max_cells) {
+  const GridLayout layout = fit_grid(box, cell, max_cells);
+  origin_ = layout.origin;
+  cell_ = layout.cell;
+  dims_ = layout.dims;
+  head_.assign(layout.cell_count(), kNoIndex);
 }
 
 std::array<std::size_t, 3> PointGrid::cell_of(const Vec3& p) const {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "geom/grid_layout.hpp"
 #include "geom/vec3.hpp"
 #include "mesh/ids.hpp"
 
@@ -23,16 +24,11 @@ class UniformGrid {
   UniformGrid() = default;
   // Box `box` (non-empty), cells of about `cell` side, at most `max_cells` cells in all.
   UniformGrid(const Box3& box, double cell, std::size_t max_cells) {
-    lo_ = box.lo;
-    const Vec3 extent = box.hi - box.lo;
-    double side = std::max(cell, 1e-300);
-    for (;;) {
-      for (int a = 0; a < 3; ++a) n_[a] = std::max(1, static_cast<int>(std::ceil(extent[a] / side)));
-      if (static_cast<double>(n_[0]) * n_[1] * n_[2] <= static_cast<double>(max_cells)) break;
-      side *= 1.25;
-    }
-    cell_ = side;
-    inv_cell_ = 1.0 / side;
+    const GridLayout layout = fit_grid(box, cell, max_cells);
+    lo_ = layout.origin;
+    for (int a = 0; a < 3; ++a) n_[a] = static_cast<int>(layout.dims[a]);
+    cell_ = layout.cell;
+    inv_cell_ = 1.0 / layout.cell;
   }
 
   std::size_t cell_count() const { return static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]; }
