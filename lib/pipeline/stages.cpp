@@ -109,7 +109,19 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, S
   SurfaceOptions options;
   options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
   options.target_spacing = deck.sizing.default_spacing.value_or(0.0);
-  PreparedSurface prepared = prepare_surface(surface, options, report);
+  PreparedSurface prepared = [&] {
+    try {
+      return prepare_surface(surface, options, report);
+    } catch (const InputError& error) {
+      // The checks see the welded union of all pieces: name the file when there is one, else
+      // the deck, so that the user knows where to look.
+      if (!error.where().file.empty()) throw;
+      InputLocation where = error.where();
+      const auto* files = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source);
+      where.file = files && files->size() == 1 ? files->front().file.string() : deck.deck_file.string();
+      throw InputError(where, error.message(), error.hint());
+    }
+  }();
   prepared.ordered.mesh.tag_names = surface.tag_names;
   return std::move(prepared.ordered);
 }

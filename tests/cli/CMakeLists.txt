@@ -47,3 +47,10 @@ foreach(deck IN LISTS example_decks)
   cli_test(deck_${name} ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${deck} ${work}/deck_${name})
   set_tests_properties(cli.deck_${name} PROPERTIES LABELS "cli;slow" TIMEOUT 600)
 endforeach()
+
+# A defective surface stops the run at the order stage, names the elements, writes nothing.
+cli_test(run_surface_with_hole ${expect} 2 "hole.off.*(open|boundary) edge" --no-file ${work}/hole/hole.msh
+         -- ${exe} run ${decks}/hole.yaml -o ${work}/hole)
+cli_test(run_self_intersecting_surface ${expect} 2 "self_intersection.off.*(intersect|cross)"
+         --no-file ${work}/self_intersection/self_intersection.msh
+         -- ${exe} run ${decks}/self_intersection.yaml -o ${work}/self_intersection)
