@@ -89,6 +89,9 @@ struct DomainOptions {
   // Exactly one source of boundary surfaces.
   std::variant<std::vector<ShapeSpec>, std::vector<SurfaceSpec>, CoastalOptions> source;
   double weld_tolerance_rel = 1e-9;  // fraction of the bbox diagonal, [0, 1e-3]; vertex merging
+  // domain.repair: opt-in fixes of the surfaces, each reported (surface/check.hpp).
+  bool drop_zero_area_facets = false;
+  int max_hole_edges = 0;  // [0, 1000]; 0 = never close a hole
 
   bool is_shapes() const { return source.index() == 0; }
   bool is_surfaces() const { return source.index() == 1; }

@@ -44,7 +44,10 @@ std::string domain_text(const DomainOptions& domain) {
                        coastal.outline_file.filename().string(), coastal.free_surface,
                        coastal.min_depth, coastal.vertical_scale, coastal.top_tag, coastal.bottom_tag);
   }
-  return text + fmt::format("; weld tolerance {:g} of the bbox diagonal", domain.weld_tolerance_rel);
+  text += fmt::format("; weld tolerance {:g} of the bbox diagonal", domain.weld_tolerance_rel);
+  if (domain.drop_zero_area_facets) text += "; zero-area facets dropped";
+  if (domain.max_hole_edges > 0) text += fmt::format("; holes of up to {} edges closed", domain.max_hole_edges);
+  return text;
 }
 
 }  // namespace

@@ -115,6 +115,11 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain) {
   else
     options.source = parse_coastal(reader, reader.section(domain.require("coastal")));
   if (auto e = domain.find("weld_tolerance")) options.weld_tolerance_rel = reader.number(*e);
+  if (auto e = domain.find("repair")) {
+    const Section repair = reader.section(*e);
+    if (auto f = repair.find("drop_zero_area_facets")) options.drop_zero_area_facets = reader.boolean(*f);
+    if (auto f = repair.find("max_hole_edges")) options.max_hole_edges = reader.integer(*f);
+  }
   return options;
 }
 

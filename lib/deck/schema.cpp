@@ -80,6 +80,12 @@ const KeyInfo kSchema[] = {
   {"domain.coastal.tags.bottom", Tag, "-", "seabed", any(), "", "tag of the seabed faces"},
   {"domain.weld_tolerance", Number, "fraction of the bounding-box diagonal", "1e-9",
    closed(0, 1e-3), "", "surface vertices closer than this are merged into one"},
+  {"domain.repair", Map, "-", "nothing repaired", any(), "",
+   "opt-in fixes of easy surface defects, each one reported in the log"},
+  {"domain.repair.drop_zero_area_facets", Boolean, "-", "false", any(), "",
+   "remove zero-area facets; the facet across the longest edge is split so the surface stays closed"},
+  {"domain.repair.max_hole_edges", Integer, "-", "0", closed(0, 1000), "",
+   "close holes bounded by at most this many edges by a fan of new facets; 0 = never"},
 
   {"sizing", Map, "-", "all defaults", any(), "", "the spacing (target edge length) field"},
   {"sizing.default", SpacingOrWord, "length", "from_surface", positive(), "",

@@ -108,6 +108,8 @@ SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report) {
 OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report) {
   SurfaceOptions options;
   options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
+  options.repair.drop_zero_area_facets = deck.domain.drop_zero_area_facets;
+  options.repair.max_hole_edges = static_cast<std::size_t>(deck.domain.max_hole_edges);
   options.target_spacing = deck.sizing.default_spacing.value_or(0.0);
   PreparedSurface prepared = [&] {
     try {

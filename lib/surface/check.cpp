@@ -45,7 +45,7 @@ void check_edges(const SurfaceMesh& m, std::size_t max_listed) {
                           et.triangles[et.offsets[open[i]]]);
     throw InputError(detail::at_element(et.triangles[et.offsets[open[0]]]),
                      fmt::format("the surface is not closed: {} open edges (holes): {}", open.size(), list),
-                     "close the hole in the input, or set repair.max_hole_edges");
+                     "close the hole in the input, or set domain.repair.max_hole_edges");
   }
   if (!non_manifold.empty()) {
     std::string list;
@@ -119,7 +119,7 @@ void check_zero_area(const SurfaceMesh& m, std::size_t max_listed) {
     list += fmt::format("{}{}", i ? "; " : "", detail::format_facet(m, flat[i]));
   throw InputError(detail::at_element(flat[0]),
                    fmt::format("{} zero-area facets (collinear points): {}", flat.size(), list),
-                   "set repair.drop_zero_area_facets to remove them");
+                   "set domain.repair.drop_zero_area_facets to remove them");
 }
 
 void check_surface(const SurfaceMesh& surface, const CheckOptions& options) {

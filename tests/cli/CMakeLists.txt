@@ -54,3 +54,4 @@ cli_test(run_surface_with_hole ${expect} 2 "hole.off.*(open|boundary) edge" --no
 cli_test(run_self_intersecting_surface ${expect} 2 "self_intersection.off.*(intersect|cross)"
          --no-file ${work}/self_intersection/self_intersection.msh
          -- ${exe} run ${decks}/self_intersection.yaml -o ${work}/self_intersection)
+cli_test(run_surface_hole_repaired ${expect} 0 "repair: .*closed" -- ${exe} run ${decks}/hole_repaired.yaml -o ${work}/hole_repaired --check)
