@@ -124,33 +124,6 @@ void graded_row(const char* name, const SurfaceMesh& surface, const SpacingNode&
               field.stats().fallbacks, build_seconds, all.mean, all.max, close.mean, close.max, at_node);
 }
 
-// The closed surface of the box [lo, hi], each face split into n x n squares (two triangles each).
-SurfaceMesh box_surface(Vec3 lo, Vec3 hi, int n) {
-  SurfaceMesh s;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int upper = 0; upper < 2; ++upper) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const Index base = static_cast<Index>(s.points.size());
-      for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-          Vec3 p;
-          p[axis] = upper ? hi[axis] : lo[axis];
-          p[u] = lo[u] + (hi[u] - lo[u]) * i / n;
-          p[v] = lo[v] + (hi[v] - lo[v]) * j / n;
-          s.points.push_back(p);
-        }
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          const Index a = base + static_cast<Index>(j * (n + 1) + i), b = a + 1, c = a + static_cast<Index>(n + 1),
-                      d = c + 1;
-          s.triangles.push_back(upper ? TriangleIds{a, b, d} : TriangleIds{a, d, b});
-          s.triangles.push_back(upper ? TriangleIds{a, d, c} : TriangleIds{a, c, d});
-          s.tags.push_back(1);
-          s.tags.push_back(1);
-        }
-    }
-  return s;
-}
 
 }  // namespace
 
@@ -169,7 +142,7 @@ int main() {
   std::printf("%-9s %9s %9s %9s %9s %9s %9s %9s %9s\n", "case", "lattice", "fallback", "build_s", "all_mean",
               "all_max", "near_mean", "near_max", "at_node");
   const double courant = courant_spacing(1.0, 9.81, 10.0, 1.0);  // 9.90 m
-  graded_row("box400", box_surface({0, 0, 0}, {400, 400, 400}, 8), {{200, 200, 200}, courant}, 2000);
+  graded_row("box400", test::box_surface({0, 0, 0}, {400, 400, 400}, 8), {{200, 200, 200}, courant}, 2000);
   const Box3 b = bounds_of(basin);
   const Vec3 middle = 0.5 * (b.lo + b.hi);
   graded_row("basin", basin, {middle, 2.0}, 400);

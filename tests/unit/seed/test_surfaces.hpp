@@ -16,4 +16,8 @@ SurfaceMesh read_corpus_stl(const std::string& name);  // "sphere" -> tests/data
 // the points projected onto the sphere; outward normals. Edge ~ 1.05 radius / 2^levels.
 SurfaceMesh icosphere(double radius, int levels);
 
+// The closed surface of the box [lo, hi], each face split into n x n squares (two triangles
+// each), outward normals, all tags 1; points along the box edges are repeated (not welded).
+SurfaceMesh box_surface(Vec3 lo, Vec3 hi, int n);
+
 }  // namespace tetfront::test

@@ -7,46 +7,10 @@
 
 #include "sizing/courant.hpp"
 #include "sizing/sizing_field.hpp"
+#include "test_surfaces.hpp"
 
 using namespace tetfront;
-
-namespace {
-
-// The closed surface of the box [lo, hi] with each face split into n x n squares, two
-// triangles each, outward normals.
-SurfaceMesh box_surface(Vec3 lo, Vec3 hi, int n) {
-  SurfaceMesh s;
-  auto add_face = [&](int axis, bool upper) {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    const Index base = static_cast<Index>(s.points.size());
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        Vec3 p;
-        p[axis] = upper ? hi[axis] : lo[axis];
-        p[u] = lo[u] + (hi[u] - lo[u]) * i / n;
-        p[v] = lo[v] + (hi[v] - lo[v]) * j / n;
-        s.points.push_back(p);
-      }
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const Index a = base + static_cast<Index>(j * (n + 1) + i), b = a + 1,
-                    c = a + static_cast<Index>(n + 1), d = c + 1;
-        if (upper) {
-          s.triangles.push_back({a, b, d});
-          s.triangles.push_back({a, d, c});
-        } else {
-          s.triangles.push_back({a, d, b});
-          s.triangles.push_back({a, c, d});
-        }
-        s.tags.push_back(1);
-        s.tags.push_back(1);
-      }
-  };
-  for (int axis = 0; axis < 3; ++axis) add_face(axis, false), add_face(axis, true);
-  return s;  // duplicate points along the box edges are harmless for the sizing
-}
-
-}  // namespace
+using test::box_surface;
 
 TEST_CASE("SizingField::uniform: the same spacing everywhere", "[sizing]") {
   const SizingField f = SizingField::uniform(0.25);
