@@ -72,14 +72,21 @@ struct SurfaceSpec {
 enum class BathymetryValues { Depth, Elevation };  // depth: positive down; elevation: positive up
 
 // A sea between a free surface and a seabed, inside a shoreline outline. Parsed and checked
-// here; built by the coastal part of the surface stage.
+// here; built by the coastal part of the surface stage (lib/coastal).
 struct CoastalOptions {
-  std::filesystem::path bathymetry_file;  // absolute, exists: ESRI ASCII grid or x y z points
+  std::filesystem::path bathymetry_file;  // absolute, exists: any GDAL raster (ESRI ASCII grid,
+                                          //   GeoTIFF, NetCDF) or x y z soundings (.xyz/.txt/.csv)
   BathymetryValues bathymetry_values = BathymetryValues::Depth;  // required in the deck
-  std::filesystem::path outline_file;     // absolute, exists: x,y,tag per vertex
+  std::optional<double> soundings_cell_size;  // length > 0; grid cell for x y z soundings;
+                                              //   nullopt = from their density
+  // The outline: a file (CSV x,y,tag; GeoJSON, shapefile), or empty = the shoreline contour of
+  // the bathymetry at the free surface.
+  std::optional<std::filesystem::path> outline_file;
+  double min_island_area = 0.0;          // length^2 >= 0; shoreline only: smaller islands dropped
+  std::string land_tag = "land";         // tag of outline segments that name none
+  std::string open_tag = "open_sea";     // shoreline only: where the water meets the grid border
   double free_surface = 0.0;    // length; z of the still water level
   double min_depth = 1.0;       // length > 0; required in the deck: seabed at least this deep
-  double vertical_scale = 1.0;  // (0, 1000]; z stretch while meshing, mapped back on output
   std::string top_tag = "free_surface";  // tag of the free-surface faces
   std::string bottom_tag = "seabed";     // tag of the seabed faces
   DeckMark where;
@@ -92,6 +99,9 @@ struct DomainOptions {
   // domain.repair: opt-in fixes of the surfaces, each reported (surface/check.hpp).
   bool drop_zero_area_facets = false;
   int max_hole_edges = 0;  // [0, 1000]; 0 = never close a hole
+  // z is multiplied by this while meshing (every stage works in the stretched space: thin seas
+  // get tets that are flat in true coordinates) and divided by it again on output. (0, 1000].
+  double vertical_scale = 1.0;
 
   bool is_shapes() const { return source.index() == 0; }
   bool is_surfaces() const { return source.index() == 1; }

@@ -37,13 +37,16 @@ std::string domain_text(const DomainOptions& domain) {
       text += fmt::format("; {} -> {}", surface.file.filename().string(), surface.tag);
   } else {
     const auto& coastal = std::get<CoastalOptions>(domain.source);
-    text = fmt::format("coastal; bathymetry {} ({}), outline {}, free surface z {:g}, min depth {:g}, "
-                       "vertical scale {:g}, tags {}/{}",
+    const std::string outline =
+        coastal.outline_file
+            ? coastal.outline_file->filename().string()
+            : fmt::format("the shoreline at the free surface (islands under {:g} dropped)", coastal.min_island_area);
+    text = fmt::format("coastal; bathymetry {} ({}), outline {}, free surface z {:g}, min depth {:g}, tags {}/{}",
                        coastal.bathymetry_file.filename().string(),
-                       coastal.bathymetry_values == BathymetryValues::Depth ? "depth" : "elevation",
-                       coastal.outline_file.filename().string(), coastal.free_surface,
-                       coastal.min_depth, coastal.vertical_scale, coastal.top_tag, coastal.bottom_tag);
+                       coastal.bathymetry_values == BathymetryValues::Depth ? "depth" : "elevation", outline,
+                       coastal.free_surface, coastal.min_depth, coastal.top_tag, coastal.bottom_tag);
   }
+  if (domain.vertical_scale != 1.0) text += fmt::format("; z stretched by {:g} while meshing", domain.vertical_scale);
   text += fmt::format("; weld tolerance {:g} of the bbox diagonal", domain.weld_tolerance_rel);
   if (domain.drop_zero_area_facets) text += "; zero-area facets dropped";
   if (domain.max_hole_edges > 0) text += fmt::format("; holes of up to {} edges closed", domain.max_hole_edges);

@@ -85,12 +85,20 @@ CoastalOptions parse_coastal(const Reader& reader, const Section& coastal) {
                                   ? BathymetryValues::Depth
                                   : BathymetryValues::Elevation;
 
+  if (auto e = bathymetry.find("cell_size")) options.soundings_cell_size = reader.number(*e);
+
   const Section outline = reader.section(coastal.require("outline"));
-  options.outline_file = reader.existing_file(outline.require("file"));
+  if (outline.exactly_one_of({"file", "shoreline"}) == "file") {
+    options.outline_file = reader.existing_file(outline.require("file"));
+  } else {
+    const Section shoreline = reader.section(outline.require("shoreline"));
+    if (auto e = shoreline.find("min_island_area")) options.min_island_area = reader.number(*e);
+    if (auto e = shoreline.find("open_tag")) options.open_tag = reader.tag(*e);
+  }
+  if (auto e = outline.find("tag")) options.land_tag = reader.tag(*e);
 
   if (auto e = coastal.find("free_surface")) options.free_surface = reader.number(*e);
   options.min_depth = reader.number(coastal.require("min_depth"));
-  if (auto e = coastal.find("vertical_scale")) options.vertical_scale = reader.number(*e);
   if (auto e = coastal.find("tags")) {
     const Section tags = reader.section(*e);
     if (auto top = tags.find("top")) options.top_tag = reader.tag(*top);
@@ -115,6 +123,7 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain) {
   else
     options.source = parse_coastal(reader, reader.section(domain.require("coastal")));
   if (auto e = domain.find("weld_tolerance")) options.weld_tolerance_rel = reader.number(*e);
+  if (auto e = domain.find("vertical_scale")) options.vertical_scale = reader.number(*e);
   if (auto e = domain.find("repair")) {
     const Section repair = reader.section(*e);
     if (auto f = repair.find("drop_zero_area_facets")) options.drop_zero_area_facets = reader.boolean(*f);

@@ -1,4 +1,4 @@
-# A complete coastal deck (the coastal stage comes later; the deck parses it fully now).
+# A complete coastal deck, for the deck parser's tests (its files are placeholders).
 tetfront: 1
 name: harbour
 units: m
@@ -11,8 +11,8 @@ domain:
       file: files/outline.csv
     free_surface: 0.5
     min_depth: 2.0
-    vertical_scale: 4.0
     tags: {top: surface, bottom: bed}
+  vertical_scale: 4.0
 sizing:
   default: 25.0
   min: 2.0

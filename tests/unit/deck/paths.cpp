@@ -62,7 +62,7 @@ TEST_CASE("load_deck: a complete coastal deck", "[deck]") {
   CHECK(coastal.outline_file == (deck_data_dir() / "files" / "outline.csv").lexically_normal());
   CHECK(coastal.free_surface == 0.5);
   CHECK(coastal.min_depth == 2.0);
-  CHECK(coastal.vertical_scale == 4.0);
+  CHECK(deck.domain.vertical_scale == 4.0);
   CHECK(coastal.top_tag == "surface");
   CHECK(coastal.bottom_tag == "bed");
   REQUIRE(deck.sizing.clustering.size() == 2);
