@@ -1,0 +1,166 @@
+#include "plan/mesh_plan.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "plan/detail/advancing_front_2d.hpp"
+#include "plan/detail/improve_2d.hpp"
+#include "plan/detail/segment_contacts.hpp"
+#include "plan/plan_quality.hpp"
+
+namespace tetfront::plan {
+namespace {
+
+struct RingRef {
+  const Ring* ring;
+  std::size_t region, index;  // index 0 = outer, k = hole k - 1
+};
+
+std::vector<RingRef> rings_of(const PlanDomain& domain) {
+  std::vector<RingRef> rings;
+  for (std::size_t r = 0; r < domain.regions.size(); ++r) {
+    rings.push_back({&domain.regions[r].outer, r, 0});
+    for (std::size_t h = 0; h < domain.regions[r].holes.size(); ++h)
+      rings.push_back({&domain.regions[r].holes[h], r, h + 1});
+  }
+  return rings;
+}
+
+// Marks as forced corners the input vertices of the chain holding discrete segment k: from the
+// corner node at or before k to the corner node after it.
+void force_chain(const DiscreteRing& discrete, std::size_t k, std::size_t input_size, std::vector<bool>& forced) {
+  const std::size_t n = discrete.points.size();
+  std::size_t first = k;
+  while (discrete.input_vertex[first] == kNotAnInputVertex) first = (first + n - 1) % n;
+  std::size_t last = (k + 1) % n;
+  while (discrete.input_vertex[last] == kNotAnInputVertex) last = (last + 1) % n;
+  forced.resize(input_size, false);
+  for (std::size_t v = discrete.input_vertex[first];; v = (v + 1) % input_size) {
+    forced[v] = true;
+    if (v == discrete.input_vertex[last]) break;
+  }
+}
+
+// Step 1: discretize, then re-discretize the chains whose chords meet another piece of
+// boundary with their input vertices kept, until no two discrete segments meet.
+std::vector<DiscreteRing> discretize_all(const std::vector<RingRef>& rings, const PlanSpacing& spacing,
+                                         const DiscretizeOptions& options, std::size_t& repairs) {
+  std::vector<std::vector<bool>> forced(rings.size());
+  std::vector<DiscreteRing> discrete;
+  for (const RingRef& ref : rings) discrete.push_back(discretize_ring(*ref.ring, spacing, options));
+  for (;;) {
+    std::vector<std::vector<Vec2>> polygons;
+    for (const DiscreteRing& d : discrete) polygons.push_back(d.points);
+    const auto contact = detail::find_ring_contact(polygons);
+    if (!contact) return discrete;
+    ++repairs;
+    const std::size_t ra = contact->ring_a, rb = contact->ring_b;
+    const std::size_t before_a = std::count(forced[ra].begin(), forced[ra].end(), true);
+    const std::size_t before_b = std::count(forced[rb].begin(), forced[rb].end(), true);
+    force_chain(discrete[ra], contact->segment_a, rings[ra].ring->points.size(), forced[ra]);
+    force_chain(discrete[rb], contact->segment_b, rings[rb].ring->points.size(), forced[rb]);
+    const std::size_t after_a = std::count(forced[ra].begin(), forced[ra].end(), true);
+    const std::size_t after_b = std::count(forced[rb].begin(), forced[rb].end(), true);
+    if (after_a == before_a && after_b == before_b)
+      throw MeshingError(fmt::format(
+          "plan: the boundary of region {} cannot be discretized without touching itself or another ring "
+          "near ({}, {}), even along the input polyline; the rings are closer than rounding there",
+          rings[ra].region, contact->where.x, contact->where.y));
+    discrete[ra] = discretize_ring(*rings[ra].ring, spacing, options, forced[ra]);
+    if (rb != ra) discrete[rb] = discretize_ring(*rings[rb].ring, spacing, options, forced[rb]);
+  }
+}
+
+}  // namespace
+
+PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
+                   StageReport& report) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<RingRef> rings = rings_of(domain);
+  DiscretizeOptions discretize_options;
+  discretize_options.corner_angle_deg = options.corner_angle_deg;
+  std::size_t repairs = 0;
+  const std::vector<DiscreteRing> discrete = discretize_all(rings, spacing, discretize_options, repairs);
+
+  detail::FrontOptions front_options;
+  front_options.min_distance_ratio = options.min_distance_ratio;
+  front_options.max_distance_ratio = options.max_distance_ratio;
+  front_options.node_exclusion = options.node_exclusion;
+  front_options.edge_exclusion = options.edge_exclusion;
+  front_options.max_attempts = options.max_attempts;
+  detail::ImproveOptions improve_options;
+  improve_options.rounds = options.smoothing_passes;
+  improve_options.smoothing_passes = options.smoothing_passes > 0 ? 1 : 0;
+
+  PlanMesh mesh;
+  mesh.tag_names = domain.tag_names;
+  std::size_t boundary_nodes = 0, fallbacks = 0, deferred = 0, swaps = 0, moves = 0;
+  std::size_t next_ring = 0;
+  for (std::size_t region = 0; region < domain.regions.size(); ++region) {
+    // The region's boundary nodes, loop by loop, in local ids.
+    std::vector<Vec2> points;
+    std::vector<std::vector<Index>> loops;
+    std::vector<std::size_t> loop_rings;
+    for (; next_ring < rings.size() && rings[next_ring].region == region; ++next_ring) {
+      const DiscreteRing& d = discrete[next_ring];
+      std::vector<Index> loop;
+      for (const Vec2& p : d.points) {
+        loop.push_back(static_cast<Index>(points.size()));
+        points.push_back(p);
+      }
+      loops.push_back(std::move(loop));
+      loop_rings.push_back(next_ring);
+    }
+    const std::size_t fixed = points.size();
+    detail::FrontResult front = detail::advance_front(std::move(points), loops, spacing, front_options);
+    const detail::ImproveResult improved =
+        detail::improve_triangulation(front.points, front.triangles, fixed, improve_options);
+
+    const auto offset = static_cast<Index>(mesh.points.size());
+    mesh.points.insert(mesh.points.end(), front.points.begin(), front.points.end());
+    for (const auto& t : front.triangles) {
+      mesh.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+      mesh.triangle_region.push_back(region);
+    }
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      BoundaryLoop loop;
+      for (Index v : loops[l]) loop.nodes.push_back(v + offset);
+      loop.segment_tags = discrete[loop_rings[l]].segment_tags;
+      loop.outer = rings[loop_rings[l]].index == 0;
+      loop.region = region;
+      loop.ring = rings[loop_rings[l]].index;
+      mesh.loops.push_back(std::move(loop));
+    }
+    boundary_nodes += fixed;
+    fallbacks += front.fallback_triangles;
+    deferred += front.deferred_edges;
+    swaps += improved.swaps;
+    moves += improved.moves;
+    report.report_progress(static_cast<double>(region + 1) / static_cast<double>(domain.regions.size()));
+  }
+
+  const PlanMeshQuality quality = measure_plan_mesh(mesh, spacing);
+  report.add("plan nodes", static_cast<double>(mesh.points.size()));
+  report.add("plan triangles", static_cast<double>(mesh.triangles.size()));
+  report.add("boundary nodes", static_cast<double>(boundary_nodes));
+  report.add("loops", static_cast<double>(mesh.loops.size()));
+  report.add("min angle deg", quality.min_angle_deg);
+  report.add("min angle away from sharp corners deg", quality.min_angle_away_from_sharp_corners_deg);
+  report.add("triangles at sharp corners", static_cast<double>(quality.triangles_at_sharp_corners));
+  report.add("edges within 1.5 of spacing", quality.edges_within_1_5);
+  report.add("fallback triangles", static_cast<double>(fallbacks));
+  report.add("deferred edges", static_cast<double>(deferred));
+  report.add("boundary chains re-discretized", static_cast<double>(repairs));
+  report.add("swaps", static_cast<double>(swaps));
+  report.add("smoothing moves", static_cast<double>(moves));
+  if (fallbacks > 0)
+    report.note(fmt::format("plan: {} triangles closed by the fallback (front stalled)", fallbacks));
+  if (repairs > 0)
+    report.note(fmt::format("plan: {} boundary chains kept their input vertices so as not to cut a narrow passage",
+                            repairs));
+  report.add("seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return mesh;
+}
+
+}  // namespace tetfront::plan
