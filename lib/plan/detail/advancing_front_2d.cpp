@@ -27,7 +27,8 @@ std::uint64_t edge_key(Index a, Index b) { return (static_cast<std::uint64_t>(a)
 Vec2 min_corner(Vec2 a, Vec2 b) { return {std::min(a.x, b.x), std::min(a.y, b.y)}; }
 Vec2 max_corner(Vec2 a, Vec2 b) { return {std::max(a.x, b.x), std::max(a.y, b.y)}; }
 
-constexpr double kFirstAttemptMinAngle = 15.0 * std::numbers::pi / 180.0;
+// cos(15 degrees): at the first attempt, an existing node must make a smallest angle >= 15 deg.
+const double kFirstAttemptMaxCosine = std::cos(15.0 * std::numbers::pi / 180.0);
 
 // All the state of one region's front (no globals: one object per region, passed nowhere).
 class Front {
@@ -207,11 +208,11 @@ class Front {
     return found;
   }
 
-  // Candidates sorted by the smallest angle of (a, b, c), best first, ties by id.
+  // Candidates sorted by the smallest angle of (a, b, c), best first (lowest cosine), ties by id.
   std::vector<std::pair<double, Index>> by_quality(Index e, const std::vector<Index>& nodes) const {
     std::vector<std::pair<double, Index>> ranked;
     const Vec2 pa = points_[edges_[e].a], pb = points_[edges_[e].b];
-    for (Index x : nodes) ranked.emplace_back(-min_angle(pa, pb, points_[x]), x);
+    for (Index x : nodes) ranked.emplace_back(min_angle_cosine(pa, pb, points_[x]), x);
     std::sort(ranked.begin(), ranked.end());
     return ranked;
   }
@@ -250,8 +251,8 @@ class Front {
       return true;
     }
     // 3. Other front nodes around, best shape first.
-    for (const auto& [negative_angle, x] : by_quality(e, near)) {
-      if (attempt == 0 && -negative_angle < kFirstAttemptMinAngle) break;
+    for (const auto& [cosine, x] : by_quality(e, near)) {
+      if (attempt == 0 && cosine > kFirstAttemptMaxCosine) break;
       if (valid(e, x, {})) return commit(e, x), true;
     }
     return false;
@@ -263,7 +264,7 @@ class Front {
     double reach = 2.0 * distance(pa, pb);
     for (;;) {
       const std::vector<Index> near = front_nodes_near(e, mid, reach);
-      for (const auto& [negative_angle, x] : by_quality(e, near)) {
+      for (const auto& [cosine, x] : by_quality(e, near)) {
         if (valid(e, x, {})) {
           commit(e, x);
           ++result_.fallback_triangles;

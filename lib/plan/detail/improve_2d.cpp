@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <numbers>
+#include <cmath>
 
 #include "plan/detail/exact_2d.hpp"
 #include "plan/detail/triangle_2d.hpp"
@@ -11,7 +11,8 @@ namespace tetfront::plan::detail {
 namespace {
 
 using Triangle = std::array<Index, 3>;
-constexpr double kSmoothingFloor = 30.0 * std::numbers::pi / 180.0;
+// cos(30 degrees): smoothing may lower the smallest incident angle down to 30 degrees.
+const double kSmoothingFloorCosine = std::sqrt(3.0) / 2.0;
 
 // neighbour[t][i]: the triangle across edge (v[i], v[i+1]) of t, or kNoTriangle.
 std::vector<std::array<Index, 3>> build_neighbours(const std::vector<Triangle>& triangles) {
@@ -35,9 +36,6 @@ std::vector<std::array<Index, 3>> build_neighbours(const std::vector<Triangle>& 
   return neighbour;
 }
 
-double pair_min_angle(const std::vector<Vec2>& p, Index a, Index b, Index c, Index d) {
-  return std::min(min_angle(p[a], p[b], p[c]), min_angle(p[b], p[a], p[d]));
-}
 
 void repoint(std::array<Index, 3>& slots, Index from, Index to) {
   for (Index& slot : slots)
@@ -58,9 +56,10 @@ std::size_t swap_pass(const std::vector<Vec2>& p, std::vector<Triangle>& tri, st
       while (tri[u][j] != b) ++j;
       const Index d = tri[u][(j + 2) % 3];
       if (orient(p[a], p[d], p[c]) <= 0 || orient(p[d], p[b], p[c]) <= 0) continue;
-      const double before = pair_min_angle(p, a, b, c, d);
-      const double after = std::min(min_angle(p[a], p[d], p[c]), min_angle(p[d], p[b], p[c]));
-      if (after <= before + 1e-9) continue;
+      // Cosines of the smallest angles: lower is better.
+      const double before = std::max(min_angle_cosine(p[a], p[b], p[c]), min_angle_cosine(p[b], p[a], p[d]));
+      const double after = std::max(min_angle_cosine(p[a], p[d], p[c]), min_angle_cosine(p[d], p[b], p[c]));
+      if (after >= before - 1e-12) continue;
       const Index n_bc = nb[t][(i + 1) % 3], n_ca = nb[t][(i + 2) % 3];
       const Index n_ad = nb[u][(j + 1) % 3], n_db = nb[u][(j + 2) % 3];
       tri[t] = {a, d, c};
@@ -91,26 +90,26 @@ std::size_t smooth_pass(std::vector<Vec2>& p, const std::vector<Triangle>& tri, 
   for (std::size_t v = fixed_count; v < p.size(); ++v) {
     if (start[v] == start[v + 1]) continue;
     Vec2 sum{};
-    double old_min = 10.0;
+    double old_worst = -1.0;  // cosine of the smallest incident angle
     for (std::size_t k = start[v]; k < start[v + 1]; ++k) {
       const Triangle& t = tri[incident[k]];
       int at = 0;
       while (t[at] != v) ++at;
       // Each neighbour appears in two incident triangles (v is interior): sum both ends.
       sum = sum + p[t[(at + 1) % 3]] + p[t[(at + 2) % 3]];
-      old_min = std::min(old_min, min_angle(p[t[0]], p[t[1]], p[t[2]]));
+      old_worst = std::max(old_worst, min_angle_cosine(p[t[0]], p[t[1]], p[t[2]]));
     }
     const Vec2 target = (0.5 / static_cast<double>(start[v + 1] - start[v])) * sum;
     const Vec2 old = p[v];
     p[v] = target;
     bool ok = true;
-    double new_min = 10.0;
+    double new_worst = -1.0;
     for (std::size_t k = start[v]; k < start[v + 1] && ok; ++k) {
       const Triangle& t = tri[incident[k]];
       if (orient(p[t[0]], p[t[1]], p[t[2]]) <= 0) ok = false;
-      else new_min = std::min(new_min, min_angle(p[t[0]], p[t[1]], p[t[2]]));
+      else new_worst = std::max(new_worst, min_angle_cosine(p[t[0]], p[t[1]], p[t[2]]));
     }
-    if (!ok || new_min < std::min(old_min, kSmoothingFloor)) p[v] = old;
+    if (!ok || new_worst > std::max(old_worst, kSmoothingFloorCosine)) p[v] = old;
     else ++moves;
   }
   return moves;

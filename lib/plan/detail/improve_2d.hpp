@@ -3,7 +3,8 @@
 //
 // Swaps: an interior edge ab between (a, b, c) and (b, a, d) becomes cd when the quadrilateral
 // is strictly convex at the new diagonal (exact orient2d of both new triangles) and the
-// smallest angle of the pair grows (by more than 1e-9 rad, so that passes terminate). Edges
+// smallest angle of the pair grows (its cosine falls by more than 1e-12, so that passes
+// terminate). Edges
 // with one triangle (the boundary loops) are never swapped. Passes in triangle order until
 // none swaps (at most max_swap_passes).
 // Smoothing: each node with id >= fixed_count moves to the mean of its neighbours, kept only

@@ -25,6 +25,19 @@ inline double min_angle(Vec2 a, Vec2 b, Vec2 c) {
   return std::min({angles[0], angles[1], angles[2]});
 }
 
+// The cosine of the smallest angle: a decreasing function of it (the smallest angle is at most
+// 60 degrees), for ranking shapes without trigonometry. Law of cosines at the vertex opposite
+// the shortest side; 1 for a degenerate triangle.
+inline double min_angle_cosine(Vec2 a, Vec2 b, Vec2 c) {
+  const double ab = dot(b - a, b - a), bc = dot(c - b, c - b), ca = dot(a - c, a - c);
+  double shortest = ab, p = bc, q = ca;
+  if (bc < shortest) shortest = bc, p = ab, q = ca;
+  if (ca < shortest) shortest = ca, p = ab, q = bc;
+  const double pq = p * q;
+  if (!(pq > 0.0)) return 1.0;
+  return std::min(1.0, (p + q - shortest) / (2.0 * std::sqrt(pq)));
+}
+
 inline double distance(Vec2 a, Vec2 b) { return std::hypot(b.x - a.x, b.y - a.y); }
 
 // Distance from x to the closed segment pq.
