@@ -1,0 +1,76 @@
+// Bathymetry: a regular grid of seabed elevations read from a raster file (through GDAL) or
+// gridded from scattered XYZ soundings, and its bilinear interpolation.
+//
+// Conventions (every reader converts to them):
+//   - z is an ELEVATION, positive up, in the file's vertical units. Files that store depths
+//     (positive down) are read with BathymetrySign::Depth and negated.
+//   - Cell (i, j) has its centre at (x0 + i dx, y0 + j dy): i runs east, j runs NORTH, so cell
+//     (0, 0) is the south-west (lower-left) cell. GDAL rasters are usually stored north-up
+//     (row 0 = north); the reader flips them.
+//   - z[j * nx + i] is cell (i, j); NaN marks no data (land, or not surveyed).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plan/plan_domain.hpp"
+
+namespace tetfront::coastal {
+
+// How the values in a bathymetry file are signed.
+enum class BathymetrySign {
+  Depth,      // positive down (a sounding of 12 m is 12): negated on reading
+  Elevation,  // positive up (a seabed 12 m below datum is -12): kept as is
+};
+
+// An axis-aligned box in plan view.
+struct Box2 {
+  plan::Vec2 lo, hi;
+};
+
+struct Bathymetry {
+  double x0 = 0.0, y0 = 0.0;  // centre of cell (0, 0), the south-west cell
+  double dx = 1.0, dy = 1.0;  // cell sides, > 0
+  std::size_t nx = 0, ny = 0;
+  std::vector<double> z;      // nx * ny elevations, z[j * nx + i]; NaN = no data
+  std::string source;         // the file it came from, for messages
+
+  plan::Vec2 centre(std::size_t i, std::size_t j) const {
+    return {x0 + static_cast<double>(i) * dx, y0 + static_cast<double>(j) * dy};
+  }
+  double at(std::size_t i, std::size_t j) const { return z[j * nx + i]; }
+
+  // Bilinear interpolation between the four cell centres around (x, y). Where some of the four
+  // are no data, the bilinear weights of the valid ones are renormalised (a weighted mean of the
+  // valid ones). NaN outside box(), where all four are no data, or where the valid ones all have
+  // weight zero (exactly on a no-data centre). O(1).
+  double elevation_at(double x, double y) const;
+
+  // The hull of the cell centres: the box where elevation_at can answer.
+  Box2 box() const;
+  std::size_t nodata_count() const;
+  std::size_t valid_count() const { return z.size() - nodata_count(); }
+  // Lowest and highest valid elevation; NaN when every cell is no data.
+  double min_elevation() const;
+  double max_elevation() const;
+};
+
+// Reads a bathymetry file.
+//   - .xyz, .txt, .csv: scattered soundings "x y z" or "x,y,z", one per line, '#' starts a
+//     comment, an optional header line of words ("x,y,z"). Gridded onto cells of side
+//     xyz_cell_size (default: sqrt(bounding-box area / soundings)) by inverse-distance weighting
+//     of the 8 nearest soundings within 3 cells; cells with no sounding within 3 cells are no
+//     data. See detail/xyz_soundings.hpp.
+//   - anything else: opened by GDAL as a raster (ESRI ASCII grid .asc, GeoTIFF, NetCDF, ...).
+//     Band 1 is read, its NODATA value and scale/offset honoured; a NetCDF file with several
+//     variables gives its first one. Rotated or sheared geotransforms are rejected.
+// Throws InputError: file missing or not readable, GDAL's own message, no band, no
+// georeferencing, rotated grid, every cell no data, XYZ syntax (line:column), non-finite
+// values, fewer than 3 soundings, too many cells.
+Bathymetry read_bathymetry(const std::filesystem::path& file, BathymetrySign sign,
+                           std::optional<double> xyz_cell_size = std::nullopt);
+
+}  // namespace tetfront::coastal
