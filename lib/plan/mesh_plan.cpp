@@ -36,10 +36,14 @@ void force_chain(const DiscreteRing& discrete, std::size_t k, std::size_t input_
   std::size_t last = (k + 1) % n;
   while (discrete.input_vertex[last] == kNotAnInputVertex) last = (last + 1) % n;
   forced.resize(input_size, false);
-  for (std::size_t v = discrete.input_vertex[first];; v = (v + 1) % input_size) {
+  // From the first corner to the last, inclusive; a ring with one corner is one chain that
+  // ends where it starts, so always take at least one step.
+  std::size_t v = discrete.input_vertex[first];
+  do {
     forced[v] = true;
-    if (v == discrete.input_vertex[last]) break;
-  }
+    v = (v + 1) % input_size;
+  } while (v != discrete.input_vertex[last]);
+  forced[v] = true;
 }
 
 // Step 1: discretize, then re-discretize the chains whose chords meet another piece of

@@ -1,6 +1,8 @@
 // The plan mesher on hard inputs: narrow passages, a channel thinner than the spacing, sharp
 // corners, many segments, and repeated runs (determinism).
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "plan/mesh_plan.hpp"
@@ -70,4 +72,48 @@ TEST_CASE("mesh_plan: 100k triangles", "[plan][perf]") {
   PlanMeshQuality q;
   StageReport report;
   mesh_and_validate(test::coast_with_islands(), test::uniform_spacing(40.0), "big", q, report);
+}
+
+TEST_CASE("mesh_plan: chords that would cut a narrow meander keep the input vertices", "[plan]") {
+  // A ring channel 1 m wide between circles of radius 100 and 101, spacing ~50 m: a 50 m chord
+  // of the outer circle cuts 3 m inwards, across the island; the mesher keeps the outer
+  // ring's input vertices instead.
+  const PlanDomain domain =
+      arrange_rings({test::blob(0, 0, 101, 0.0, 1, 400), test::blob(0, 0, 100, 0.0, 1, 400)}, {{1, "land"}}, "gap");
+  PlanMeshQuality q;
+  StageReport report;
+  // 37 m on the island, so that the two rings' nodes do not line up.
+  const PlanSpacing spacing = [](Vec2 p) { return std::hypot(p.x, p.y) > 100.5 ? 50.0 : 37.0; };
+  mesh_and_validate(domain, spacing, "gap", q, report);
+  CHECK(report.figure("boundary chains re-discretized") > 0.0);
+}
+
+TEST_CASE("mesh_plan: the fallback alone triangulates a region with islands", "[plan]") {
+  // max_attempts 0: every front edge is closed by the fallback, with existing nodes only.
+  PlanMeshOptions options;
+  options.max_attempts = 0;
+  const PlanDomain domain = test::coast_with_islands();
+  StageReport report;
+  const PlanMesh mesh = mesh_plan(domain, test::uniform_spacing(300.0), options, report);
+  const auto defects = validate_plan_mesh(domain, mesh);
+  for (const auto& d : defects) UNSCOPED_INFO(d);
+  CHECK(defects.empty());
+  CHECK(mesh.points.size() == static_cast<std::size_t>(report.figure("boundary nodes")));
+  CHECK(report.figure("fallback triangles") == static_cast<double>(mesh.triangles.size()));
+  // A polygon with n vertices and h holes has n + 2h - 2 triangles.
+  CHECK(mesh.triangles.size() == mesh.points.size() + 2 * 2 - 2);
+}
+
+TEST_CASE("mesh_plan: several regions (water inside an island)", "[plan]") {
+  const PlanDomain domain = arrange_rings(
+      {test::rectangle(0, 0, 1000, 1000), test::rectangle(200, 200, 800, 800), test::blob(500, 500, 200, 0.1, 3, 120)},
+      {{1, "land"}}, "pond");
+  REQUIRE(domain.regions.size() == 2);
+  PlanMeshQuality q;
+  StageReport report;
+  const PlanMesh mesh = mesh_and_validate(domain, test::uniform_spacing(40.0), "pond", q, report);
+  CHECK(mesh.loops.size() == 3);
+  CHECK(std::count(mesh.triangle_region.begin(), mesh.triangle_region.end(), 1) > 0);
+  CHECK(q.min_angle_away_from_sharp_corners_deg >= 25.0);
+  CHECK(q.edges_within_1_5 >= 0.95);
 }
