@@ -101,6 +101,7 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   mesh.tag_names = domain.tag_names;
   std::size_t boundary_nodes = 0, fallbacks = 0, deferred = 0, swaps = 0, moves = 0;
   std::size_t next_ring = 0;
+  double front_seconds = 0.0, improve_seconds = 0.0;
   for (std::size_t region = 0; region < domain.regions.size(); ++region) {
     // The region's boundary nodes, loop by loop, in local ids.
     std::vector<Vec2> points;
@@ -117,9 +118,13 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
       loop_rings.push_back(next_ring);
     }
     const std::size_t fixed = points.size();
+    const auto front_start = std::chrono::steady_clock::now();
     detail::FrontResult front = detail::advance_front(std::move(points), loops, spacing, front_options);
+    const auto improve_start = std::chrono::steady_clock::now();
     const detail::ImproveResult improved =
         detail::improve_triangulation(front.points, front.triangles, fixed, improve_options);
+    front_seconds += std::chrono::duration<double>(improve_start - front_start).count();
+    improve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - improve_start).count();
 
     const auto offset = static_cast<Index>(mesh.points.size());
     mesh.points.insert(mesh.points.end(), front.points.begin(), front.points.end());
@@ -163,6 +168,8 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   if (repairs > 0)
     report.note(fmt::format("plan: {} boundary chains kept their input vertices so as not to cut a narrow passage",
                             repairs));
+  report.add("front seconds", front_seconds);
+  report.add("improve seconds", improve_seconds);
   report.add("seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return mesh;
 }

@@ -61,7 +61,9 @@ struct PlanMesh {
 // discretized boundary cannot be made disjoint (rings closer than rounding).
 // Report figures: "plan nodes", "plan triangles", "boundary nodes", "loops", "min angle deg",
 // "min angle away from sharp corners deg", "edges within 1.5 of spacing" (fraction),
-// "fallback triangles", "deferred edges", "swaps", "smoothing moves", "seconds".
+// "triangles at sharp corners", "fallback triangles", "deferred edges", "boundary chains
+// re-discretized", "swaps", "smoothing moves", "front seconds", "improve seconds", "seconds"
+// (all of mesh_plan, quality figures included).
 PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
                    StageReport& report);
 

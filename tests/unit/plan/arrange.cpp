@@ -172,5 +172,7 @@ TEST_CASE("arrange_rings: 1e5 segments in well under a second", "[plan][perf]") 
   WARN("arrange_rings on 100000 segments: " << seconds << " s");
   CHECK(domain.regions.size() == 1);
   CHECK(domain.regions[0].holes.size() == 40);
-  CHECK(seconds < 2.0);  // ~0.1 s in Release; the bound leaves room for a loaded machine
+#ifdef NDEBUG
+  CHECK(seconds < 1.0);  // ~0.1 s in Release on an idle core; Debug and sanitizer builds only report
+#endif
 }

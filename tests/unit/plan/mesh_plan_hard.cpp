@@ -71,7 +71,13 @@ TEST_CASE("mesh_plan: sharp corners", "[plan]") {
 TEST_CASE("mesh_plan: 100k triangles", "[plan][perf]") {
   PlanMeshQuality q;
   StageReport report;
-  mesh_and_validate(test::coast_with_islands(), test::uniform_spacing(40.0), "big", q, report);
+  const PlanMesh mesh = mesh_and_validate(test::coast_with_islands(), test::uniform_spacing(40.0), "big", q, report);
+  CHECK(mesh.triangles.size() >= 100000);
+  CHECK(q.min_angle_away_from_sharp_corners_deg >= 25.0);
+  CHECK(q.edges_within_1_5 >= 0.95);
+  // Time is reported, not asserted (shared machine): ~0.65 s in Release on an idle core.
+  WARN("plan mesh of " << mesh.triangles.size() << " triangles: " << report.figure("seconds") << " s (front "
+       << report.figure("front seconds") << " s, improvement " << report.figure("improve seconds") << " s)");
 }
 
 TEST_CASE("mesh_plan: chords that would cut a narrow meander keep the input vertices", "[plan]") {
