@@ -26,7 +26,7 @@ struct DatasetCloser {
 using DatasetHandle = std::unique_ptr<void, DatasetCloser>;
 
 DatasetHandle open_raster(const std::string& name) {
-  return DatasetHandle(GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+  return DatasetHandle(GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr, nullptr, nullptr));
 }
 
 // A dataset without bands may hold its variables as subdatasets (NetCDF, HDF): open the first.
@@ -77,7 +77,9 @@ Bathymetry read_gdal_raster(const std::filesystem::path& file) {
   const int cols = GDALGetRasterXSize(dataset.get());
   const int rows = GDALGetRasterYSize(dataset.get());
   std::vector<double> stored(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
-  if (GDALRasterIO(band, GF_Read, 0, 0, cols, rows, stored.data(), cols, rows, GDT_Float64, 0, 0) != CE_None) {
+  // Some drivers (the ASCII grid on a short file) report a read error without failing the call.
+  if (GDALRasterIO(band, GF_Read, 0, 0, cols, rows, stored.data(), cols, rows, GDT_Float64, 0, 0) != CE_None ||
+      session.failed()) {
     throw InputError(location_in(name), session.message_or("GDAL could not read the raster's values"),
                      "the file may be truncated");
   }

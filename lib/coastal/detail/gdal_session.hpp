@@ -23,13 +23,15 @@ class GdalSession {
   GdalSession(const GdalSession&) = delete;
   GdalSession& operator=(const GdalSession&) = delete;
 
+  // Whether GDAL reported an error (CE_Failure or worse) in this session.
+  bool failed() const { return !message_.empty(); }
   // The first error GDAL reported in this session, or `fallback` when it reported none.
   std::string message_or(const std::string& fallback) const { return message_.empty() ? fallback : message_; }
 
  private:
   static void CPL_STDCALL collect(CPLErr level, CPLErrorNum, const char* text) {
     auto* self = static_cast<GdalSession*>(CPLGetErrorHandlerUserData());
-    if (self && level >= CE_Failure && self->message_.empty() && text) self->message_ = text;
+    if (self && level >= CE_Failure && self->message_.empty()) self->message_ = text && *text ? text : "GDAL error";
   }
   std::string message_;
 };

@@ -117,7 +117,7 @@ Outline read_ogr_outline(const std::filesystem::path& file, std::string_view def
   const std::string name = file.string();
   GdalSession session;
   std::unique_ptr<void, DatasetCloser> dataset(
-      GDALOpenEx(name.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr));
+      GDALOpenEx(name.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr, nullptr, nullptr));
   if (!dataset) {
     throw InputError(location_in(name), session.message_or("GDAL cannot open this file as vector data"),
                      "give a CSV vertex list (.csv) or a vector file OGR reads (.geojson, .shp, .gpkg)");

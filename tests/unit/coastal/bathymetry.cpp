@@ -168,7 +168,7 @@ TEST_CASE("read_bathymetry: errors name the file and say what to do", "[coastal]
       FAIL("no error");
     } catch (const InputError& e) {
       CHECK(e.where().file == file.string());
-      CHECK_FALSE(e.message().empty());
+      CHECK_THAT(e.message(), Contains("not recognized"));  // GDAL's own words
       CHECK_FALSE(e.hint().empty());
     }
   }

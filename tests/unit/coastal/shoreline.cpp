@@ -2,8 +2,9 @@
 // tags, narrow channels, exact simplicity of the simplified rings, determinism.
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 
 #include "coastal/shoreline.hpp"
@@ -202,4 +203,36 @@ TEST_CASE("shoreline_from_bathymetry: no water is an input error", "[coastal]") 
   grid.z = {1.0, 2.0, 3.0, 4.0};
   grid.source = "dry.asc";
   CHECK_THROWS_WITH(shoreline_from_bathymetry(grid, 0.0, 0.0, 0.0), Contains("dry.asc") && Contains("free surface"));
+}
+
+// Hidden (run with "[.perf]"): the figures of the report, a 1000 x 1000 grid.
+TEST_CASE("shoreline_from_bathymetry: 1000 x 1000 grid figures", "[.perf]") {
+  Bathymetry grid;
+  grid.nx = grid.ny = 1000;
+  grid.dx = grid.dy = 1.0;
+  grid.source = "big";
+  grid.z.resize(grid.nx * grid.ny);
+  std::uint64_t state = 7;
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i) {
+      const double x = static_cast<double>(i), y = static_cast<double>(j);
+      // A wavy bay open to the east with a field of islands.
+      const double r = std::hypot(x - 400.0, y - 500.0) / 380.0;
+      double z = 10.0 * (r * r - 1.0) + 2.0 * std::sin(x / 17.0) * std::cos(y / 23.0);
+      if (x > 400.0 && std::fabs(y - 500.0) < 150.0) z = std::min(z, -3.0);
+      z = std::max(z, 6.0 * std::sin(x / 31.0) * std::sin(y / 29.0) - 3.0);
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      z += 1.0 * (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5);  // survey noise: a ragged coast
+      grid.z[j * grid.nx + i] = z;
+    }
+  ShorelineReport report;
+  const auto start = std::chrono::steady_clock::now();
+  const Outline outline = shoreline_from_bathymetry(grid, 0.0, 50.0, 0.5, "land", "open", &report);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t largest = 0;
+  for (const plan::Ring& ring : outline.rings) largest = std::max(largest, ring.points.size());
+  WARN("1000x1000: " << seconds << " s, rings traced " << report.rings_traced << ", kept " << outline.rings.size()
+                     << ", vertices traced " << report.vertices_traced << ", kept " << report.vertices_kept << " (largest ring "
+                     << largest << "), restored " << report.vertices_restored);
+  CHECK(report.vertices_kept < report.vertices_traced / 2);
 }
