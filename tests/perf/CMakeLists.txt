@@ -15,3 +15,9 @@ target_compile_definitions(sizing_bench PRIVATE TETFRONT_TEST_DATA="${PROJECT_SO
 add_executable(validate_bench validate_bench.cpp)
 target_include_directories(validate_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/quality)
 target_link_libraries(validate_bench PRIVATE tetfront_quality tetfront_warnings)
+
+# front_bench: run_front alone (speed, memory, quality) on the corpus sphere and icospheres.
+add_executable(front_bench front_bench.cpp ../unit/seed/test_surfaces.cpp)
+target_include_directories(front_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/seed)
+target_link_libraries(front_bench PRIVATE tetfront_front tetfront_seed tetfront_sizing tetfront_warnings)
+target_compile_definitions(front_bench PRIVATE TETFRONT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "front/detail/plane_side.hpp"
 #include "front/detail/shape.hpp"
 #include "geom/intersect.hpp"
 #include "geom/predicates.hpp"
@@ -41,7 +42,16 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   // 1. P strictly on the inner side: the paper's C1C3 x C1C2 . C1P > 0.
   if (orient3d(c1, c2, c3, pp) != Orientation::Negative) return Verdict::WrongSide;
 
-  // The tet, positively oriented: (c1, c3, c2, P).
+  // The tet, positively oriented: t = (c1, c3, c2, P). Its four face planes, each with the
+  // tet on its positive side; plane k holds every tet vertex but t[kOpposite[k]].
+  const Index t[4] = {f[0], f[2], f[1], p};
+  const PlaneSide planes[4] = {{c1, c3, c2}, {c1, pp, c3}, {c1, c2, pp}, {c3, pp, c2}};
+  static constexpr int kOpposite[4] = {3, 2, 1, 0};
+  const auto tet_vertex = [&t](Index v) {
+    for (int j = 0; j < 4; ++j)
+      if (t[j] == v) return j;
+    return -1;
+  };
   const TriBox tet_box = [&] {
     TriBox b = box_of(c1, c2, c3);
     b.lo = {std::min(b.lo.x, pp.x), std::min(b.lo.y, pp.y), std::min(b.lo.z, pp.z)};
@@ -56,10 +66,8 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
     const Vec3& x = s_.points[q];
     if (!in_box(x, tet_box.lo, tet_box.hi)) return;
     if (ignore_unused_interior && !s_.on_front(q) && s_.unused(q)) return;
-    if (orient3d(c1, c3, c2, x) == Orientation::Negative) return;
-    if (orient3d(c1, c3, x, pp) == Orientation::Negative) return;
-    if (orient3d(c1, x, c2, pp) == Orientation::Negative) return;
-    if (orient3d(x, c3, c2, pp) == Orientation::Negative) return;
+    for (const PlaneSide& plane : planes)
+      if (plane.sign(x) < 0) return;
     node_inside = true;
   });
   if (node_inside) return Verdict::NodeInside;
@@ -67,6 +75,10 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   // 3. The three new faces meet the front only in shared vertices or edges. A front face with
   // the vertices of a new face must be that face seen from outside the tet (it gets closed).
   // Out-of-tet orientations: (c2, c1, P), (c3, c2, P), (c1, c3, P).
+  // Most nearby front faces are settled without classify_triangles: a face g whose vertices
+  // all lie strictly outside one face plane of the tet, but for tet vertices on that plane,
+  // meets the closed tet at most in those shared vertices (a vertex or an edge of both), which
+  // is conforming with every new face. Only the faces no plane separates so are classified.
   const Index new_faces[3][3] = {{f[1], f[0], p}, {f[2], f[1], p}, {f[0], f[2], p}};
   const Triangle3 tri[3] = {{c2, c1, pp}, {c3, c2, pp}, {c1, c3, pp}};
   const TriBox tri_box[3] = {box_of(c2, c1, pp), box_of(c3, c2, pp), box_of(c1, c3, pp)};
@@ -75,27 +87,28 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   s_.face_grid.for_each_near(tet_box.lo, tet_box.hi, [&](Index g) {
     if (crossing || g == face || !s_.first_visit(g, stamp)) return;
     const TriangleIds& gv = s_.faces[g].v;
-    const Vec3& g0 = s_.points[gv[0]];
-    const Vec3& g1 = s_.points[gv[1]];
-    const Vec3& g2 = s_.points[gv[2]];
-    const TriBox gb = box_of(g0, g1, g2);
-    if (!overlap(gb, tet_box)) return;
-    int shared_with_p = 0;
-    for (Index v : gv) shared_with_p += (v == p);
-    for (int i = 0; i < 3 && !crossing; ++i) {
-      if (shared_with_p) {
-        // Same vertex set as new face i?
-        const Index* nf = new_faces[i];
-        const bool same_set = (gv[0] == nf[0] || gv[0] == nf[1] || gv[0] == nf[2]) &&
-                              (gv[1] == nf[0] || gv[1] == nf[1] || gv[1] == nf[2]) &&
-                              (gv[2] == nf[0] || gv[2] == nf[1] || gv[2] == nf[2]);
-        if (same_set) {
+    const Vec3* gp[3] = {&s_.points[gv[0]], &s_.points[gv[1]], &s_.points[gv[2]]};
+    const int g_in_tet[3] = {tet_vertex(gv[0]), tet_vertex(gv[1]), tet_vertex(gv[2])};
+    if (g_in_tet[0] >= 0 && g_in_tet[1] >= 0 && g_in_tet[2] >= 0 && (g_in_tet[0] == 3 || g_in_tet[1] == 3 || g_in_tet[2] == 3)) {
+      // Same vertex set as a new face: it must be that face seen from outside (it closes).
+      for (const auto& nf : new_faces)
+        if ((gv[0] == nf[0] || gv[0] == nf[1] || gv[0] == nf[2]) && (gv[1] == nf[0] || gv[1] == nf[1] || gv[1] == nf[2]) &&
+            (gv[2] == nf[0] || gv[2] == nf[1] || gv[2] == nf[2])) {
           if (!same_cycle(gv, nf[0], nf[1], nf[2])) crossing = true;
-          continue;
+          return;
         }
-      }
+    }
+    for (int k = 0; k < 4; ++k) {
+      bool separated = true;
+      for (int m = 0; m < 3 && separated; ++m)
+        separated = g_in_tet[m] >= 0 ? g_in_tet[m] != kOpposite[k] : planes[k].sign(*gp[m]) < 0;
+      if (separated) return;
+    }
+    const Triangle3 gt{*gp[0], *gp[1], *gp[2]};
+    const TriBox gb = box_of(*gp[0], *gp[1], *gp[2]);
+    for (int i = 0; i < 3 && !crossing; ++i) {
       if (!overlap(gb, tri_box[i])) continue;
-      if (!is_conforming(classify_triangles(tri[i], Triangle3{g0, g1, g2}))) crossing = true;
+      if (!is_conforming(classify_triangles(tri[i], gt))) crossing = true;
     }
   });
   return crossing ? Verdict::Intersection : Verdict::Valid;
@@ -120,20 +133,37 @@ void Advancer::gather(Index face, const Vec3& centre, double radius) {
   const Vec3& c1 = s_.points[f[0]];
   const Vec3& c2 = s_.points[f[1]];
   const Vec3& c3 = s_.points[f[2]];
-  const Vec3 reach{radius, radius, radius};
+  const PlaneSide inner_side(c1, c3, c2);  // positive: strictly on the inner side
+  // The Delaunay order of the candidates, in floating point: the sphere through the face and x
+  // has its centre at c0 + key(x) n on the face's axis (c0, r0: the face's circumcircle, n its
+  // inner normal); x lies inside the sphere of y iff key(x) < key(y). The exact tournament of
+  // delaunay_best decides; taking the candidates in this order only makes its first pick the
+  // winner almost always, so that it seldom compares two nearly cospherical candidates (the
+  // exact insphere's slow path: a sphere's surface points are all cospherical).
+  const Vec3 u = c2 - c1, v = c3 - c1;
+  const Vec3 normal = cross(u, v);
+  const double normal2 = squared_norm(normal);
+  const Vec3 c0 = normal2 > 0.0 ? c1 + (squared_norm(u) * cross(v, normal) + squared_norm(v) * cross(normal, u)) /
+                                         (2.0 * normal2)
+                                : (c1 + c2 + c3) / 3.0;
+  const double r0 = squared_distance(c0, c1);
+  const Vec3 inner = -normal;
   const double radius2 = radius * radius;
-  s_.point_grid.for_each_near(centre - reach, centre + reach, [&](Index q) {
-    if (q == f[0] || q == f[1] || q == f[2] || !s_.is_candidate(q)) return;
+  s_.point_grid.for_each_in_ball(centre, radius, [&](Index q) {
     const Vec3& x = s_.points[q];
     if (squared_distance(x, centre) > radius2) return;
+    if (q == f[0] || q == f[1] || q == f[2] || !s_.is_candidate(q)) return;
     for (Index done : checked_)
       if (done == q) return;
-    if (orient3d(c1, c3, c2, x) != Orientation::Positive) return;  // not strictly on the inner side
-    candidates_.push_back({0.0, q});
+    if (inner_side.sign(x) <= 0) return;  // not strictly on the inner side
+    const Vec3 d = x - c0;
+    const double num = squared_norm(d) - r0, den = dot(inner, d);
+    const double key = den > 0.0 ? num / den : (num < 0.0 ? -HUGE_VAL : HUGE_VAL);
+    candidates_.push_back({key, q});
   });
-  // Sorted by id so that the Delaunay tournament below sees them in a fixed order.
-  std::sort(candidates_.begin(), candidates_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.node < b.node; });
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+    return a.key != b.key ? a.key < b.key : a.node < b.node;
+  });
 }
 
 bool Advancer::inside_perturbed(const Index (&v)[5]) const {
@@ -169,7 +199,10 @@ std::size_t Advancer::delaunay_best(Index face) const {
   // the current best by any candidate inside its sphere (exact insphere, exact ties broken by
   // the symbolic perturbation). With the face's points this is the gift-wrapping step of a
   // Delaunay (constrained, once the validity test has removed the invisible candidates)
-  // tetrahedrization.
+  // tetrahedrization. For candidates strictly on the inner side "x inside the sphere of y" is
+  // a strict total order (the perturbed key of gather), so the scan finds its minimum whatever
+  // the order; gather's floating order only makes the first candidate the winner, which keeps
+  // the comparisons away from near-ties.
   const TriangleIds f = s_.faces[face].v;
   std::size_t best = candidates_.size();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
@@ -204,12 +237,19 @@ Choice Advancer::best_candidate(Index face) {
   const double edge = s_.face_mean_edge(face);
   const double h = s_.spacing(centroid);
   const double length = 0.5 * (edge + (h > 0.0 ? h : edge));
+  // The ball is centred where the sphere of a regular tet on the face would be centred, at
+  // height length / (2 sqrt 6) ~ 0.2 length on the inner side, not at the centroid: the
+  // spheres of good picks then fit in the first ball (no second gather), and the half of the
+  // ball behind the face, where no candidate can be, is mostly not searched.
+  const Vec3 normal = cross(c[1] - c[0], c[2] - c[0]);  // outward: the inner side is -normal
+  const double normal_norm = norm(normal);
+  const Vec3 centre = normal_norm > 0.0 ? centroid - (0.2 * length / normal_norm) * normal : centroid;
   double radius = s_.options.search_radius_factor * std::max(edge, h);
   const double max_radius = std::ldexp(radius, s_.options.search_radius_growths);
   checked_.clear();
   ++s_.counters.faces_tried;
   for (;;) {
-    gather(face, centroid, radius);
+    gather(face, centre, radius);
     bool widened = false;
     for (int budget = s_.options.max_candidates_checked; budget > 0; --budget) {
       const std::size_t pick = delaunay_best(face);
@@ -218,7 +258,7 @@ Choice Advancer::best_candidate(Index face) {
       // The pick is the Delaunay choice among all nodes, not only among those gathered, when its
       // sphere lies inside the searched ball: otherwise search the ball that holds the sphere.
       // A choice that is Delaunay only locally is what jams a gift-wrapping front.
-      const double reach = sphere_reach(c[0], c[2], c[1], s_.points[cand.node], centroid);
+      const double reach = sphere_reach(c[0], c[2], c[1], s_.points[cand.node], centre);
       if (reach > radius && radius < max_radius) {
         radius = std::min(max_radius, 1.01 * reach);
         widened = true;

@@ -37,7 +37,7 @@ class Advancer {
 
  private:
   struct Candidate {
-    double gamma;
+    double key;  // floating Delaunay order (see gather), smaller first
     Index node;
   };
   void gather(Index face, const Vec3& centre, double radius);

@@ -93,10 +93,11 @@ Index FrontState::add_steiner_point(const Vec3& p) {
 }
 
 void FrontState::face_box(Index face, Vec3& lo, Vec3& hi) const {
-  Box3 box;
-  for (Index v : faces[face].v) box.add(points[v]);
-  lo = box.lo;
-  hi = box.hi;
+  const Vec3& a = points[faces[face].v[0]];
+  const Vec3& b = points[faces[face].v[1]];
+  const Vec3& c = points[faces[face].v[2]];
+  lo = {std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
+  hi = {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
 }
 
 double FrontState::face_area(Index face) const {

@@ -35,6 +35,16 @@ class PointGrid {
     for (Index id : added_) f(id);
   }
 
+  // Calls f(id) for every point whose cell meets the closed ball (a superset of the points in
+  // it), in the order of for_each_near.
+  template <class F>
+  void for_each_in_ball(const Vec3& centre, double radius, F&& f) const {
+    grid_.for_each_cell_in_ball(centre, radius, [&](Index c) {
+      for (Index k = offsets_[c]; k < offsets_[c + 1]; ++k) f(ids_[k]);
+    });
+    for (Index id : added_) f(id);
+  }
+
   std::size_t memory_bytes() const {
     return (offsets_.capacity() + ids_.capacity() + added_.capacity()) * sizeof(Index);
   }

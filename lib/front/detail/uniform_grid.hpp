@@ -53,6 +53,35 @@ class UniformGrid {
     return static_cast<Index>((static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i);
   }
 
+  // Squared distance from `value` to the slab of cells with coordinate `index` on `axis` (the
+  // border slabs reach to infinity: points outside the box are clamped into them).
+  double slab_gap2(double value, int index, int axis) const {
+    const double lo = lo_[axis] + index * cell_, hi = lo + cell_;
+    double gap = 0.0;
+    if (value < lo && index > 0) gap = lo - value;
+    else if (value > hi && index < n_[axis] - 1) gap = value - hi;
+    return gap * gap;
+  }
+
+  // Calls f(cell) for every cell that meets the closed ball (centre, radius), in the order of
+  // for_each_cell.
+  template <class F>
+  void for_each_cell_in_ball(const Vec3& centre, double radius, F&& f) const {
+    const Vec3 reach{radius, radius, radius};
+    const CellRange r = range(centre - reach, centre + reach);
+    const double radius2 = radius * radius;
+    for (int k = r.lo[2]; k <= r.hi[2]; ++k) {
+      const double gz = slab_gap2(centre.z, k, 2);
+      if (gz > radius2) continue;
+      for (int j = r.lo[1]; j <= r.hi[1]; ++j) {
+        const double gyz = gz + slab_gap2(centre.y, j, 1);
+        if (gyz > radius2) continue;
+        for (int i = r.lo[0]; i <= r.hi[0]; ++i)
+          if (gyz + slab_gap2(centre.x, i, 0) <= radius2) f(linear(i, j, k));
+      }
+    }
+  }
+
   // Calls f(cell) for every cell of the range, in a fixed order (z, then y, then x).
   template <class F>
   void for_each_cell(const CellRange& r, F&& f) const {
