@@ -11,6 +11,7 @@ tetfront_add_library(coastal
     read_outline.cpp
     shoreline.cpp
     detail/gdal_raster.cpp
+    detail/esri_ascii.cpp
     detail/xyz_soundings.cpp
     detail/text_fields.cpp
     detail/csv_outline.cpp

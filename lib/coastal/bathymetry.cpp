@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "coastal/detail/esri_ascii.hpp"
 #include "coastal/detail/gdal_raster.hpp"
 #include "coastal/detail/xyz_soundings.hpp"
 #include "core/error.hpp"
@@ -79,6 +80,8 @@ Bathymetry read_bathymetry(const std::filesystem::path& file, BathymetrySign sig
   Bathymetry grid;
   if (ext == ".xyz" || ext == ".txt" || ext == ".csv") {
     grid = detail::grid_soundings(detail::read_soundings(file), xyz_cell_size, file.string());
+  } else if (ext == ".asc") {
+    grid = detail::read_esri_ascii(file);
   } else {
     grid = detail::read_gdal_raster(file);
   }

@@ -64,7 +64,9 @@ struct Bathymetry {
 //     xyz_cell_size (default: sqrt(bounding-box area / soundings)) by inverse-distance weighting
 //     of the 8 nearest soundings within 3 cells; cells with no sounding within 3 cells are no
 //     data. See detail/xyz_soundings.hpp.
-//   - anything else: opened by GDAL as a raster (ESRI ASCII grid .asc, GeoTIFF, NetCDF, ...).
+//   - .asc: ESRI ASCII grid, by tetfront's own strict reader (detail/esri_ascii.hpp: GDAL's
+//     driver reads a bad or missing value as 0 without a word).
+//   - anything else: opened by GDAL as a raster (GeoTIFF, NetCDF, ...).
 //     Band 1 is read, its NODATA value and scale/offset honoured; a NetCDF file with several
 //     variables gives its first one. Rotated or sheared geotransforms are rejected.
 // Throws InputError: file missing or not readable, GDAL's own message, no band, no

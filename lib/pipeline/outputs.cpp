@@ -10,6 +10,7 @@
 #include "core/json_writer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/write_mesh.hpp"
+#include "pipeline/vertical_scale.hpp"
 #include "quality/quality_report.hpp"
 
 namespace tetfront {
@@ -60,11 +61,12 @@ fs::path Outputs::dump_surface(Stage stage, const SurfaceMesh& surface) const {
   return file;
 }
 
-fs::path Outputs::dump_points(Stage stage, const std::vector<Vec3>& points, const SizingField& sizing) const {
+fs::path Outputs::dump_points(Stage stage, const std::vector<Vec3>& points, const SizingField& sizing,
+                              double vertical_scale) const {
   const fs::path file = dump_path(stage);
   std::vector<double> spacing(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) spacing[i] = sizing.spacing_at(points[i]);
-  write_points_vtu(points, spacing, "target_spacing", file);
+  write_points_vtu(stretch_z(points, 1.0 / vertical_scale), spacing, "target_spacing", file);
   log_written(file);
   return file;
 }
@@ -115,6 +117,10 @@ std::optional<fs::path> Outputs::write_report(const RunResult& result, const Sta
   if (result.quality) {
     json.key("quality");
     write_quality_json(json, *result.quality);
+  }
+  if (result.quality_stretched) {
+    json.key("quality_stretched");
+    write_quality_json(json, *result.quality_stretched);
   }
   json.key("outputs").begin_array();
   for (const deck::OutputSpec& spec : deck_.output) {

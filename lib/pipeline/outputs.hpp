@@ -23,7 +23,9 @@ class Outputs {
 
   // --dump-stages files, in output_dir/stages/: NN-<stage>.vtu (surfaces also NN-<stage>.msh).
   std::filesystem::path dump_surface(Stage stage, const SurfaceMesh& surface) const;
-  std::filesystem::path dump_points(Stage stage, const std::vector<Vec3>& points, const SizingField& sizing) const;
+  // Points in the stretched space; written in true coordinates, with the spacing at each.
+  std::filesystem::path dump_points(Stage stage, const std::vector<Vec3>& points, const SizingField& sizing,
+                                    double vertical_scale) const;
   std::filesystem::path dump_mesh(Stage stage, const TetMesh& mesh) const;
 
   // The deck's `output` files; returns them in deck order.

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "pipeline/outputs.hpp"
 #include "pipeline/stages.hpp"
+#include "pipeline/vertical_scale.hpp"
 #include "quality/quality_report.hpp"
 #include "quality/validate.hpp"
 
@@ -78,30 +79,50 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   spdlog::debug("{}", deck::describe_deck(deck));
   if (options.threads > 1) spdlog::info("--threads {}: the stages are serial in this version; running on one", options.threads);
 
-  const SurfaceMesh surface = stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, r); });
+  // Thin domains are meshed stretched in z (vertical_scale.hpp): every stage after the surface
+  // works in the stretched space; dumps and outputs are mapped back to true coordinates.
+  const double scale = exact_vertical_scale(deck.domain.vertical_scale);
+  const bool stretched = scale != 1.0;
+  if (stretched)
+    spdlog::info("meshing with z stretched by {} (domain.vertical_scale {}, rounded to a power of two so that the "
+                 "mapping back is exact)", scale, deck.domain.vertical_scale);
+  auto in_true_z = [scale](auto stretched_value) { return stretch_z(std::move(stretched_value), 1.0 / scale); };
+
+  const stages::DomainSurface domain =
+      stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, scale, r); });
+  const SurfaceMesh& surface = domain.surface;
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Surface, surface));
   if (stages.stop_after(Stage::Surface)) return result;
 
-  const OrderedSurface ordered =
-      stages.run(Stage::Order, [&](StageReport& r) { return stages::order_stage(deck, surface, r); });
-  if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, ordered.mesh));
+  const OrderedSurface ordered = stages.run(Stage::Order, [&](StageReport& r) {
+    return stages::order_stage(deck, stretched ? stretch_z(surface, scale) : surface, r);
+  });
+  if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, in_true_z(ordered.mesh)));
   if (stages.stop_after(Stage::Order)) return result;
 
   const SizingField sizing =
-      stages.run(Stage::Size, [&](StageReport& r) { return stages::size_stage(deck, ordered.mesh, r); });
+      stages.run(Stage::Size, [&](StageReport& r) { return stages::size_stage(deck, ordered.mesh, domain.bathymetry ? &*domain.bathymetry : nullptr, scale, r); });
   if (stages.stop_after(Stage::Size)) return result;
 
   const std::vector<Vec3> nodes =
       stages.run(Stage::Seed, [&](StageReport& r) { return stages::seed_stage(deck, ordered.mesh, sizing, r); });
-  if (options.dump_stages) result.written.push_back(outputs.dump_points(Stage::Seed, nodes, sizing));
+  if (options.dump_stages) result.written.push_back(outputs.dump_points(Stage::Seed, nodes, sizing, scale));
   if (stages.stop_after(Stage::Seed)) return result;
 
   TetMesh mesh = stages.run(Stage::Front, [&](StageReport& r) {
     return stages::front_stage(deck, ordered.mesh, nodes, sizing, r);
   });
   check_mesh(Stage::Front, mesh, ordered.mesh, options.check);
+  if (stretched) {
+    result.quality_stretched = compute_quality(mesh);
+    spdlog::info("front quality in the stretched space (z x {}), where the front shaped the tets:\n{}", scale,
+                 format_quality_table(*result.quality_stretched));
+    mesh = in_true_z(std::move(mesh));
+    check_mesh(Stage::Front, mesh, in_true_z(ordered.mesh), false);  // exact by construction; cheap
+  }
   result.quality = compute_quality(mesh);
-  spdlog::info("front quality, before repair and smoothing:\n{}", format_quality_table(*result.quality));
+  spdlog::info("front quality, before repair and smoothing{}:\n{}", stretched ? ", in true coordinates" : "",
+               format_quality_table(*result.quality));
   if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Front, mesh));
   if (stages.stop_after(Stage::Front)) return result;
 

@@ -30,6 +30,8 @@ struct RunOptions {
 struct RunResult {
   std::vector<StageReport> stages;             // in the order run
   std::optional<QualityStats> quality;         // of the final mesh, when one was made
+  std::optional<QualityStats> quality_stretched;  // of it in the stretched space, when
+                                                  //   domain.vertical_scale is not 1
   std::vector<std::filesystem::path> written;  // every file written, in order
   Stage last_stage = Stage::Surface;           // the last stage that ran
 };

@@ -8,16 +8,16 @@
 
 #include "core/error.hpp"
 #include "front/front.hpp"
+#include "pipeline/vertical_scale.hpp"
 #include "io/read_surface.hpp"
 #include "seed/seed_interior.hpp"
-#include "sizing/courant.hpp"
+#include "pipeline/coastal_stage.hpp"
+#include "pipeline/sizing_inputs.hpp"
 #include "surface/prepare.hpp"
 #include "surface/shapes.hpp"
 
 namespace tetfront::stages {
 namespace {
-
-Vec3 to_vec3(const deck::DeckPoint& p) { return {p[0], p[1], p[2]}; }
 
 // Tag ids for the deck's tag names: 1, 2, ... in order of first appearance.
 class TagTable {
@@ -56,14 +56,15 @@ void add_surface_figures(const SurfaceMesh& surface, StageReport& report) {
 
 }  // namespace
 
-SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report) {
+DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, StageReport& report) {
+  if (deck.domain.is_coastal()) {
+    DomainSurface built{{}, read_deck_bathymetry(deck)};
+    built.surface = coastal_surface(deck, *built.bathymetry, vertical_scale, report);
+    add_surface_figures(built.surface, report);
+    return built;
+  }
   SurfaceMesh all;
   TagTable tags;
-  if (deck.domain.is_coastal()) {
-    throw NotImplementedError(
-        "stage 'surface': coastal domains (domain.coastal) are not implemented in this version; "
-        "give the domain as `surfaces:` files or `shapes:` for now");
-  }
   if (deck.domain.is_surfaces()) {
     for (const deck::SurfaceSpec& spec : std::get<std::vector<deck::SurfaceSpec>>(deck.domain.source)) {
       const SurfaceMesh piece = read_surface(spec.file);
@@ -81,17 +82,17 @@ SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report) {
       }
       if (const auto* box = std::get_if<deck::BoxShape>(&spec.geometry)) {
         shape.kind = ShapeKind::Box;
-        shape.min = to_vec3(box->min);
-        shape.max = to_vec3(box->max);
+        shape.min = deck_point(box->min);
+        shape.max = deck_point(box->max);
       } else if (const auto* sphere = std::get_if<deck::SphereShape>(&spec.geometry)) {
         shape.kind = ShapeKind::Sphere;
-        shape.center = to_vec3(sphere->center);
+        shape.center = deck_point(sphere->center);
         shape.radius = sphere->radius;
       } else {
         const auto& cylinder = std::get<deck::CylinderShape>(spec.geometry);
         shape.kind = ShapeKind::Cylinder;
-        shape.base = to_vec3(cylinder.base);
-        shape.axis = to_vec3(cylinder.axis);
+        shape.base = deck_point(cylinder.base);
+        shape.axis = deck_point(cylinder.axis);
         shape.radius = cylinder.radius;
       }
       shape.tag = tags.id_of(spec.tag);
@@ -102,7 +103,7 @@ SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report) {
   }
   all.tag_names = tags.names();
   add_surface_figures(all, report);
-  return all;
+  return {std::move(all), std::nullopt};
 }
 
 OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report) {
@@ -128,42 +129,10 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, S
   return std::move(prepared.ordered);
 }
 
-SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, StageReport& report) {
-  const deck::SizingOptions& sizing = deck.sizing;
-  std::vector<SpacingNode> clustering;
-  for (const deck::ClusterNode& node : sizing.clustering) {
-    double spacing = 0.0;
-    if (const auto* given = std::get_if<double>(&node.control)) {
-      spacing = *given;
-    } else {
-      const auto& courant = std::get<deck::CourantSpec>(node.control);
-      if (!courant.depth) {
-        throw InputError(deck.locate(node.where), "this Courant clustering node needs its depth h",
-                         "give courant.h: only a coastal domain has a bathymetry to take it from");
-      }
-      spacing = courant_spacing(courant.courant_number, courant.gravity, *courant.depth, courant.time_step_s);
-      spdlog::debug("size: Courant node at ({}, {}, {}): dl = sqrt(g h) dt / C = {:.6g}", node.at[0], node.at[1],
-                    node.at[2], spacing);
-    }
-    clustering.push_back({to_vec3(node.at), spacing});
-  }
-  std::vector<RefinementRegion> regions;
-  for (const deck::RefineRegion& refine : sizing.refine) {
-    if (const auto* box = std::get_if<deck::RefineBox>(&refine.region)) {
-      regions.push_back(RefinementRegion::box(to_vec3(box->min), to_vec3(box->max), refine.spacing));
-    } else {
-      const auto& sphere = std::get<deck::SphereShape>(refine.region);
-      regions.push_back(RefinementRegion::sphere(to_vec3(sphere.center), sphere.radius, refine.spacing));
-    }
-  }
-  SizingOptions options;
-  options.interpolation.power = sizing.interpolation.power;
-  options.interpolation.points = sizing.interpolation.points;
-  options.min_spacing = sizing.min_spacing.value_or(0.0);
-  options.max_spacing = sizing.max_spacing.value_or(0.0);
-  // The coarse pass of section 3.1: the deck's interval, else the size stage's own choice.
-  if (deck.seeding.coarse_interval) options.coarse_interval = *deck.seeding.coarse_interval;
-  return SizingField::build(ordered, clustering, regions, options, report);
+SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const coastal::Bathymetry* bathymetry,
+                       double vertical_scale, StageReport& report) {
+  return SizingField::build(ordered, clustering_nodes(deck, bathymetry, vertical_scale),
+                            refinement_regions(deck, vertical_scale), sizing_options(deck), report);
 }
 
 std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,

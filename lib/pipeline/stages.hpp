@@ -3,7 +3,10 @@
 // (run.cpp does, after checking) or keeps state between calls.
 #pragma once
 
+#include <optional>
 #include <vector>
+
+#include "coastal/bathymetry.hpp"
 
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
@@ -14,16 +17,26 @@
 
 namespace tetfront::stages {
 
+// The bounding surfaces as built, and what the later stages need from their source.
+struct DomainSurface {
+  SurfaceMesh surface;                            // true coordinates
+  std::optional<coastal::Bathymetry> bathymetry;  // coastal domains: the depth for Courant nodes
+};
+
 // surface: the deck's domain as triangulated bounding surfaces, each facet tagged with the
-// deck's tag (tag ids 1, 2, ... in order of first appearance in the deck).
-SurfaceMesh surface_stage(const deck::Deck& deck, StageReport& report);
+// deck's tag (tag ids 1, 2, ... in order of first appearance in the deck; coastal domains:
+// coastal/build_coastal.hpp). `vertical_scale` is the meshing space's z stretch, which sizes
+// the coastal walls; the surface itself is in true coordinates.
+DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, StageReport& report);
 
 // order: welded, duplicate facets gone, checked (closed, manifold, no zero-area facet, no
 // self-intersection), every shell oriented out of the material.
 OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report);
 
-// size: the spacing field from the facet sizes, the clustering nodes and the regions.
-SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, StageReport& report);
+// size: the spacing field from the facet sizes, the clustering nodes and the regions, in the
+// space stretched by `vertical_scale` (the deck's positions have their z multiplied by it).
+SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const coastal::Bathymetry* bathymetry,
+                       double vertical_scale, StageReport& report);
 
 // seed: the interior nodes.
 std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,

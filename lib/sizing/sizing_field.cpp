@@ -106,8 +106,13 @@ SizingField SizingField::build(const SurfaceMesh& surface, std::span<const Spaci
 }
 
 SizingField SizingField::from_nodes(std::vector<SpacingNode> nodes, std::span<const RefinementRegion> regions,
-                                    const SizingOptions& options, StageReport& report) {
-  return make(std::move(nodes), {}, regions, options, report);
+                                    const SizingOptions& options, StageReport& report,
+                                    std::span<const SpacingNode> clustering) {
+  for (const SpacingNode& c : clustering) {
+    check_positive(c.spacing, "clustering node spacing");
+    nodes.push_back(c);
+  }
+  return make(std::move(nodes), clustering, regions, options, report);
 }
 
 SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const SpacingNode> growth_sources,

@@ -122,10 +122,12 @@ class SizingField {
                            std::span<const RefinementRegion> regions, const SizingOptions& options,
                            StageReport& report);
 
-  // As build(), from an explicit list of spacing nodes (at least one); clustering_growth is not
-  // applied (there are no clustering nodes).
+  // As build(), from an explicit list of spacing nodes (at least one, counting `clustering`)
+  // instead of a surface's: `nodes` are plain spacing nodes, `clustering` are interpolated with
+  // them and are the sources of clustering_growth.
   static SizingField from_nodes(std::vector<SpacingNode> nodes, std::span<const RefinementRegion> regions,
-                                const SizingOptions& options, StageReport& report);
+                                const SizingOptions& options, StageReport& report,
+                                std::span<const SpacingNode> clustering = {});
 
   // The target spacing at p (m): > 0, finite, within [minimum(), maximum()].
   double spacing_at(const Vec3& p) const;

@@ -26,8 +26,14 @@ cli_test(validate_bad_range ${expect} 2 "bad_range.yaml:4:[0-9]+: .*radius must 
 cli_test(validate_missing_deck ${expect} 2 "no_such_deck.yaml" -- ${exe} validate ${decks}/no_such_deck.yaml)
 cli_test(run_misspelt_writes_nothing ${expect} 2 "did you mean 'sizing'" --no-file ${work}/misspelt
          -- ${exe} run ${decks}/misspelt.yaml -o ${work}/misspelt)
-cli_test(run_coastal_not_implemented ${expect} 5 "coastal domains .* not implemented"
-         -- ${exe} run ${PROJECT_SOURCE_DIR}/tests/data/decks/coastal.yaml -o ${work}/coastal)
+cli_test(run_coastal_harbour_valid_and_deterministic
+         ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${decks}/coastal_harbour.yaml ${work}/coastal_harbour)
+cli_test(run_coastal_broken_grid ${expect} 2 "broken.asc:14:16: 'deep' is not a number"
+         --no-file ${work}/coastal_broken/harbour.msh
+         -- ${exe} run ${decks}/coastal_broken_grid.yaml -o ${work}/coastal_broken)
+cli_test(run_coastal_outline_crossing_itself ${expect} 2 "bowtie.csv.*crosses or touches.*at \\(200, 150\\)"
+         --no-file ${work}/coastal_bowtie/harbour.msh
+         -- ${exe} run ${decks}/coastal_bowtie.yaml -o ${work}/coastal_bowtie)
 cli_test(check_missing_mesh ${expect} 2 "no_such.msh" -- ${exe} check ${work}/no_such.msh)
 cli_test(convert_unknown_format ${expect} 2 "unknown mesh file extension '.xyz'"
          -- ${exe} convert ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh ${work}/out.xyz)

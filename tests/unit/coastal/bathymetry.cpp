@@ -162,7 +162,7 @@ TEST_CASE("read_bathymetry: errors name the file and say what to do", "[coastal]
     CHECK_THROWS_WITH(read_bathymetry(dir / "absent.tif", BathymetrySign::Depth), Contains("absent.tif") && Contains("not found"));
   }
   SECTION("a file GDAL cannot open") {
-    const auto file = test::write_text(dir / "garbage.asc", "this is not a grid\n");
+    const auto file = test::write_text(dir / "garbage.tif", "this is not a grid\n");
     try {
       read_bathymetry(file, BathymetrySign::Depth);
       FAIL("no error");
@@ -171,6 +171,33 @@ TEST_CASE("read_bathymetry: errors name the file and say what to do", "[coastal]
       CHECK_THAT(e.message(), Contains("not recognized"));  // GDAL's own words
       CHECK_FALSE(e.hint().empty());
     }
+  }
+  SECTION("an ESRI ASCII grid with a word for a number, cut short, or too long: line and column") {
+    auto error_of = [&](const char* text) {
+      try {
+        read_bathymetry(test::write_text(dir / "bad.asc", text), BathymetrySign::Depth);
+      } catch (const InputError& e) {
+        CHECK(e.where().file == (dir / "bad.asc").string());
+        CHECK_FALSE(e.hint().empty());
+        return e;
+      }
+      FAIL("no error");
+      throw;
+    };
+    const std::string header = "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
+    const InputError word = error_of((header + "1 2 3\n4 deep 6\n").c_str());
+    CHECK(word.where().line == 7);
+    CHECK(word.where().column == 3);
+    CHECK_THAT(word.message(), Contains("'deep' is not a number"));
+    const InputError short_file = error_of((header + "1 2 3\n4 5\n").c_str());
+    CHECK_THAT(short_file.message(), Contains("ends after 5 of its 6 values"));
+    const InputError long_file = error_of((header + "1 2 3\n4 5 6 7\n").c_str());
+    CHECK(long_file.where().line == 7);
+    CHECK(long_file.where().column == 7);
+    const InputError no_cellsize = error_of("ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\n1 2 3\n4 5 6\n");
+    CHECK_THAT(no_cellsize.message(), Contains("no cellsize"));
+    const InputError header_only = error_of(header.c_str());
+    CHECK_THAT(header_only.message(), Contains("ends after its header"));
   }
   SECTION("rotated geotransform") {
     write_raster("GTiff", dir / "rotated.tif", 3, 3, {0.0, 1.0, 0.2, 10.0, 0.1, -1.0});

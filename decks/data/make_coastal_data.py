@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Writes the bathymetry and outline files of the coastal example decks. Run it from this
+folder; the output is committed, this script says how it was made. Deterministic: no clock,
+a fixed-seed generator of its own.
+
+  bay.asc              ESRI ASCII grid, depths positive down: a 4 km x 3 km bay open to the
+                       west, two islands (the paper's Figure 9 in spirit); land cells above
+                       5 m are NODATA, as in masked survey grids.
+  river_outline.csv    a meandering river reach, 3 km long and 120 m wide: banks tagged `bank`,
+                       the upstream end `inflow`, the downstream end `outflow` (Figure 10).
+  river_soundings.xyz  scattered x y z soundings of the river bed (elevations, positive up).
+  archipelago.asc      a 4 km x 3.2 km grid of elevations with five islands, two narrow channels
+                       (60 m and 40 m wide: three and two cells), one-cell islets, and a NODATA
+                       land mass along the north: the shoreline is derived from the grid.
+"""
+import math
+
+
+def write_asc(name, nx, ny, x0, y0, cell, value, nodata=-9999.0):
+    """value(x, y) at cell centres; None = NODATA. Row 0 of the file is the north row."""
+    with open(name, "w") as f:
+        f.write("ncols %d\nnrows %d\nxllcorner %.6f\nyllcorner %.6f\ncellsize %.6f\nNODATA_value %g\n"
+                % (nx, ny, x0, y0, cell, nodata))
+        for j in reversed(range(ny)):
+            y = y0 + (j + 0.5) * cell
+            row = []
+            for i in range(nx):
+                v = value(x0 + (i + 0.5) * cell, y)
+                row.append("%g" % nodata if v is None else "%.3f" % v)
+            f.write(" ".join(row) + "\n")
+
+
+def bump(x, y, cx, cy, height, radius):
+    return height * math.exp(-((x - cx) ** 2 + (y - cy) ** 2) / (2.0 * radius ** 2))
+
+
+def bay_depth(x, y):
+    # Seabed elevation: -30 m in the open sea (west), rising to the shore in the east and
+    # towards the north and south coasts; two islands.
+    e = -30.0 + 34.0 * (x / 3600.0) ** 1.5
+    e += 40.0 * max(0.0, (abs(y - 1500.0) - 1050.0) / 400.0)
+    e += bump(x, y, 1700.0, 1650.0, 42.0, 220.0) + bump(x, y, 2500.0, 1050.0, 36.0, 150.0)
+    if e > 5.0:
+        return None            # masked land
+    return -e                  # depth, positive down
+
+
+def river():
+    length, width, amplitude, wavelength = 3000.0, 120.0, 300.0, 1500.0
+    n = 120
+    centre, normal = [], []
+    for k in range(n + 1):
+        x = length * k / n
+        y = amplitude * math.sin(2.0 * math.pi * x / wavelength)
+        dy = amplitude * 2.0 * math.pi / wavelength * math.cos(2.0 * math.pi * x / wavelength)
+        s = math.hypot(1.0, dy)
+        centre.append((x, y))
+        normal.append((-dy / s, 1.0 / s))
+    right = [(c[0] - 0.5 * width * nv[0], c[1] - 0.5 * width * nv[1]) for c, nv in zip(centre, normal)]
+    left = [(c[0] + 0.5 * width * nv[0], c[1] + 0.5 * width * nv[1]) for c, nv in zip(centre, normal)]
+    with open("river_outline.csv", "w") as f:
+        f.write("x,y,tag\n")
+        # Counter-clockwise: down the right bank, across the outflow, up the left bank, across
+        # the inflow. The tag names the segment that starts at its vertex.
+        for k, p in enumerate(right):
+            f.write("%.3f,%.3f,%s\n" % (p[0], p[1], "outflow" if k == n else "bank"))
+        for k, p in enumerate(reversed(left)):
+            f.write("%.3f,%.3f,%s\n" % (p[0], p[1], "inflow" if k == n else "bank"))
+    # Soundings: a parabolic channel 7 m deep on the centre line, 2 m at the banks; the bed falls
+    # 1 m over the reach. Points scattered over a band of +-80 m around the centre line.
+    state = 12345
+    def uniform():
+        nonlocal state
+        state = (1103515245 * state + 12345) % 2 ** 31
+        return state / 2 ** 31
+    with open("river_soundings.xyz", "w") as f:
+        f.write("# x y z (elevation, m; positive up)\n")
+        for _ in range(6000):
+            t, d = uniform(), (uniform() - 0.5) * 160.0
+            k = min(int(t * n), n - 1)
+            c, nv = centre[k], normal[k]
+            x, y = c[0] + d * nv[0], c[1] + d * nv[1]
+            depth = 2.0 + 5.0 * max(0.0, 1.0 - (d / 60.0) ** 2) + x / length
+            f.write("%.3f %.3f %.3f\n" % (x, y, -depth))
+
+
+def archipelago(x, y):
+    e = -18.0 + 6.0 * math.sin(x / 700.0) * math.cos(y / 900.0)
+    if y > 2900.0 + 80.0 * math.sin(x / 300.0):
+        return None            # masked mainland along the north
+    islands = [(900.0, 1700.0, 30.0, 260.0), (1450.0, 1700.0, 30.0, 240.0), (2600.0, 900.0, 28.0, 300.0),
+               (3200.0, 2000.0, 26.0, 200.0), (2000.0, 600.0, 24.0, 160.0)]
+    for cx, cy, h, r in islands:
+        e += bump(x, y, cx, cy, h, r)
+    # Two narrow channels: cut through the joined pair of islands at x = 1180 (60 m wide) and
+    # through the mainland shore at x = 2300 (40 m wide, reaching a lagoon).
+    if abs(x - 1180.0) < 30.0 and 1450.0 < y < 1950.0:
+        e = -4.0
+    if abs(x - 2300.0) < 20.0 and 2700.0 < y < 3100.0:
+        return -3.0
+    if 2250.0 < x < 2650.0 and 3000.0 < y < 3120.0:
+        return -5.0            # the lagoon behind the shore
+    # One-cell islets, specks the deck drops with min_island_area.
+    for cx, cy in ((500.0, 500.0), (3600.0, 400.0)):
+        if abs(x - cx) < 10.0 and abs(y - cy) < 10.0:
+            e = 2.0
+    return e
+
+
+if __name__ == "__main__":
+    write_asc("bay.asc", 160, 120, 0.0, 0.0, 25.0, bay_depth)
+    river()
+    write_asc("archipelago.asc", 200, 160, 0.0, 0.0, 20.0, archipelago)

@@ -1,0 +1,71 @@
+#include "pipeline/sizing_inputs.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "coastal/build_coastal.hpp"
+#include "core/error.hpp"
+#include "pipeline/vertical_scale.hpp"
+#include "sizing/courant.hpp"
+
+namespace tetfront::stages {
+
+Vec3 deck_point(const deck::DeckPoint& p) { return {p[0], p[1], p[2]}; }
+
+std::vector<SpacingNode> clustering_nodes(const deck::Deck& deck, const coastal::Bathymetry* bathymetry,
+                                          double vertical_scale) {
+  std::vector<SpacingNode> nodes;
+  for (const deck::ClusterNode& node : deck.sizing.clustering) {
+    double spacing = 0.0;
+    if (const auto* given = std::get_if<double>(&node.control)) {
+      spacing = *given;
+    } else {
+      const auto& courant = std::get<deck::CourantSpec>(node.control);
+      double depth = 0.0;
+      if (courant.depth) {
+        depth = *courant.depth;
+      } else if (bathymetry) {
+        const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
+        depth = coastal::water_depth(*bathymetry, node.at[0], node.at[1], coastal.free_surface, coastal.min_depth);
+      } else {
+        throw InputError(deck.locate(node.where), "this Courant clustering node needs its depth h",
+                         "give courant.h: only a coastal domain has a bathymetry to take it from");
+      }
+      spacing = courant_spacing(courant.courant_number, courant.gravity, depth, courant.time_step_s);
+      spdlog::debug("size: Courant node at ({}, {}, {}): h = {:.6g}{}, dl = sqrt(g h) dt / C = {:.6g}", node.at[0],
+                    node.at[1], node.at[2], depth, courant.depth ? "" : " from the bathymetry", spacing);
+    }
+    nodes.push_back({stretch_z(deck_point(node.at), vertical_scale), spacing});
+  }
+  return nodes;
+}
+
+std::vector<RefinementRegion> refinement_regions(const deck::Deck& deck, double vertical_scale) {
+  std::vector<RefinementRegion> regions;
+  for (const deck::RefineRegion& refine : deck.sizing.refine) {
+    if (const auto* box = std::get_if<deck::RefineBox>(&refine.region)) {
+      regions.push_back(RefinementRegion::box(stretch_z(deck_point(box->min), vertical_scale),
+                                              stretch_z(deck_point(box->max), vertical_scale), refine.spacing));
+    } else {
+      const auto& sphere = std::get<deck::SphereShape>(refine.region);
+      regions.push_back(RefinementRegion::sphere(stretch_z(deck_point(sphere.center), vertical_scale),
+                                                 sphere.radius, refine.spacing));
+    }
+  }
+  return regions;
+}
+
+SizingOptions sizing_options(const deck::Deck& deck) {
+  const deck::SizingOptions& sizing = deck.sizing;
+  SizingOptions options;
+  options.interpolation.power = sizing.interpolation.power;
+  options.interpolation.points = sizing.interpolation.points;
+  options.min_spacing = sizing.min_spacing.value_or(0.0);
+  options.max_spacing = sizing.max_spacing.value_or(0.0);
+  // A ratio `growth` between neighbouring points a spacing s apart is a slope of growth - 1.
+  options.clustering_growth = sizing.growth - 1.0;
+  // The coarse pass of section 3.1: the deck's interval, else the size stage's own choice.
+  if (deck.seeding.coarse_interval) options.coarse_interval = *deck.seeding.coarse_interval;
+  return options;
+}
+
+}  // namespace tetfront::stages

@@ -1,0 +1,31 @@
+// The deck's sizing section as the sizing module's inputs, in the (possibly stretched) meshing
+// space: one mapping for the size stage and for the coastal stage's plan spacing, so that the
+// plan, the walls and the volume are sized by the same rules.
+#pragma once
+
+#include <vector>
+
+#include "coastal/bathymetry.hpp"
+#include "deck/deck.hpp"
+#include "sizing/refinement_region.hpp"
+#include "sizing/sizing_field.hpp"
+#include "sizing/spacing_nodes.hpp"
+
+namespace tetfront::stages {
+
+// The clustering nodes with their spacing: given, or dl = sqrt(g h) dt / C with h from the
+// node's `h`, else the still-water depth of the bathymetry under the node (coastal domains;
+// free_surface and min_depth as the seabed uses them). Positions have z x vertical_scale.
+// Throws InputError at the node's deck line when h is missing and there is no bathymetry.
+std::vector<SpacingNode> clustering_nodes(const deck::Deck& deck, const coastal::Bathymetry* bathymetry,
+                                          double vertical_scale);
+
+// The refinement regions, z x vertical_scale (a sphere stays a sphere in the stretched space).
+std::vector<RefinementRegion> refinement_regions(const deck::Deck& deck, double vertical_scale);
+
+// Interpolation and clamps; the coarse interval when the deck gives one.
+SizingOptions sizing_options(const deck::Deck& deck);
+
+Vec3 deck_point(const deck::DeckPoint& p);
+
+}  // namespace tetfront::stages
