@@ -47,11 +47,6 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   const Index t[4] = {f[0], f[2], f[1], p};
   const PlaneSide planes[4] = {{c1, c3, c2}, {c1, pp, c3}, {c1, c2, pp}, {c3, pp, c2}};
   static constexpr int kOpposite[4] = {3, 2, 1, 0};
-  const auto tet_vertex = [&t](Index v) {
-    for (int j = 0; j < 4; ++j)
-      if (t[j] == v) return j;
-    return -1;
-  };
   const TriBox tet_box = [&] {
     TriBox b = box_of(c1, c2, c3);
     b.lo = {std::min(b.lo.x, pp.x), std::min(b.lo.y, pp.y), std::min(b.lo.z, pp.z)};
@@ -78,7 +73,30 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   // Most nearby front faces are settled without classify_triangles: a face g whose vertices
   // all lie strictly outside one face plane of the tet, but for tet vertices on that plane,
   // meets the closed tet at most in those shared vertices (a vertex or an edge of both), which
-  // is conforming with every new face. Only the faces no plane separates so are classified.
+  // is conforming with every new face. Each vertex gets a mask once per check (bit k: strictly
+  // outside plane k, or a tet vertex on plane k), so that the test is the AND of three masks;
+  // only the faces no plane separates so (~1 per check on the sphere) are classified.
+  constexpr unsigned kTetVertex = 16, kApex = 32;
+  if (vertex_tag_.size() < s_.points.size()) vertex_tag_.resize(s_.points.size(), 0);
+  if (++vertex_epoch_ >= (1u << 24)) {
+    std::fill(vertex_tag_.begin(), vertex_tag_.end(), 0u);
+    vertex_epoch_ = 1;
+  }
+  const std::uint32_t epoch = vertex_epoch_;
+  for (int j = 0; j < 4; ++j) {
+    unsigned on_planes = 0;
+    for (int k = 0; k < 4; ++k) on_planes |= unsigned(kOpposite[k] != j) << k;
+    vertex_tag_[t[j]] = (epoch << 8) | on_planes | kTetVertex | (j == 3 ? kApex : 0u);
+  }
+  const auto mask_of = [&](Index v) {
+    std::uint32_t& tag = vertex_tag_[v];
+    if ((tag >> 8) == epoch) return tag & 0xffu;
+    const Vec3& x = s_.points[v];
+    unsigned m = 0;
+    for (int k = 0; k < 4; ++k) m |= unsigned(planes[k].sign(x) < 0) << k;
+    tag = (epoch << 8) | m;
+    return m;
+  };
   const Index new_faces[3][3] = {{f[1], f[0], p}, {f[2], f[1], p}, {f[0], f[2], p}};
   const Triangle3 tri[3] = {{c2, c1, pp}, {c3, c2, pp}, {c1, c3, pp}};
   const TriBox tri_box[3] = {box_of(c2, c1, pp), box_of(c3, c2, pp), box_of(c1, c3, pp)};
@@ -87,9 +105,9 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   s_.face_grid.for_each_near(tet_box.lo, tet_box.hi, [&](Index g) {
     if (crossing || g == face || !s_.first_visit(g, stamp)) return;
     const TriangleIds& gv = s_.faces[g].v;
-    const Vec3* gp[3] = {&s_.points[gv[0]], &s_.points[gv[1]], &s_.points[gv[2]]};
-    const int g_in_tet[3] = {tet_vertex(gv[0]), tet_vertex(gv[1]), tet_vertex(gv[2])};
-    if (g_in_tet[0] >= 0 && g_in_tet[1] >= 0 && g_in_tet[2] >= 0 && (g_in_tet[0] == 3 || g_in_tet[1] == 3 || g_in_tet[2] == 3)) {
+    const unsigned m0 = mask_of(gv[0]), m1 = mask_of(gv[1]), m2 = mask_of(gv[2]);
+    const unsigned common = m0 & m1 & m2;
+    if ((common & kTetVertex) && ((m0 | m1 | m2) & kApex)) {
       // Same vertex set as a new face: it must be that face seen from outside (it closes).
       for (const auto& nf : new_faces)
         if ((gv[0] == nf[0] || gv[0] == nf[1] || gv[0] == nf[2]) && (gv[1] == nf[0] || gv[1] == nf[1] || gv[1] == nf[2]) &&
@@ -98,14 +116,9 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
           return;
         }
     }
-    for (int k = 0; k < 4; ++k) {
-      bool separated = true;
-      for (int m = 0; m < 3 && separated; ++m)
-        separated = g_in_tet[m] >= 0 ? g_in_tet[m] != kOpposite[k] : planes[k].sign(*gp[m]) < 0;
-      if (separated) return;
-    }
-    const Triangle3 gt{*gp[0], *gp[1], *gp[2]};
-    const TriBox gb = box_of(*gp[0], *gp[1], *gp[2]);
+    if (common & 0xfu) return;  // separated by a face plane of the tet
+    const Triangle3 gt{s_.points[gv[0]], s_.points[gv[1]], s_.points[gv[2]]};
+    const TriBox gb = box_of(gt[0], gt[1], gt[2]);
     for (int i = 0; i < 3 && !crossing; ++i) {
       if (!overlap(gb, tri_box[i])) continue;
       if (!is_conforming(classify_triangles(tri[i], gt))) crossing = true;

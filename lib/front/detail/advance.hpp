@@ -11,6 +11,7 @@
 // scratch vectors live in Advancer and are reused).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "front/detail/front_state.hpp"
@@ -49,6 +50,9 @@ class Advancer {
   FrontState& s_;
   std::vector<Candidate> candidates_;
   std::vector<Index> checked_;
+  // Per node: (check epoch << 8) | plane mask, the vertex masks of check_tet's face test.
+  std::vector<std::uint32_t> vertex_tag_;
+  std::uint32_t vertex_epoch_ = 0;
 };
 
 }  // namespace tetfront::front_detail

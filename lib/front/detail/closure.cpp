@@ -21,7 +21,8 @@ std::vector<Index> Closer::live_parked() {
   std::vector<Index> live;
   for (Index f : s_.parked)
     if (s_.faces[f].alive && s_.faces[f].parked == kParked) live.push_back(f);
-  std::sort(live.begin(), live.end());
+  // Oldest face first (face slots are reused, so ids do not tell age; serials do).
+  std::sort(live.begin(), live.end(), by_serial());
   live.erase(std::unique(live.begin(), live.end()), live.end());
   s_.parked = live;  // drop the dead entries for good
   return live;
@@ -155,7 +156,7 @@ bool Closer::pocket_around(const Vec3& centre, double radius, std::vector<Index>
   const auto consider = [&](Index f) {
     if (!s_.faces[f].alive) return;
     const double d = distance(centroid(f), centre);
-    if (d < best || (d == best && f < seed)) {
+    if (d < best || (d == best && (seed == kNoIndex || s_.faces[f].serial < s_.faces[seed].serial))) {
       best = d;
       seed = f;
     }
@@ -192,7 +193,7 @@ bool Closer::pocket_around(const Vec3& centre, double radius, std::vector<Index>
     }
     if (pocket.size() > kMaxPocket) return false;
   }
-  std::sort(pocket.begin(), pocket.end());
+  std::sort(pocket.begin(), pocket.end(), by_serial());
   return closed;
 }
 

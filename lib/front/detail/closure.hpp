@@ -1,7 +1,7 @@
 // Closure of unclosurable gaps (paper section 4.1, made robust).
 //
 // When the queue is empty, every face still on the front is "parked": it found no valid
-// fourth point after all its deferrals. Gaps are taken one at a time, lowest face id first:
+// fourth point after all its deferrals. Gaps are taken one at a time, oldest face first:
 //   1. Regeneration: dig out every tet with a vertex within a ball around the gap (centre:
 //      the face's centroid; radius: cavity_growth_factor x the distance to its farthest
 //      vertex, at least the local spacing). The input facets are never removed: a dug tet's
@@ -48,6 +48,10 @@ class Closer {
   void build_incidence();
   std::vector<Index> live_parked();
   Vec3 centroid(Index face) const;
+  // Orders live face ids by creation serial (older first): the deterministic face order.
+  auto by_serial() const {
+    return [this](Index a, Index b) { return s_.faces[a].serial < s_.faces[b].serial; };
+  }
 
   FrontState& s_;
   Advancer& advancer_;

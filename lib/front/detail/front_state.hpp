@@ -2,10 +2,16 @@
 // globals), so that a later MPI/threaded version can run one per subdomain.
 //
 //   points        all nodes: the surface points, then the interior nodes, then Steiner points
-//   faces         every face that was ever on the front (ids are never reused, so heap entries
-//                 and parked lists can be checked for staleness by the `alive` flag); a face
-//                 (v0, v1, v2) is oriented so the tet still to build lies on its NEGATIVE side:
-//                 orient3d(v0, v1, v2, P) == Negative (the input facets as given, normals out)
+//   faces         the faces on the front, and free slots: a removed face's slot is reused by a
+//                 later face (so the array holds about the peak front, not every face ever
+//                 made: ~40 bytes per tet less). Each face carries its creation serial, which
+//                 orders faces deterministically (older first, as ids did before slots were
+//                 reused) and tells stale heap entries from the slot's current face. A slot
+//                 freed by remove_face is reused only after the next pop(), so that the face
+//                 ids a caller holds between two steps (closure's pockets, the fan of a Steiner
+//                 point) never change meaning under it. A face (v0, v1, v2) is oriented so the
+//                 tet still to build lies on its NEGATIVE side: orient3d(v0, v1, v2, P) ==
+//                 Negative (the input facets as given, normals out)
 //   tets          positively oriented; a tet dug out by closure gets v[0] = kNoIndex
 //   bodies        union-find over "labels" (one per connected component of input facets):
 //                 a face carries its label, a tet inherits it, and a tet face closing a front
@@ -31,25 +37,27 @@ namespace tetfront::front_detail {
 struct FrontFace {
   TriangleIds v{};
   Index label = 0;              // body label (union-find element)
+  std::uint32_t serial = 0;     // creation order of the faces, 0 first
   std::uint16_t deferrals = 0;  // times it was re-queued
   std::uint8_t alive = 0;       // on the front now
   std::uint8_t parked = 0;      // handed to closure (no candidate after all its deferrals)
 };
 
-// Queue order: fewer deferrals first, then the size class (area in half-octaves: smaller
-// first), then the face id (older first). Within a size class the front so advances layer by
+// Queue order: fewer deferrals first, then the size class (area in octaves: smaller
+// first), then the face serial (older first). Within a size class the front so advances layer by
 // layer (first in, first out) instead of pushing a tentacle of slightly smaller faces into
 // the interior, which is what plain smallest-area-first does on a lattice of nodes and what
 // jams an advancing front.
 struct HeapEntry {
   std::uint32_t deferrals;
   std::int32_t size_class;
+  std::uint32_t serial;
   Index face;
   // std heaps are max-heaps: "less" means "later".
   friend bool operator<(const HeapEntry& a, const HeapEntry& b) {
     if (a.deferrals != b.deferrals) return a.deferrals > b.deferrals;
     if (a.size_class != b.size_class) return a.size_class > b.size_class;
-    return a.face > b.face;
+    return a.serial > b.serial;
   }
 };
 
@@ -90,7 +98,7 @@ class FrontState {
     return {points[f[0]], points[f[1]], points[f[2]]};
   }
   Index find_face(Index a, Index b, Index c) const { return table.find(sorted_triple(a, b, c)); }
-  Index add_face(const TriangleIds& v, Index label);  // also queues it
+  Index add_face(const TriangleIds& v, Index label);  // also queues it; may reuse a free slot
   void remove_face(Index face);
   void queue(Index face);  // (re)pushes with its current deferral count
   bool pop(Index& face);   // next live queued face; false when the queue is empty
@@ -147,6 +155,9 @@ class FrontState {
   Index surface_points_ = 0;
   Index interior_end_ = 0;
   std::vector<HeapEntry> heap_;
+  std::vector<Index> free_faces_;     // slots add_face may reuse
+  std::vector<Index> pending_free_;   // slots freed since the last pop()
+  std::uint32_t next_serial_ = 0;
   std::vector<std::uint32_t> face_visit_;
   std::uint32_t visit_epoch_ = 0;
 };
