@@ -102,9 +102,8 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
   const TriBox tri_box[3] = {box_of(c2, c1, pp), box_of(c3, c2, pp), box_of(c1, c3, pp)};
   bool crossing = false;
   const std::uint32_t stamp = s_.next_visit();
-  s_.face_grid.for_each_near(tet_box.lo, tet_box.hi, [&](Index g) {
+  s_.face_grid.for_each_near(tet_box.lo, tet_box.hi, [&](Index g, const TriangleIds& gv) {
     if (crossing || g == face || !s_.first_visit(g, stamp)) return;
-    const TriangleIds& gv = s_.faces[g].v;
     const unsigned m0 = mask_of(gv[0]), m1 = mask_of(gv[1]), m2 = mask_of(gv[2]);
     const unsigned common = m0 & m1 & m2;
     if ((common & kTetVertex) && ((m0 | m1 | m2) & kApex)) {

@@ -163,7 +163,7 @@ bool Closer::pocket_around(const Vec3& centre, double radius, std::vector<Index>
   };
   if (radius > 0.0) {
     const Vec3 reach{radius, radius, radius};
-    s_.face_grid.for_each_near(centre - reach, centre + reach, consider);
+    s_.face_grid.for_each_near(centre - reach, centre + reach, [&](Index f, const TriangleIds&) { consider(f); });
   } else {
     for (Index f : s_.parked) consider(f);
   }
@@ -181,8 +181,7 @@ bool Closer::pocket_around(const Vec3& centre, double radius, std::vector<Index>
       box.add(s_.points[a]);
       box.add(s_.points[b]);
       bool has_neighbour = false;
-      s_.face_grid.for_each_near(box.lo, box.hi, [&](Index g) {
-        const TriangleIds& gv = s_.faces[g].v;
+      s_.face_grid.for_each_near(box.lo, box.hi, [&](Index g, const TriangleIds& gv) {
         const bool has_a = gv[0] == a || gv[1] == a || gv[2] == a;
         const bool has_b = gv[0] == b || gv[1] == b || gv[2] == b;
         if (g == pocket[k] || !has_a || !has_b || !s_.faces[g].alive) return;

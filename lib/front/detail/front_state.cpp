@@ -130,7 +130,7 @@ Index FrontState::add_face(const TriangleIds& v, Index label) {
   table.insert(sorted_triple(v[0], v[1], v[2]), id);
   Vec3 lo, hi;
   face_box(id, lo, hi);
-  face_grid.insert(id, lo, hi);
+  face_grid.insert(id, v, lo, hi);
   for (Index n : v) ++node_front_faces[n];
   ++live_faces;
   queue(id);
