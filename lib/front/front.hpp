@@ -44,12 +44,14 @@ namespace tetfront {
 using SpacingFn = std::function<double(const Vec3&)>;
 
 struct FrontOptions {
-  // Radius of the first candidate ball around a face's centroid, as a multiple of the face's
-  // reference length L = max(mean edge, spacing at its centroid). Unit: 1. Default 0.8, range
+  // Radius of the first candidate ball around the point where a regular tet on the face would
+  // have its circumcentre (0.2 L inside the face's centroid), as a multiple of the face's
+  // reference length L = max(mean edge, spacing at its centroid). Unit: 1. Default 1.0, range
   // [0.5, 10]. The ball is widened to hold the sphere of the chosen tet, so that the choice is
   // the Delaunay one among all nodes, not only among those gathered: this sets speed, not the
-  // result (up to the cap below).
-  double search_radius_factor = 0.8;
+  // result (up to the cap below). 1.0 measured fastest (0.8: 1.58 gathers per face, 1.0: 1.11;
+  // run_front on a 88k-tet icosphere: 0.8 2.56 G instructions, 0.9 2.35, 1.0 2.30, 1.1 2.43).
+  double search_radius_factor = 1.0;
   // The ball may grow to search_radius_factor * 2^search_radius_growths * L, for the Delaunay
   // test above and for a face with no valid candidate before it is deferred. Default 3, range
   // [0, 6].
