@@ -9,5 +9,11 @@ tetfront_add_library(surface
     shapes_cylinder.cpp
     stats.cpp
     prepare.cpp
+    remesh.cpp
+    detail/remesh_features.cpp
+    detail/remesh_locator.cpp
+    detail/remesh_mesh.cpp
+    detail/remesh_passes.cpp
+    detail/bezier_patches.cpp
   DEPS tetfront_core tetfront_geom tetfront_mesh
   PRIVATE_DEPS fmt::fmt)

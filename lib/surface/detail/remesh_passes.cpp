@@ -1,0 +1,293 @@
+#include "surface/detail/remesh_passes.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "surface/detail/format.hpp"
+
+namespace tetfront::detail {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Shape floor of a created triangle: 2 sqrt(3) |n| / (sum of squared edges), 1 for equilateral;
+// 1e-3 is a needle of ~0.03 degrees: only degenerate triangles are refused on that ground.
+constexpr double kMinShape = 1e-3;
+
+double shape(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double edges2 = squared_distance(a, b) + squared_distance(b, c) + squared_distance(c, a);
+  return edges2 > 0.0 ? 2.0 * std::sqrt(3.0) * norm(cross(b - a, c - a)) / edges2 : 0.0;
+}
+
+// A triangle replacing one of unit normal `old_normal` is acceptable: not degenerate and turned
+// by less than the guard angle.
+bool acceptable(const RemeshContext& ctx, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& old_normal) {
+  if (shape(a, b, c) < kMinShape) return false;
+  return dot(normalized(cross(b - a, c - a)), old_normal) >= ctx.cos_max_normal_change;
+}
+
+Vec3 unit_normal(const RemeshMesh& m, Index f) { return normalized(m.face_normal_unnormalized(f)); }
+
+double angle_at(const Vec3& apex, const Vec3& p, const Vec3& q) {
+  const Vec3 u = p - apex, v = q - apex;
+  return std::atan2(norm(cross(u, v)), dot(u, v));
+}
+
+double min_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return std::min({angle_at(a, b, c), angle_at(b, c, a), angle_at(c, a, b)});
+}
+
+bool alive_edge(const RemeshMesh& m, Index h) { return m.face_alive[h / 3] && m.opposite[h] > h; }
+
+// Can the origin of h be collapsed into its target? Topology and feature rules first (cheap),
+// then the edge-length rule, then the geometric guard (counted when it refuses).
+bool collapse_allowed(RemeshContext& ctx, Index h) {
+  RemeshMesh& m = ctx.mesh;
+  const Index g = m.opposite[h];
+  const Index a = m.origin[h], b = m.target(h);
+  if (m.edge_frozen(h) || !m.movable(a)) return false;
+  if (m.kind[a] == NodeKind::Feature && (!m.is_feature(h) || m.chain[h] != m.vertex_chain[a])) return false;
+  const Index h1 = next_halfedge(h), h2 = prev_halfedge(h), g1 = next_halfedge(g), g2 = prev_halfedge(g);
+  if ((m.is_feature(h1) && m.is_feature(h2)) || (m.is_feature(g1) && m.is_feature(g2))) return false;
+  const Index c = m.origin[h2], d = m.origin[g2];
+  if (c == d || m.valence(c) <= 3 || m.valence(d) <= 3) return false;
+  // Link condition: a and b share exactly the neighbours c and d.
+  std::size_t common = 0;
+  m.for_each_outgoing(a, [&](Index x) {
+    const Index y = m.target(x);
+    if (y != b && m.find_halfedge(b, y) != kNoIndex) ++common;
+  });
+  if (common != 2) return false;
+  const Vec3 pb = m.position[b];
+  bool ok = true;
+  m.for_each_outgoing(a, [&](Index x) {
+    if (!ok) return;
+    const Index y = m.target(x);
+    if (y != b && distance(pb, m.position[y]) > 4.0 / 3.0 * ctx.spacing_at(0.5 * (pb + m.position[y]))) ok = false;
+  });
+  if (!ok) return false;
+  m.for_each_outgoing(a, [&](Index x) {
+    const Index f = x / 3;
+    if (!ok || f == h / 3 || f == g / 3) return;
+    const Vec3 p1 = m.position[m.target(x)], p2 = m.position[m.origin[prev_halfedge(x)]];
+    if (!acceptable(ctx, pb, p1, p2, unit_normal(m, f))) ok = false;
+  });
+  if (!ok) ++ctx.report.rejected_collapses;
+  return ok;
+}
+
+// The new vertex of a split of h, or false when the guard refuses the four new triangles.
+bool split_edge(RemeshContext& ctx, Index h) {
+  RemeshMesh& m = ctx.mesh;
+  const Index g = m.opposite[h];
+  const Index a = m.origin[h], b = m.target(h);
+  const Index c = m.origin[prev_halfedge(h)], d = m.origin[prev_halfedge(g)];
+  const Vec3 mid = 0.5 * (m.position[a] + m.position[b]);
+  const bool feature = m.is_feature(h);
+  const Vec3 p = feature ? ctx.project_to_chain(m.chain[h], mid) : ctx.project_to_region(m.face_region[h / 3], mid);
+  const Vec3 pa = m.position[a], pb = m.position[b], pc = m.position[c], pd = m.position[d];
+  const Vec3 n0 = unit_normal(m, h / 3), n1 = unit_normal(m, g / 3);
+  if (!acceptable(ctx, pa, p, pc, n0) || !acceptable(ctx, p, pb, pc, n0) || !acceptable(ctx, pb, p, pd, n1) ||
+      !acceptable(ctx, p, pa, pd, n1)) {
+    ++ctx.report.rejected_splits;
+    return false;
+  }
+  m.split(h, p, feature ? NodeKind::Feature : NodeKind::Smooth, feature ? m.chain[h] : kNoIndex);
+  ++ctx.report.splits;
+  return true;
+}
+
+// Checks shared by both kinds of flip: an interior, unfrozen, non-feature edge whose flip keeps
+// the surface a simplicial manifold and passes the guard.
+bool flip_allowed(RemeshContext& ctx, Index h) {
+  RemeshMesh& m = ctx.mesh;
+  if (m.is_feature(h) || m.edge_frozen(h)) return false;
+  const Index g = m.opposite[h];
+  const Index a = m.origin[h], b = m.target(h), c = m.origin[prev_halfedge(h)], d = m.origin[prev_halfedge(g)];
+  if (c == d || m.valence(a) <= 3 || m.valence(b) <= 3 || m.find_halfedge(c, d) != kNoIndex) return false;
+  const Vec3 pa = m.position[a], pb = m.position[b], pc = m.position[c], pd = m.position[d];
+  const Vec3 n0 = unit_normal(m, h / 3), n1 = unit_normal(m, g / 3);
+  const bool ok = acceptable(ctx, pa, pd, pc, n0) && acceptable(ctx, pa, pd, pc, n1) &&
+                  acceptable(ctx, pd, pb, pc, n0) && acceptable(ctx, pd, pb, pc, n1);
+  if (!ok) ++ctx.report.rejected_flips;
+  return ok;
+}
+
+int valence_excess(std::size_t valence) { return std::abs(static_cast<int>(valence) - 6); }
+
+}  // namespace
+
+double RemeshContext::spacing_at(const Vec3& p) const {
+  const double s = spacing(p);
+  if (!(std::isfinite(s) && s > 0.0))
+    throw InputError({}, fmt::format("remesh: the spacing at {} is {}, not a finite length > 0", format_point(p), s),
+                     "check the surface spacing of the deck (default, min/max, clustering nodes)");
+  return s;
+}
+
+Vec3 RemeshContext::project_to_region(Index region, const Vec3& q) const {
+  const RemeshLocator::FacetHit hit = locator.nearest_facet(q, region);
+  return hit.facet == kNoTriangle ? q : surface.point_on_facet(hit.facet, hit.weights);
+}
+
+Vec3 RemeshContext::project_to_chain(Index chain, const Vec3& q) const {
+  const RemeshLocator::EdgeHit hit = locator.nearest_feature_edge(q, chain);
+  return hit.edge == kNoIndex ? q : surface.point_on_edge(hit.edge, hit.t);
+}
+
+void split_long_edges(RemeshContext& ctx) {
+  RemeshMesh& m = ctx.mesh;
+  // Longest first (relative to the target), over the edges long at the start of the pass, so a
+  // triangle is cut across its longest edge first (as in Rivara's bisection, which keeps the
+  // shapes bounded); passes repeat until no edge is long, halving a long input edge each time.
+  struct Long {
+    double ratio;
+    Index a, b;
+  };
+  std::vector<Long> queue;
+  for (int pass = 0; pass < 64; ++pass) {
+    queue.clear();
+    for (Index h = 0; h < 3 * m.face_slots(); ++h) {
+      if (!alive_edge(m, h) || m.edge_frozen(h)) continue;
+      const Index a = m.origin[h], b = m.target(h);
+      const double ratio = distance(m.position[a], m.position[b]) / ctx.target_length(a, b);
+      if (ratio > 4.0 / 3.0) queue.push_back({ratio, std::min(a, b), std::max(a, b)});
+    }
+    std::sort(queue.begin(), queue.end(), [](const Long& x, const Long& y) {
+      return x.ratio != y.ratio ? x.ratio > y.ratio : (x.a != y.a ? x.a < y.a : x.b < y.b);
+    });
+    std::size_t done = 0;
+    for (const Long& e : queue) {
+      const Index h = m.find_halfedge(e.a, e.b);
+      if (h == kNoIndex) continue;  // cut already by an earlier split of this pass
+      if (split_edge(ctx, h)) ++done;
+    }
+    if (done == 0) break;
+  }
+}
+
+void collapse_short_edges(RemeshContext& ctx) {
+  RemeshMesh& m = ctx.mesh;
+  for (Index h = 0; h < 3 * m.face_slots(); ++h) {
+    if (!alive_edge(m, h)) continue;
+    const Index a = m.origin[h], b = m.target(h);
+    if (distance(m.position[a], m.position[b]) >= 4.0 / 5.0 * ctx.target_length(a, b)) continue;
+    // Prefer removing the less constrained end; ties: remove the origin of the lower half-edge.
+    const Index g = m.opposite[h];
+    const bool b_first = m.kind[a] != NodeKind::Smooth && m.kind[b] == NodeKind::Smooth;
+    const Index first = b_first ? g : h, second = b_first ? h : g;
+    for (const Index x : {first, second}) {
+      if (collapse_allowed(ctx, x)) {
+        m.collapse(x);
+        ++ctx.report.collapses;
+        break;
+      }
+    }
+  }
+}
+
+void flip_for_valence(RemeshContext& ctx) {
+  RemeshMesh& m = ctx.mesh;
+  for (Index h = 0; h < 3 * m.face_slots(); ++h) {
+    if (!alive_edge(m, h) || m.is_feature(h) || m.edge_frozen(h)) continue;
+    const Index g = m.opposite[h];
+    const Index a = m.origin[h], b = m.target(h), c = m.origin[prev_halfedge(h)], d = m.origin[prev_halfedge(g)];
+    if (c == d) continue;
+    const std::size_t va = m.valence(a), vb = m.valence(b), vc = m.valence(c), vd = m.valence(d);
+    const int before = valence_excess(va) + valence_excess(vb) + valence_excess(vc) + valence_excess(vd);
+    const int after = valence_excess(va - 1) + valence_excess(vb - 1) + valence_excess(vc + 1) + valence_excess(vd + 1);
+    if (after >= before || !flip_allowed(ctx, h)) continue;
+    m.flip(h);
+    ++ctx.report.flips;
+  }
+}
+
+std::size_t flip_for_angles(RemeshContext& ctx, int max_passes) {
+  RemeshMesh& m = ctx.mesh;
+  std::size_t total = 0;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    std::size_t done = 0;
+    for (Index h = 0; h < 3 * m.face_slots(); ++h) {
+      if (!alive_edge(m, h) || m.is_feature(h) || m.edge_frozen(h)) continue;
+      const Index g = m.opposite[h];
+      const Index a = m.origin[h], b = m.target(h), c = m.origin[prev_halfedge(h)], d = m.origin[prev_halfedge(g)];
+      const Vec3 pa = m.position[a], pb = m.position[b], pc = m.position[c], pd = m.position[d];
+      if (angle_at(pc, pa, pb) + angle_at(pd, pa, pb) <= kPi + 1e-9) continue;
+      const double before = std::min(min_angle(pa, pb, pc), min_angle(pb, pa, pd));
+      const double after = std::min(min_angle(pa, pd, pc), min_angle(pd, pb, pc));
+      if (after <= before + 1e-9 || !flip_allowed(ctx, h)) continue;
+      m.flip(h);
+      ++ctx.report.flips;
+      ++done;
+    }
+    total += done;
+    if (done == 0) break;
+  }
+  return total;
+}
+
+void smooth_tangentially(RemeshContext& ctx) {
+  RemeshMesh& m = ctx.mesh;
+  const std::size_t nv = m.vertex_slots();
+  // Targets from the current positions (Jacobi), applied in id order, each guarded.
+  std::vector<Vec3> target(nv);
+  std::vector<std::uint8_t> has_target(nv, 0);
+  for (Index v = 0; v < nv; ++v) {
+    if (m.vertex_halfedge[v] == kNoIndex || !m.movable(v)) continue;
+    const Vec3 p = m.position[v];
+    if (m.kind[v] == NodeKind::Smooth) {
+      Vec3 weighted{0, 0, 0}, normal{0, 0, 0};
+      double area = 0.0;
+      m.for_each_outgoing(v, [&](Index x) {
+        const Vec3 n = m.face_normal_unnormalized(x / 3);
+        const Vec3 q1 = m.position[m.target(x)], q2 = m.position[m.origin[prev_halfedge(x)]];
+        const double w = norm(n);
+        weighted += (w / 3.0) * (p + q1 + q2);
+        area += w;
+        normal += n;
+      });
+      if (!(area > 0.0)) continue;
+      const Vec3 n = normalized(normal);
+      const Vec3 move = weighted / area - p;
+      target[v] = p + move - dot(move, n) * n;
+    } else {
+      // Along the feature line: the midpoint of the two feature neighbours, projected on their
+      // chord direction.
+      std::array<Index, 2> ends{kNoIndex, kNoIndex};
+      int found = 0;
+      m.for_each_outgoing(v, [&](Index x) {
+        if (m.is_feature(x) && found < 2) ends[found++] = m.target(x);
+      });
+      if (found != 2) continue;
+      const Vec3 e0 = m.position[ends[0]], e1 = m.position[ends[1]];
+      const Vec3 t = normalized(e1 - e0);
+      target[v] = p + dot(0.5 * (e0 + e1) - p, t) * t;
+    }
+    has_target[v] = 1;
+  }
+  for (Index v = 0; v < nv; ++v) {
+    if (!has_target[v]) continue;
+    const Vec3 p = m.kind[v] == NodeKind::Smooth
+                       ? ctx.project_to_region(m.face_region[m.vertex_halfedge[v] / 3], target[v])
+                       : ctx.project_to_chain(m.vertex_chain[v], target[v]);
+    bool ok = true;
+    m.for_each_outgoing(v, [&](Index x) {
+      if (!ok) return;
+      const Vec3 q1 = m.position[m.target(x)], q2 = m.position[m.origin[prev_halfedge(x)]];
+      if (!acceptable(ctx, p, q1, q2, unit_normal(m, x / 3))) ok = false;
+    });
+    if (!ok) {
+      ++ctx.report.rejected_moves;
+      continue;
+    }
+    m.position[v] = p;
+    ++ctx.report.moves;
+  }
+}
+
+}  // namespace tetfront::detail
