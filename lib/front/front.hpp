@@ -22,11 +22,13 @@
 //      gap are dug out and the cavity is re-advanced, the ball growing each attempt; then a
 //      Steiner point that sees every face of the cavity (exact) fans it. See detail/closure.hpp.
 //
-// Cost: O(n) expected for n tets on a mesh whose interior nodes follow the spacing; memory is
-// flat arrays with 32-bit ids (about 60-90 bytes per tet while running, see the report figure
-// `bytes_per_tet`). Limits: the uniform grids use one cell size, so a spacing varying by more
-// than ~100x over the domain costs time (not correctness); interior nodes are never moved (the
-// paper's perturbation is replaced by Steiner points).
+// Cost: O(n) expected for n tets on a mesh whose interior nodes follow the spacing. Measured
+// (2-core VM, one thread, tests/perf/front_bench): ~150k tets/s on the corpus sphere (204k
+// tets), within ~10% of that at 1.6M tets. Memory: flat arrays with 32-bit ids, face slots
+// reused, so ~56-66 bytes per tet while running (the report figure `bytes_per_tet`; the tets
+// themselves are 20 of them). Limits: the uniform grids use one cell size, so a spacing
+// varying by more than ~100x over the domain costs time (not correctness); interior nodes are
+// never moved (the paper's perturbation is replaced by Steiner points).
 #pragma once
 
 #include <cstddef>

@@ -1,14 +1,26 @@
 // One step of the advancing front: the best valid fourth point for a front face.
 //
-// Candidates: the nodes that may still be used (front nodes and unused interior nodes) within
-// a ball of radius search_radius_factor * max(e, h) around the face's ideal apex, where e is
-// the face's mean edge and h the spacing at its centroid (the ideal apex is at height
-// sqrt(2/3) (e + h) / 2 on the inner side). Each is scored in floating point by gamma
-// (shape.hpp); candidates are then taken in decreasing gamma (ties: lower node id) and given the
-// exact checks of check_tet; the first valid one is the best valid one. With no valid
-// candidate, the ball is doubled up to search_radius_growths times.
-// Cost per face: O(candidates x (nodes + front faces near the tet)); no allocation (the
-// scratch vectors live in Advancer and are reused).
+// Candidates: the nodes that may still be used (front nodes and unused interior nodes),
+// strictly on the face's inner side, within a ball of radius search_radius_factor * max(e, h)
+// centred 0.2 L inside the face's centroid (where a regular tet's circumcentre would be; e the
+// face's mean edge, h the spacing at its centroid, L = (e + h) / 2). The pick is the Delaunay
+// one: the candidate whose sphere through the face holds no other (exact insphere, ties broken
+// by a symbolic perturbation), taken in a floating-point key order that makes the first one the
+// winner almost always. If its sphere does not fit in the ball, the ball is widened to hold it
+// (so the choice is Delaunay among all nodes) and the gathering repeats. The pick gets the
+// exact checks of check_tet; a rejected one is dropped and the next Delaunay pick is taken.
+// With no valid candidate, the ball is doubled up to search_radius_growths times.
+// gamma (shape.hpp) of the chosen tet is returned for the deferral rule and the report.
+//
+// check_tet: P strictly inside (orient3d), no live node in the closed tet, and no front face
+// meeting the new faces other than in shared vertices/edges. Front faces come from the face
+// grid (float boxes filter them); a face whose vertices lie strictly outside one face plane of
+// the tet (tet vertices on that plane excepted) is conforming without classify_triangles,
+// which is left for ~1 face per check. Plane sides use PlaneSide (static filter, exact
+// fallback), cached per vertex per check as 4-bit masks.
+// Cost per face (measured on an 88k-tet icosphere): ~1.1 gathers, ~1.0 checks, each scanning
+// ~100 face-grid entries (~20 distinct faces near the tet); ~26k instructions per tet in all
+// (callgrind). No allocation (the scratch vectors are reused).
 #pragma once
 
 #include <cstdint>

@@ -152,24 +152,64 @@ void FrontState::remove_face(Index face) {
 void FrontState::queue(Index face) {
   const double area = face_area(face);
   const std::int32_t size_class = area > 0.0 ? static_cast<std::int32_t>(std::floor(std::log2(area))) : INT32_MIN;
-  heap_.push_back(HeapEntry{faces[face].deferrals, size_class, faces[face].serial, face});
+  const FrontFace& f = faces[face];
+  // A face queued when it is made (no deferral yet) has the newest serial of all: within its
+  // size class such faces come in serial order, so a FIFO bucket keeps them sorted.
+  const bool fresh = f.deferrals == 0 && f.serial + 1 == next_serial_;
+  if (fresh && size_class != INT32_MIN) {
+    if (buckets_.empty()) {
+      bucket_base_ = size_class - kBuckets / 2;
+      buckets_.resize(kBuckets);
+    }
+    const std::int64_t b = std::int64_t{size_class} - bucket_base_;
+    if (b >= 0 && b < kBuckets) {
+      buckets_[static_cast<std::size_t>(b)].items.push_back({f.serial, face});
+      return;
+    }
+  }
+  heap_.push_back(HeapEntry{f.deferrals, size_class, f.serial, face});
   std::push_heap(heap_.begin(), heap_.end());
 }
 
 bool FrontState::pop(Index& face) {
   free_faces_.insert(free_faces_.end(), pending_free_.begin(), pending_free_.end());
   pending_free_.clear();
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end());
-    const HeapEntry e = heap_.back();
-    heap_.pop_back();
+  for (;;) {
+    // The earliest entry: the first of the lowest non-empty bucket, or the heap's top.
+    Bucket* bucket = nullptr;
+    std::int32_t bucket_class = 0;
+    for (std::size_t b = 0; b < buckets_.size(); ++b)
+      if (buckets_[b].head < buckets_[b].items.size()) {
+        bucket = &buckets_[b];
+        bucket_class = bucket_base_ + static_cast<std::int32_t>(b);
+        break;
+      }
+    HeapEntry e{};
+    if (bucket != nullptr) {
+      const auto [serial, id] = bucket->items[bucket->head];
+      e = HeapEntry{0, bucket_class, serial, id};
+    }
+    if (!heap_.empty() && (bucket == nullptr || e < heap_.front())) {
+      std::pop_heap(heap_.begin(), heap_.end());
+      e = heap_.back();
+      heap_.pop_back();
+    } else if (bucket != nullptr) {
+      if (++bucket->head == bucket->items.size()) {
+        bucket->items.clear();
+        bucket->head = 0;
+      } else if (bucket->head >= 4096 && 2 * bucket->head >= bucket->items.size()) {
+        bucket->items.erase(bucket->items.begin(), bucket->items.begin() + static_cast<std::ptrdiff_t>(bucket->head));
+        bucket->head = 0;
+      }
+    } else {
+      return false;
+    }
     const FrontFace& f = faces[e.face];
     if (f.alive && !f.parked && f.serial == e.serial && f.deferrals == e.deferrals) {
       face = e.face;
       return true;
     }
   }
-  return false;
 }
 
 void FrontState::insert_tet(const TetIds& tet, Index label) {
@@ -206,6 +246,12 @@ void FrontState::remove_tet(Index t) {
   }
 }
 
+std::size_t FrontState::bucket_bytes() const {
+  std::size_t bytes = buckets_.capacity() * sizeof(Bucket);
+  for (const Bucket& b : buckets_) bytes += b.items.capacity() * sizeof(b.items[0]);
+  return bytes;
+}
+
 Index FrontState::find_label(Index label) {
   while (label_parent[label] != label) label = label_parent[label] = label_parent[label_parent[label]];
   return label;
@@ -224,7 +270,7 @@ std::size_t FrontState::memory_bytes() const {
   return points.capacity() * sizeof(Vec3) + (node_front_faces.capacity() + node_tets.capacity()) * sizeof(Index) +
          faces.capacity() * sizeof(FrontFace) + face_visit_.capacity() * sizeof(std::uint32_t) +
          tets.capacity() * sizeof(TetIds) + tet_label.capacity() * sizeof(Index) +
-         heap_.capacity() * sizeof(HeapEntry) + (parked.capacity() + free_faces_.capacity() + pending_free_.capacity()) * sizeof(Index) + point_grid.memory_bytes() +
+         heap_.capacity() * sizeof(HeapEntry) + bucket_bytes() + (parked.capacity() + free_faces_.capacity() + pending_free_.capacity()) * sizeof(Index) + point_grid.memory_bytes() +
          face_grid.memory_bytes() + table.memory_bytes();
 }
 

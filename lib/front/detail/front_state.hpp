@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "front/detail/face_grid.hpp"
@@ -154,6 +155,18 @@ class FrontState {
 
   Index surface_points_ = 0;
   Index interior_end_ = 0;
+  // The queue: fresh faces (never deferred) in FIFO buckets by size class (O(1) push and pop,
+  // sequential memory: the binary heap's pops were a tenth of the front's cache misses), the
+  // others (deferred, unparked, or of a size class outside the buckets' window) in a heap. pop()
+  // takes the earlier of the two by HeapEntry order, so the order is the heap's alone.
+  struct Bucket {
+    std::vector<std::pair<std::uint32_t, Index>> items;  // (serial, face), serials increasing
+    std::size_t head = 0;                                // items before it are popped
+  };
+  static constexpr int kBuckets = 64;
+  std::size_t bucket_bytes() const;
+  std::vector<Bucket> buckets_;
+  std::int32_t bucket_base_ = 0;  // size class of buckets_[0]
   std::vector<HeapEntry> heap_;
   std::vector<Index> free_faces_;     // slots add_face may reuse
   std::vector<Index> pending_free_;   // slots freed since the last pop()
