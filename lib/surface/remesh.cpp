@@ -95,7 +95,7 @@ double angle_deg(const Vec3& apex, const Vec3& p, const Vec3& q) {
 // Figures of the final mesh (before compaction, so vertex kinds are known).
 void measure(const RemeshMesh& m, detail::RemeshContext& ctx, RemeshReport& r) {
   r.min_angle_deg = 180.0;
-  r.min_angle_deg_off_corners = 180.0;
+  r.min_angle_deg_off_features = 180.0;
   std::size_t edges = 0, within = 0;
   for (Index f = 0; f < m.face_slots(); ++f) {
     if (!m.face_alive[f]) continue;
@@ -103,9 +103,10 @@ void measure(const RemeshMesh& m, detail::RemeshContext& ctx, RemeshReport& r) {
     const Vec3 pa = m.position[a], pb = m.position[b], pc = m.position[c];
     const double smallest = std::min({angle_deg(pa, pb, pc), angle_deg(pb, pc, pa), angle_deg(pc, pa, pb)});
     r.min_angle_deg = std::min(r.min_angle_deg, smallest);
-    const bool off_corners = std::all_of(&m.origin[3 * f], &m.origin[3 * f] + 3,
-                                         [&](Index v) { return m.movable(v); });
-    if (off_corners) r.min_angle_deg_off_corners = std::min(r.min_angle_deg_off_corners, smallest);
+    const bool off_features = std::all_of(&m.origin[3 * f], &m.origin[3 * f] + 3,
+                                          [&](Index v) { return m.kind[v] == NodeKind::Smooth; });
+    if (off_features) r.min_angle_deg_off_features = std::min(r.min_angle_deg_off_features, smallest);
+    if (smallest < 25.0) ++r.facets_below_25_deg;
     for (Index h = 3 * f; h < 3 * f + 3; ++h) {
       if (m.opposite[h] < h) continue;
       ++edges;

@@ -96,8 +96,11 @@ struct RemeshReport {
   std::size_t splits = 0, collapses = 0, flips = 0, moves = 0;
   // Operations refused by a geometric guard (fold-over or sliver) or the topology rules.
   std::size_t rejected_splits = 0, rejected_collapses = 0, rejected_flips = 0, rejected_moves = 0;
-  double min_angle_deg = 0.0;             // smallest angle of any output facet
-  double min_angle_deg_off_corners = 0.0; // same, over facets without a corner or border vertex
+  double min_angle_deg = 0.0;              // smallest angle of any output facet
+  // Same, over the facets away from sharp input features: no vertex on a feature line, a corner
+  // or a region border (180 when there is none).
+  double min_angle_deg_off_features = 0.0;
+  std::size_t facets_below_25_deg = 0;     // facets whose smallest angle is under 25 degrees
   double edges_within_1_5 = 0.0;          // fraction of edges with length within [s/1.5, 1.5 s]
   // One-sided distance from the output to the flat input facets, sampled at output vertices and
   // facet centroids (length unit). With smooth_geometry it includes the patches' bulge.
