@@ -82,3 +82,47 @@ TEST_CASE("remesh_surface: box of 12 skinny facets, creases and corners kept exa
 }
 
 TEST_CASE("remesh_surface: box with one tag per face, tags kept per face", "[surface][remesh]") { check_box(true); }
+
+TEST_CASE("remesh_surface: cylinder rims stay sharp and round", "[surface][remesh]") {
+  // A coarse cylinder (16 points per rim: turning by 22.5 degrees, under the feature angle, so
+  // the rims are corner-free feature loops), remeshed 3x finer: the rims are creases whose curve
+  // goes through the input polyline smoothly, so the new rim nodes lie near the true circle,
+  // much nearer than the chords' sagitta, and exactly in the caps' planes.
+  ShapeSpec spec;
+  spec.kind = ShapeKind::Cylinder;
+  spec.radius = 1.0;
+  spec.axis = {0, 0, 2};
+  const SurfaceMesh in = mesh_shape(spec, 2 * kPi / 16);
+  const double s = 2 * kPi / 48;
+  RemeshReport report;
+  const SurfaceMesh out = remesh_surface(in, [s](const Vec3&) { return s; }, RemeshOptions{}, std::nullopt, report);
+  INFO("facets " << out.size() << " min angle " << report.min_angle_deg << " off features "
+                 << report.min_angle_deg_off_features << " within 1.5 " << report.edges_within_1_5);
+  CHECK(report.feature_corners == 0);
+  const OrderedSurface ordered = require_valid(out);
+  CHECK(ordered.facets_flipped == 0);
+  // Rim nodes: the ends of the output edges between a cap facet (all corners in the cap plane,
+  // to rounding: the patches reproduce a plane up to a few ulps) and a side facet.
+  const auto in_plane = [](const Vec3& p, double z) { return std::abs(p.z - z) <= 1e-12; };
+  const auto in_cap = [&](Index t) {
+    const auto c = out.corners(t);
+    return (in_plane(c[0], 0) && in_plane(c[1], 0) && in_plane(c[2], 0)) ||
+           (in_plane(c[0], 2) && in_plane(c[1], 2) && in_plane(c[2], 2));
+  };
+  const EdgeTriangles et = build_edge_triangles(out);
+  std::vector<Index> rim;
+  for (std::size_t k = 0; k < et.edge_count(); ++k)
+    if (in_cap(et.triangles[et.offsets[k]]) != in_cap(et.triangles[et.offsets[k] + 1]))
+      rim.insert(rim.end(), et.edges[k].begin(), et.edges[k].end());
+  std::sort(rim.begin(), rim.end());
+  rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
+  double rim_error = 0.0;
+  for (const Index v : rim) rim_error = std::max(rim_error, std::abs(std::hypot(out.points[v].x, out.points[v].y) - 1.0));
+  const std::size_t rim_nodes = rim.size();
+  const double chord_sagitta = 1.0 - std::cos(kPi / 16);
+  INFO("rim nodes " << rim_nodes << " max |r - 1| " << rim_error << " chord sagitta " << chord_sagitta);
+  CHECK(rim_nodes >= 2 * 40);
+  CHECK(rim_error < chord_sagitta / 4);
+  CHECK(report.edges_within_1_5 >= 0.95);
+  CHECK(report.min_angle_deg_off_features >= 25.0);
+}
