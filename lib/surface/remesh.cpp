@@ -62,7 +62,10 @@ RemeshMesh initial_mesh(const SurfaceMesh& s, const detail::SurfaceFeatures& f, 
   if (region) {
     for (Index t = 0; t < nt; ++t) {
       const auto [a, b, c] = s.corners(t);
-      if (inside(region->box, (a + b + c) / 3.0)) continue;
+      const bool in_box = region->box.empty() || inside(region->box, (a + b + c) / 3.0);
+      const bool tag_chosen = region->tags.empty() ||
+                              std::find(region->tags.begin(), region->tags.end(), m.face_tag[t]) != region->tags.end();
+      if (in_box && tag_chosen) continue;
       m.face_frozen[t] = 1;
       for (const Index v : s.triangles[t]) m.kind[v] = NodeKind::Fixed;
     }

@@ -56,6 +56,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "mesh/surface_mesh.hpp"
 
@@ -80,11 +81,14 @@ struct RemeshOptions {
   bool smooth_geometry = true;
 };
 
-// Remesh only the input facets whose centroid lies in `box` (inclusive); the other facets are
-// copied unchanged (same coordinates, bit for bit) and the border edges between the two sets are
-// kept.
+// Remesh only part of the input: the facets whose centroid lies in `box` (inclusive; an empty
+// box, the default, means everywhere) and whose tag is in `tags` (empty: any tag; this is how a
+// deck's per-surface `remesh: true` selects its surfaces). The other facets are copied unchanged
+// (same coordinates, bit for bit, same order among themselves) and the border edges between the
+// two sets are kept.
 struct RemeshRegion {
   Box3 box;
+  std::vector<Tag> tags;
 };
 
 struct RemeshReport {

@@ -112,3 +112,26 @@ TEST_CASE("remesh_surface: speed on ~100k output facets", "[surface][remesh][.be
   CHECK(out.size() > 50000);
   CHECK(q.within_1_5 >= 0.95);
 }
+
+TEST_CASE("remesh_surface: region by tag, only the chosen tag's facets change", "[surface][remesh]") {
+  // The box with one tag per face; only face 2 (z = 0.5) is remeshed, the other faces keep their
+  // two facets each.
+  const SurfaceMesh in = skinny_box(true);
+  RemeshRegion region;
+  region.tags = {2};
+  RemeshReport report;
+  const SurfaceMesh out = remesh_surface(in, [](const Vec3&) { return 0.1; }, RemeshOptions{}, region, report);
+  require_valid(out);
+  std::size_t on_face_2 = 0;
+  for (Index t = 0; t < out.size(); ++t) on_face_2 += out.tags[t] == 2;
+  CHECK(out.size() - on_face_2 == 10);
+  CHECK(on_face_2 > 100);
+  CHECK(enclosed_volume(out) == Approx(1.5).epsilon(1e-9));
+  for (Index t = 0; t < in.size(); ++t) {
+    if (in.tags[t] == 2) continue;
+    const FacetKey k = key_of(in, t);
+    bool found = false;
+    for (Index u = 0; u < out.size() && !found; ++u) found = key_of(out, u) == k;
+    CHECK(found);
+  }
+}
