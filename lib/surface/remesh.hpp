@@ -44,7 +44,8 @@
 // Data: a flat triangle-corner half-edge structure, 32-bit ids (half-edge 3 f + i runs from
 // corner i to corner i+1 of face f). Deterministic: every pass runs in id order, new elements are
 // appended and visited in the same pass; no hashing. Cost per iteration O(F) operations, each
-// O(valence) plus one grid query; about 1e5 output facets per second in Release (see tests).
+// O(valence) plus one grid query; 94k output facets from a 320-facet sphere in 1.9-2.7 s in
+// Release (35k-50k facets/s, the [.bench] test).
 //
 // Limits: the input must be a welded, closed, consistently oriented 2-manifold (check_surface +
 // order_surface). The guards are local: a global self-intersection between two distant parts of
