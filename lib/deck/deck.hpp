@@ -92,6 +92,19 @@ struct CoastalOptions {
   DeckMark where;
 };
 
+struct RefineBox {
+  DeckPoint min{};
+  DeckPoint max{};  // max[i] > min[i]
+};
+
+// domain.remesh: the ordered surface is remeshed at the deck's spacing on its smooth geometry
+// (surface/remesh.hpp), keeping creases, tag boundaries and corners.
+struct SurfaceRemeshOptions {
+  bool enabled = false;             // the block is present
+  std::optional<RefineBox> within;  // only facets whose centroid lies in this box; nullopt = all
+  double feature_angle_deg = 30.0;  // [0, 180]; a dihedral turning more than this is a crease
+};
+
 struct DomainOptions {
   // Exactly one source of boundary surfaces.
   std::variant<std::vector<ShapeSpec>, std::vector<SurfaceSpec>, CoastalOptions> source;
@@ -102,6 +115,7 @@ struct DomainOptions {
   // z is multiplied by this while meshing (every stage works in the stretched space: thin seas
   // get tets that are flat in true coordinates) and divided by it again on output. (0, 1000].
   double vertical_scale = 1.0;
+  SurfaceRemeshOptions remesh;
 
   bool is_shapes() const { return source.index() == 0; }
   bool is_surfaces() const { return source.index() == 1; }
@@ -135,10 +149,6 @@ struct InterpolationOptions {
   int points = 4;  // n spacing nodes per interpolation, [1, 64]
 };
 
-struct RefineBox {
-  DeckPoint min{};
-  DeckPoint max{};  // max[i] > min[i]
-};
 struct RefineRegion {
   std::variant<RefineBox, SphereShape> region;
   double spacing = 1.0;  // length > 0; the spacing inside is at most this

@@ -46,6 +46,9 @@ std::string domain_text(const DomainOptions& domain) {
                        coastal.bathymetry_values == BathymetryValues::Depth ? "depth" : "elevation", outline,
                        coastal.free_surface, coastal.min_depth, coastal.top_tag, coastal.bottom_tag);
   }
+  if (domain.remesh.enabled)
+    text += fmt::format("; remeshed{} (creases over {:g} deg kept)", domain.remesh.within ? " within a box" : "",
+                        domain.remesh.feature_angle_deg);
   if (domain.vertical_scale != 1.0) text += fmt::format("; z stretched by {:g} while meshing", domain.vertical_scale);
   text += fmt::format("; weld tolerance {:g} of the bbox diagonal", domain.weld_tolerance_rel);
   if (domain.drop_zero_area_facets) text += "; zero-area facets dropped";

@@ -124,6 +124,16 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain) {
     options.source = parse_coastal(reader, reader.section(domain.require("coastal")));
   if (auto e = domain.find("weld_tolerance")) options.weld_tolerance_rel = reader.number(*e);
   if (auto e = domain.find("vertical_scale")) options.vertical_scale = reader.number(*e);
+  if (auto e = domain.find("remesh")) {
+    const Section remesh = reader.section(*e);
+    options.remesh.enabled = true;
+    if (auto f = remesh.find("within")) options.remesh.within = parse_box(reader, *f);
+    if (auto f = remesh.find("feature_angle")) options.remesh.feature_angle_deg = reader.number(*f);
+    if (options.is_coastal())
+      reader.fail(remesh.mark(), "domain.remesh applies to shapes and surfaces; a coastal surface is meshed at the "
+                                 "spacing already",
+                  "remove domain.remesh");
+  }
   if (auto e = domain.find("repair")) {
     const Section repair = reader.section(*e);
     if (auto f = repair.find("drop_zero_area_facets")) options.drop_zero_area_facets = reader.boolean(*f);

@@ -42,18 +42,7 @@ RefineRegion parse_refine_region(const Reader& reader, const Section& item) {
   region.where = item.deck_mark();
   const std::string kind = item.exactly_one_of({"box", "sphere"});
   if (kind == "box") {
-    const Entry box_entry = item.require("box");
-    if (!box_entry.value.IsSequence() || box_entry.value.size() != 2)
-      reader.fail(box_entry, fmt::format("expected [[xmin, ymin, zmin], [xmax, ymax, zmax]] for {}, got {}",
-                                         box_entry.display_path, describe_value(box_entry.value)));
-    RefineBox box;
-    box.min = reader.point(reader.item(box_entry, 0, ""));
-    const Entry max_entry = reader.item(box_entry, 1, "");
-    box.max = reader.point(max_entry);
-    for (std::size_t i = 0; i < 3; ++i)
-      if (!(box.max[i] > box.min[i]))
-        reader.fail(max_entry, fmt::format("{} must exceed {}[0] in every coordinate",
-                                           max_entry.display_path, box_entry.display_path));
+    RefineBox box = parse_box(reader, item.require("box"));
     region.region = box;
   } else {
     const Section body = reader.section(item.require("sphere"));
@@ -134,6 +123,21 @@ SizingOptions parse_sizing(const Reader& reader, const Section& sizing, const Do
     for (const Section& item : reader.list_of_maps(*e))
       options.refine.push_back(parse_refine_region(reader, item));
   return options;
+}
+
+RefineBox parse_box(const Reader& reader, const Entry& box_entry) {
+  if (!box_entry.value.IsSequence() || box_entry.value.size() != 2)
+    reader.fail(box_entry, fmt::format("expected [[xmin, ymin, zmin], [xmax, ymax, zmax]] for {}, got {}",
+                                       box_entry.display_path, describe_value(box_entry.value)));
+  RefineBox box;
+  box.min = reader.point(reader.item(box_entry, 0, ""));
+  const Entry max_entry = reader.item(box_entry, 1, "");
+  box.max = reader.point(max_entry);
+  for (std::size_t i = 0; i < 3; ++i)
+    if (!(box.max[i] > box.min[i]))
+      reader.fail(max_entry, fmt::format("{} must exceed {}[0] in every coordinate", max_entry.display_path,
+                                         box_entry.display_path));
+  return box;
 }
 
 }  // namespace tetfront::deck::detail

@@ -16,21 +16,6 @@ const deck::CoastalOptions& coastal_options(const deck::Deck& deck) {
   return std::get<deck::CoastalOptions>(deck.domain.source);
 }
 
-// The spacing rules of the deck, without surface nodes (there is no surface yet).
-SizingField plan_sizing(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale) {
-  const deck::CoastalOptions& coastal = coastal_options(deck);
-  const std::vector<SpacingNode> clustering = clustering_nodes(deck, &bathymetry, vertical_scale);
-  const double z = coastal.free_surface * vertical_scale;
-  const coastal::Box2 box = bathymetry.box();
-  const double spacing = deck.sizing.default_spacing.value_or(0.0);  // required for coastal decks
-  std::vector<SpacingNode> corners;
-  for (const plan::Vec2& corner : {box.lo, plan::Vec2{box.hi.x, box.lo.y}, box.hi, plan::Vec2{box.lo.x, box.hi.y}})
-    corners.push_back({{corner.x, corner.y, z}, spacing});
-  StageReport ignored;  // the size stage reports the volume's field; this one is its 2D cut
-  return SizingField::from_nodes(std::move(corners), refinement_regions(deck, vertical_scale), sizing_options(deck),
-                                 ignored, clustering);
-}
-
 }  // namespace
 
 coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck) {
@@ -45,8 +30,12 @@ SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& b
   const deck::CoastalOptions& coastal = coastal_options(deck);
   report.add("bathymetry_cells", static_cast<double>(bathymetry.nx * bathymetry.ny));
   report.add("bathymetry_nodata_cells", static_cast<double>(bathymetry.nodata_count()));
-  const SizingField sizing = plan_sizing(deck, bathymetry, vertical_scale);
+  // The plan's spacing: the deck's rules on the free surface (in the meshing space).
   const double z = coastal.free_surface * vertical_scale;
+  const coastal::Box2 grid = bathymetry.box();
+  const SizingField sizing =
+      spacing_without_surface(deck, Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, &bathymetry,
+                              vertical_scale);
 
   coastal::Outline outline;
   if (coastal.outline_file) {

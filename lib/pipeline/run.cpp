@@ -95,7 +95,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   if (stages.stop_after(Stage::Surface)) return result;
 
   const OrderedSurface ordered = stages.run(Stage::Order, [&](StageReport& r) {
-    return stages::order_stage(deck, stretched ? stretch_z(surface, scale) : surface, r);
+    return stages::order_stage(deck, stretched ? stretch_z(surface, scale) : surface, scale, r);
   });
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, in_true_z(ordered.mesh)));
   if (stages.stop_after(Stage::Order)) return result;

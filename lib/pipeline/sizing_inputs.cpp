@@ -1,5 +1,7 @@
 #include "pipeline/sizing_inputs.hpp"
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include "coastal/build_coastal.hpp"
@@ -66,6 +68,21 @@ SizingOptions sizing_options(const deck::Deck& deck) {
   // The coarse pass of section 3.1: the deck's interval, else the size stage's own choice.
   if (deck.seeding.coarse_interval) options.coarse_interval = *deck.seeding.coarse_interval;
   return options;
+}
+
+SizingField spacing_without_surface(const deck::Deck& deck, const Box3& box, const coastal::Bathymetry* bathymetry,
+                                    double vertical_scale) {
+  const std::vector<SpacingNode> clustering = clustering_nodes(deck, bathymetry, vertical_scale);
+  const double spacing = deck.sizing.default_spacing.value_or(0.0);  // the callers' decks have one
+  std::vector<SpacingNode> corners;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 corner{(k & 1) ? box.hi.x : box.lo.x, (k & 2) ? box.hi.y : box.lo.y, (k & 4) ? box.hi.z : box.lo.z};
+    const bool repeated = std::any_of(corners.begin(), corners.end(), [&](const SpacingNode& n) { return n.position == corner; });
+    if (!repeated) corners.push_back({corner, spacing});  // a flat box has 4 corners
+  }
+  StageReport ignored;  // the size stage reports the volume's field
+  return SizingField::from_nodes(std::move(corners), refinement_regions(deck, vertical_scale), sizing_options(deck),
+                                 ignored, clustering);
 }
 
 }  // namespace tetfront::stages

@@ -28,4 +28,10 @@ SizingOptions sizing_options(const deck::Deck& deck);
 
 Vec3 deck_point(const deck::DeckPoint& p);
 
+// The deck's spacing where no surface sizes it yet (a coastal plan, a surface remeshed at a
+// given default): the clustering nodes interpolated together with sizing.default at the
+// corners of `box` (meshing space), then growth, the refinement regions and the clamps.
+SizingField spacing_without_surface(const deck::Deck& deck, const Box3& box, const coastal::Bathymetry* bathymetry,
+                                    double vertical_scale);
+
 }  // namespace tetfront::stages

@@ -14,6 +14,7 @@
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/sizing_inputs.hpp"
 #include "surface/prepare.hpp"
+#include "surface/remesh.hpp"
 #include "surface/shapes.hpp"
 
 namespace tetfront::stages {
@@ -106,7 +107,67 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
   return {std::move(all), std::nullopt};
 }
 
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report) {
+namespace {
+
+// domain.remesh: the ordered surface remeshed at the deck's spacing (its facets' own sizes when
+// sizing.default is from_surface, with the clustering nodes and regions), then checked and
+// ordered again like any input.
+OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, double vertical_scale,
+                        StageReport& report) {
+  const SizingField sizing = [&] {
+    if (deck.sizing.from_surface()) {
+      StageReport ignored;  // the size stage reports the volume's field
+      return SizingField::build(ordered.mesh, clustering_nodes(deck, nullptr, vertical_scale),
+                                refinement_regions(deck, vertical_scale), sizing_options(deck), ignored);
+    }
+    Box3 box;
+    for (const Vec3& p : ordered.mesh.points) box.add(p);
+    return spacing_without_surface(deck, box, nullptr, vertical_scale);
+  }();
+  RemeshOptions options;
+  options.feature_angle_deg = deck.domain.remesh.feature_angle_deg;
+  std::optional<RemeshRegion> region;
+  if (deck.domain.remesh.within) {
+    region.emplace();
+    region->box.add(stretch_z(deck_point(deck.domain.remesh.within->min), vertical_scale));
+    region->box.add(stretch_z(deck_point(deck.domain.remesh.within->max), vertical_scale));
+  }
+  RemeshReport figures;
+  const SurfaceSpacing spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
+  const SurfaceMesh surface = remesh_surface(ordered.mesh, spacing, options, region, figures);
+  report.add("remesh_facets_in", static_cast<double>(figures.facets_in));
+  report.add("remesh_facets_out", static_cast<double>(figures.facets_out));
+  report.add("remesh_feature_edges", static_cast<double>(figures.feature_edges));
+  report.add("remesh_feature_corners", static_cast<double>(figures.feature_corners));
+  report.add("remesh_min_angle_deg", figures.min_angle_deg);
+  report.add("remesh_min_angle_deg_off_features", figures.min_angle_deg_off_features);
+  report.add("remesh_facets_below_25_deg", static_cast<double>(figures.facets_below_25_deg));
+  report.add("remesh_edges_within_1.5", figures.edges_within_1_5);
+  report.add("remesh_max_distance_to_input", figures.max_distance_to_input);
+  report.add("remesh_rejected_operations", static_cast<double>(figures.rejected_splits + figures.rejected_collapses +
+                                                               figures.rejected_flips + figures.rejected_moves));
+  // The remesher's guards are local: two parts of the surface closer than the spacing could
+  // still be made to cross. The exact checks say so before anything is meshed.
+  try {
+    check_surface(surface);
+  } catch (const InputError& error) {
+    throw MeshingError(fmt::format("the remeshed surface is not valid ({}); nothing was written", error.message()) +
+                       "; try a finer sizing or domain.remesh.within to leave the narrow part as it is");
+  }
+  OrderedSurface result = order_surface(surface);
+  result.mesh.tag_names = ordered.mesh.tag_names;
+  report.add("remesh_enclosed_volume", enclosed_volume(result));
+  report.note(fmt::format("remeshed: {} facets -> {}, min angle {:.1f} deg, {:.1f} % of edges within 1.5 x the "
+                          "spacing, nodes up to {:.3g} off the flat input facets (on its smooth surface)",
+                          figures.facets_in, figures.facets_out, figures.min_angle_deg,
+                          100.0 * figures.edges_within_1_5, figures.max_distance_to_input));
+  return result;
+}
+
+}  // namespace
+
+OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, double vertical_scale,
+                           StageReport& report) {
   SurfaceOptions options;
   options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
   options.repair.drop_zero_area_facets = deck.domain.drop_zero_area_facets;
@@ -126,6 +187,7 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, S
     }
   }();
   prepared.ordered.mesh.tag_names = surface.tag_names;
+  if (deck.domain.remesh.enabled) return remeshed(deck, prepared.ordered, vertical_scale, report);
   return std::move(prepared.ordered);
 }
 

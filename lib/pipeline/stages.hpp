@@ -31,7 +31,10 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
 
 // order: welded, duplicate facets gone, checked (closed, manifold, no zero-area facet, no
 // self-intersection), every shell oriented out of the material.
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, StageReport& report);
+// With domain.remesh, the ordered surface is then remeshed at the deck's spacing
+// (surface/remesh.hpp) and checked and ordered again. `surface` is in the meshing space.
+OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, double vertical_scale,
+                           StageReport& report);
 
 // size: the spacing field from the facet sizes, the clustering nodes and the regions, in the
 // space stretched by `vertical_scale` (the deck's positions have their z multiplied by it).

@@ -12,6 +12,8 @@
 namespace tetfront::deck::detail {
 
 DomainOptions parse_domain(const Reader& reader, const Section& domain);
+// A box given as [[xmin, ymin, zmin], [xmax, ymax, zmax]], max > min in every coordinate.
+RefineBox parse_box(const Reader& reader, const Entry& box_entry);
 // `units` sets the default g of Courant clustering nodes.
 SizingOptions parse_sizing(const Reader& reader, const Section& sizing,
                            const DomainOptions& domain, const std::string& units);

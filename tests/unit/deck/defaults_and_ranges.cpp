@@ -45,6 +45,7 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
       {"domain.coastal.free_surface",
        [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).free_surface); }},
       {"domain.vertical_scale", [](const Deck& d, const Deck&) { return text(d.domain.vertical_scale); }},
+      {"domain.remesh.feature_angle", [](const Deck& d, const Deck&) { return text(d.domain.remesh.feature_angle_deg); }},
       {"domain.coastal.outline.tag",
        [](const Deck&, const Deck& c) { return std::get<CoastalOptions>(c.domain.source).land_tag; }},
       {"domain.coastal.outline.shoreline.min_island_area",

@@ -28,7 +28,7 @@ Built build(const std::string& deck_path) {
   StageReport surface_report, order_report;
   const double scale = exact_vertical_scale(deck.domain.vertical_scale);
   Built built{stages::surface_stage(deck, scale, surface_report), {}};
-  built.ordered = stages::order_stage(deck, built.domain.surface, order_report);  // true coordinates
+  built.ordered = stages::order_stage(deck, built.domain.surface, 1.0, order_report);  // true coordinates
   return built;
 }
 

@@ -13,7 +13,7 @@ TEST_CASE("deck flume: patches in several files weld into one shell with a cavit
   const deck::Deck deck = deck::load_deck(TETFRONT_SOURCE_DIR "/decks/flume.yaml");
   StageReport surface_report, order_report;
   const stages::DomainSurface domain = stages::surface_stage(deck, 1.0, surface_report);
-  const OrderedSurface ordered = stages::order_stage(deck, domain.surface, order_report);
+  const OrderedSurface ordered = stages::order_stage(deck, domain.surface, 1.0, order_report);
   REQUIRE(ordered.shells.size() == 2);
   CHECK(ordered.shells[0].kind == ShellKind::Outer);
   CHECK(ordered.shells[1].kind == ShellKind::Inner);
