@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "coastal/detail/esri_ascii.hpp"
-#include "coastal/detail/gdal_raster.hpp"
+#include "coastal/detail/gdal_loader.hpp"
 #include "coastal/detail/xyz_soundings.hpp"
 #include "core/error.hpp"
 
@@ -83,7 +83,7 @@ Bathymetry read_bathymetry(const std::filesystem::path& file, BathymetrySign sig
   } else if (ext == ".asc") {
     grid = detail::read_esri_ascii(file);
   } else {
-    grid = detail::read_gdal_raster(file);
+    grid = detail::read_raster_with_gdal(file);
   }
   if (grid.z.empty() || grid.nodata_count() == grid.z.size()) {
     throw InputError(location_in(grid.source.empty() ? file.string() : grid.source), "every cell of the bathymetry is no data",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "coastal/detail/gdal_loader.hpp"
 #include "coastal/detail/outline_readers.hpp"
 #include "core/error.hpp"
 
@@ -17,7 +18,7 @@ Outline read_outline(const std::filesystem::path& file, std::string_view default
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   Outline outline = (ext == ".csv" || ext == ".txt") ? detail::read_csv_outline(file, default_tag)
-                                                     : detail::read_ogr_outline(file, default_tag);
+                                                     : detail::read_outline_with_gdal(file, default_tag);
   if (outline.rings.empty()) {
     throw InputError(location_in(file.string()), "the outline file holds no ring",
                      "give closed rings: CSV vertex lines, or Polygon features");
