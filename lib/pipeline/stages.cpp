@@ -172,7 +172,9 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, d
   options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
   options.repair.drop_zero_area_facets = deck.domain.drop_zero_area_facets;
   options.repair.max_hole_edges = static_cast<std::size_t>(deck.domain.max_hole_edges);
-  options.target_spacing = deck.sizing.default_spacing.value_or(0.0);
+  // A coastal surface is sized by the plan's field, not by the default: the surface stage
+  // reports its edges against the local spacing.
+  options.target_spacing = deck.domain.is_coastal() ? 0.0 : deck.sizing.default_spacing.value_or(0.0);
   PreparedSurface prepared = [&] {
     try {
       return prepare_surface(surface, options, report);
