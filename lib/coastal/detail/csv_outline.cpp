@@ -25,13 +25,6 @@ bool is_header(const std::vector<TextField>& fields) {
          (fields.size() == 2 || equals_word(fields[2].text, "tag"));
 }
 
-InputError error_at(const std::string& file, std::int64_t line, std::int64_t column, std::string message, std::string hint) {
-  InputLocation where = location_in(file);
-  where.line = line;
-  where.column = column;
-  return InputError(std::move(where), std::move(message), std::move(hint));
-}
-
 }  // namespace
 
 Outline read_csv_outline(const std::filesystem::path& file, std::string_view default_tag) {

@@ -16,13 +16,6 @@
 namespace tetfront::coastal::detail {
 namespace {
 
-InputError at(const std::string& file, std::int64_t line, std::int64_t column, std::string message, std::string hint) {
-  InputLocation where = location_in(file);
-  where.line = line;
-  where.column = column;
-  return InputError(std::move(where), std::move(message), std::move(hint));
-}
-
 std::string lower(std::string_view text) {
   std::string out(text);
   std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -53,11 +46,11 @@ Bathymetry read_esri_ascii(const std::filesystem::path& file) {
       break;
     }
     if (fields.size() != 2)
-      throw at(name, line_number, fields[0].column, fmt::format("header line '{}' must be a key and a value", line),
+      throw error_at(name, line_number, fields[0].column, fmt::format("header line '{}' must be a key and a value", line),
                "an ESRI ASCII grid starts with lines such as `ncols 200`");
     double value = 0.0;
     if (!parse_finite(fields[1].text, value))
-      throw at(name, line_number, fields[1].column, fmt::format("'{}' is not a number", fields[1].text),
+      throw error_at(name, line_number, fields[1].column, fmt::format("'{}' is not a number", fields[1].text),
                "header values are numbers");
     header[lower(fields[0].text)] = value;
     fields.clear();
@@ -65,19 +58,19 @@ Bathymetry read_esri_ascii(const std::filesystem::path& file) {
   auto need = [&](std::initializer_list<const char*> keys) -> std::pair<std::string, double> {
     for (const char* key : keys)
       if (auto found = header.find(key); found != header.end()) return *found;
-    throw at(name, line_number, 1, fmt::format("the header has no {}", *keys.begin()),
+    throw error_at(name, line_number, 1, fmt::format("the header has no {}", *keys.begin()),
              "an ESRI ASCII grid needs ncols, nrows, xllcorner, yllcorner and cellsize");
   };
   const double ncols = need({"ncols"}).second, nrows = need({"nrows"}).second;
   if (!(ncols >= 2 && nrows >= 2 && ncols == std::floor(ncols) && nrows == std::floor(nrows)))
-    throw at(name, 1, 1, fmt::format("ncols {} and nrows {} must be whole numbers >= 2", ncols, nrows),
+    throw error_at(name, 1, 1, fmt::format("ncols {} and nrows {} must be whole numbers >= 2", ncols, nrows),
              "a grid needs at least 2 x 2 cells to interpolate");
   Bathymetry grid;
   grid.source = name;
   grid.nx = static_cast<std::size_t>(ncols);
   grid.ny = static_cast<std::size_t>(nrows);
   if (grid.nx * grid.ny > kMaxCells)
-    throw at(name, 1, 1, fmt::format("{} x {} cells is more than {}", grid.nx, grid.ny, kMaxCells),
+    throw error_at(name, 1, 1, fmt::format("{} x {} cells is more than {}", grid.nx, grid.ny, kMaxCells),
              "coarsen the grid; the mesh cannot use detail finer than its spacing");
   if (header.count("cellsize")) {
     grid.dx = grid.dy = header["cellsize"];
@@ -88,7 +81,7 @@ Bathymetry read_esri_ascii(const std::filesystem::path& file) {
     grid.dy = need({"dy"}).second;
   }
   if (!(grid.dx > 0.0 && grid.dy > 0.0))
-    throw at(name, 1, 1, "the cell size must be > 0", "check cellsize (or dx, dy) in the header");
+    throw error_at(name, 1, 1, "the cell size must be > 0", "check cellsize (or dx, dy) in the header");
   const auto [x_key, x] = need({"xllcorner", "xllcenter"});
   const auto [y_key, y] = need({"yllcorner", "yllcenter"});
   grid.x0 = x_key == "xllcorner" ? x + 0.5 * grid.dx : x;
@@ -102,17 +95,17 @@ Bathymetry read_esri_ascii(const std::filesystem::path& file) {
   std::size_t k = 0;
   std::int64_t last_line = line_number;
   if (!values_follow)
-    throw at(name, line_number, 1, fmt::format("the file ends after its header, before its {} values", total),
+    throw error_at(name, line_number, 1, fmt::format("the file ends after its header, before its {} values", total),
              "the file may be cut short");
   do {
     if (fields.empty()) fields = split_fields(line);
     for (const TextField& field : fields) {
       double value = 0.0;
       if (!parse_finite(field.text, value))
-        throw at(name, line_number, field.column, fmt::format("'{}' is not a number", field.text),
+        throw error_at(name, line_number, field.column, fmt::format("'{}' is not a number", field.text),
                  "every cell needs a number; mark missing cells with the NODATA_value");
       if (k == total)
-        throw at(name, line_number, field.column, fmt::format("more than ncols x nrows = {} values", total),
+        throw error_at(name, line_number, field.column, fmt::format("more than ncols x nrows = {} values", total),
                  "check ncols and nrows in the header");
       const std::size_t row = k / grid.nx, column = k % grid.nx;
       grid.z[(grid.ny - 1 - row) * grid.nx + column] =
@@ -124,7 +117,7 @@ Bathymetry read_esri_ascii(const std::filesystem::path& file) {
     ++line_number;
   } while (std::getline(in, line));
   if (k < total)
-    throw at(name, last_line, 1, fmt::format("the file ends after {} of its {} values (row {} of {})", k, total,
+    throw error_at(name, last_line, 1, fmt::format("the file ends after {} of its {} values (row {} of {})", k, total,
                                              k / grid.nx + 1, grid.ny),
              "the file may be cut short; check ncols and nrows");
   return grid;

@@ -51,4 +51,12 @@ bool looks_numeric(std::string_view text) {
                               (lower(0) == 'i' && lower(1) == 'n' && lower(2) == 'f'));
 }
 
+InputError error_at(const std::string& file, std::int64_t line, std::int64_t column, std::string message,
+                    std::string hint) {
+  InputLocation where = location_in(file);
+  where.line = line;
+  where.column = column;
+  return InputError(std::move(where), std::move(message), std::move(hint));
+}
+
 }  // namespace tetfront::coastal::detail

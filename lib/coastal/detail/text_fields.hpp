@@ -9,7 +9,13 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace tetfront::coastal::detail {
+
+// An InputError at line:column (1-based) of a text file.
+InputError error_at(const std::string& file, std::int64_t line, std::int64_t column, std::string message,
+                    std::string hint);
 
 struct TextField {
   std::string_view text;

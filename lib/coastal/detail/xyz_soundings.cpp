@@ -15,16 +15,6 @@
 #include "core/error.hpp"
 
 namespace tetfront::coastal::detail {
-namespace {
-
-InputError at(const std::string& file, std::int64_t line, std::int64_t column, std::string message, std::string hint) {
-  InputLocation where = location_in(file);
-  where.line = line;
-  where.column = column;
-  return InputError(std::move(where), std::move(message), std::move(hint));
-}
-
-}  // namespace
 
 std::vector<Sounding> read_soundings(const std::filesystem::path& file) {
   const std::string name = file.string();
@@ -45,13 +35,13 @@ std::vector<Sounding> read_soundings(const std::filesystem::path& file) {
     header_allowed = false;
     if (fields.size() != 3) {
       const std::int64_t column = fields.size() > 3 ? fields[3].column : fields.back().column;
-      throw at(name, line_number, column, fmt::format("expected 3 numbers x y z, found {} fields", fields.size()),
+      throw error_at(name, line_number, column, fmt::format("expected 3 numbers x y z, found {} fields", fields.size()),
                "one sounding per line: x y z or x,y,z");
     }
     double value[3];
     for (int k = 0; k < 3; ++k) {
       if (!parse_finite(fields[k].text, value[k])) {
-        throw at(name, line_number, fields[k].column, fmt::format("'{}' is not a finite number", fields[k].text),
+        throw error_at(name, line_number, fields[k].column, fmt::format("'{}' is not a finite number", fields[k].text),
                  "soundings must be plain finite numbers; mark missing data by leaving the sounding out");
       }
     }
