@@ -1,8 +1,18 @@
 // Adjacency built on demand from the flat arrays: nothing in SurfaceMesh or TetMesh caches it.
-// Both builders sort keys, so their output does not depend on hash order: O(n log n).
+// Every builder visits keys in sorted order, so its output does not depend on hash order.
+//
+// Tet faces are matched through an index of the tets by their two smallest points (~8 bytes per
+// tet): the faces whose smallest point is v all come from tets listed under v, so they can be
+// gathered and sorted one point at a time (a few dozen faces, in cache). for_each_face() is
+// O(#tets log d) for d faces per point, holds ~8 bytes per tet plus 4 per point, and never
+// materialises a record per face; the sorted global order of FaceKeys comes out because keys
+// start with their smallest point. (A global sort of 16-byte face records costs 64 bytes per
+// tet, plus the grouped copy.)
 #pragma once
 
 #include <array>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "mesh/surface_mesh.hpp"
@@ -31,9 +41,17 @@ struct EdgeTriangles {
 };
 EdgeTriangles build_edge_triangles(const SurfaceMesh& surface);
 
-// Face -> tets of a tet mesh, as the same kind of compressed list over distinct faces; each
-// entry is 4 * tet + local face. A conforming mesh has one entry on a boundary face and two on
-// an interior face; more is a non-manifold face.
+// Calls visit(key, entries) once per distinct face of the tets, in ascending key order; entries
+// are the face's uses, each 4 * tet + local face index (tet_face), ascending. A conforming mesh
+// has one entry on a boundary face and two on an interior face; more is a non-manifold face.
+// A tet with a repeated point id has faces with repeated ids; each of its four faces is still
+// visited once. The span is valid during the call only. Memory: ~8 bytes per tet + 4 per point
+// (up to the largest point id used).
+using FaceVisitor = std::function<void(const FaceKey& key, std::span<const Index> entries)>;
+void for_each_face(const TetMesh& mesh, const FaceVisitor& visit);
+
+// Face -> tets of a tet mesh, as the same kind of compressed list over distinct faces (what
+// for_each_face visits, stored: ~24 bytes per tet). Prefer for_each_face when one pass will do.
 struct FaceTets {
   std::vector<FaceKey> faces;
   std::vector<Index> offsets;

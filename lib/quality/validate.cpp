@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <span>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -56,20 +57,27 @@ std::string ValidationReport::summary() const {
 
 namespace {
 
+// Counts every defect in the report and keeps the first max_per_kind of each kind, in `listed`
+// (the report's list, or a list appended to it later, to keep the order of separate passes).
 class DefectLog {
  public:
-  DefectLog(ValidationReport& report, std::size_t max_per_kind) : report_(report), max_(max_per_kind) {}
+  DefectLog(ValidationReport& report, std::size_t max_per_kind)
+      : DefectLog(report, max_per_kind, report.defects) {}
+  DefectLog(ValidationReport& report, std::size_t max_per_kind, std::vector<Defect>& listed)
+      : report_(report), listed_(listed), max_(max_per_kind) {}
   template <typename... Args>
   void add(DefectKind kind, std::int64_t element, std::int64_t other, fmt::format_string<Args...> format,
            Args&&... args) {
     std::size_t& count = report_.counts[static_cast<int>(kind)];
     if (count++ < max_) {
-      report_.defects.push_back({kind, element, other, fmt::format(format, std::forward<Args>(args)...)});
+      listed_.push_back({kind, element, other, fmt::format(format, std::forward<Args>(args)...)});
     }
   }
+  std::size_t max_per_kind() const { return max_; }
 
  private:
   ValidationReport& report_;
+  std::vector<Defect>& listed_;
   std::size_t max_;
 };
 
@@ -136,43 +144,66 @@ void check_orientation(const TetMesh& mesh, DefectLog& log, ValidationReport& re
   }
 }
 
-void check_duplicate_tets(const TetMesh& mesh, DefectLog& log) {
-  std::vector<std::pair<TetIds, Index>> keys(mesh.tets.size());
-  for (Index t = 0; t < mesh.tets.size(); ++t) {
-    TetIds k = mesh.tets[t];
-    std::sort(k.begin(), k.end());
-    keys[t] = {k, t};
-  }
-  std::sort(keys.begin(), keys.end());
-  for (std::size_t i = 1; i < keys.size(); ++i)
-    if (keys[i].first == keys[i - 1].first)
-      log.add(DefectKind::DuplicateTet, keys[i].second, keys[i - 1].second, "tet {} duplicates tet {}",
-              keys[i].second, keys[i - 1].second);
+// The local index of the face of `tet` opposite its largest point (the first, if repeated):
+// the face every copy of a duplicated tet shares, whatever the order of its points.
+int face_opposite_largest(const TetIds& tet) {
+  int at = 0;
+  for (int i = 1; i < 4; ++i)
+    if (tet[i] > tet[at]) at = i;
+  return at;
 }
 
-// Checks 3 and 4; returns the faces used by exactly one tet, oriented out of the mesh.
+// The tets of `entries` that list this face as face_opposite_largest, as (largest point, tet),
+// sorted: copies of one tet are adjacent, in the order of a global sort of sorted tets.
+void find_duplicate_tets(const TetMesh& mesh, std::span<const Index> entries,
+                         std::vector<std::pair<Index, Index>>& scratch, DefectLog& log) {
+  scratch.clear();
+  for (Index e : entries) {
+    const TetIds& tet = mesh.tets[e / 4];
+    const int opposite = face_opposite_largest(tet);
+    if (static_cast<int>(e % 4) == opposite) scratch.push_back({tet[opposite], e / 4});
+  }
+  std::sort(scratch.begin(), scratch.end());
+  for (std::size_t i = 1; i < scratch.size(); ++i)
+    if (scratch[i].first == scratch[i - 1].first)
+      log.add(DefectKind::DuplicateTet, scratch[i].second, scratch[i - 1].second, "tet {} duplicates tet {}",
+              scratch[i].second, scratch[i - 1].second);
+}
+
+// Checks 3 and 4 in one walk over the faces (for_each_face: ~8 bytes per tet, no face records);
+// returns the faces used by exactly one tet, oriented out of the mesh. Duplicated tets are found
+// on the face opposite their largest point, which all copies share. The face defects go to a
+// second list appended after the walk, so the defects keep the order of separate passes (all
+// duplicates first, each kind in sorted key order).
 std::vector<TriangleIds> check_faces(const TetMesh& mesh, DefectLog& log, ValidationReport& report) {
-  const FaceTets faces = build_face_tets(mesh);
+  std::vector<Defect> face_defects;
+  DefectLog face_log(report, log.max_per_kind(), face_defects);
   std::vector<TriangleIds> one_tet_faces;
-  for (std::size_t k = 0; k < faces.face_count(); ++k) {
-    const Index* entry = &faces.tet_faces[faces.offsets[k]];
-    const std::size_t degree = faces.degree(k);
+  std::vector<std::pair<Index, Index>> scratch;
+  for_each_face(mesh, [&](const FaceKey& key, std::span<const Index> entry) {
+    const std::size_t degree = entry.size();
     if (degree == 1) {
       one_tet_faces.push_back(tet_face(mesh.tets[entry[0] / 4], static_cast<int>(entry[0] % 4)));
     } else if (degree == 2) {
       ++report.interior_faces;
-      const TriangleIds a = tet_face(mesh.tets[entry[0] / 4], static_cast<int>(entry[0] % 4));
-      const TriangleIds b = tet_face(mesh.tets[entry[1] / 4], static_cast<int>(entry[1] % 4));
+      const TetIds& first = mesh.tets[entry[0] / 4];
+      const TetIds& second = mesh.tets[entry[1] / 4];
+      // Two tets on one face are copies only if their opposite points are the same too.
+      if (first[entry[0] % 4] == second[entry[1] % 4]) find_duplicate_tets(mesh, entry, scratch, log);
+      const TriangleIds a = tet_face(first, static_cast<int>(entry[0] % 4));
+      const TriangleIds b = tet_face(second, static_cast<int>(entry[1] % 4));
       if (same_cyclic_order(a, b))
-        log.add(DefectKind::SameOrientationFace, entry[0] / 4, entry[1] / 4,
-                "tets {} and {} lie on the same side of their common face ({}, {}, {})", entry[0] / 4, entry[1] / 4,
-                faces.faces[k][0], faces.faces[k][1], faces.faces[k][2]);
+        face_log.add(DefectKind::SameOrientationFace, entry[0] / 4, entry[1] / 4,
+                     "tets {} and {} lie on the same side of their common face ({}, {}, {})", entry[0] / 4,
+                     entry[1] / 4, key[0], key[1], key[2]);
     } else {
-      log.add(DefectKind::NonManifoldFace, entry[0] / 4, entry[1] / 4,
-              "face ({}, {}, {}) is shared by {} tets (first {}, {})", faces.faces[k][0], faces.faces[k][1],
-              faces.faces[k][2], degree, entry[0] / 4, entry[1] / 4);
+      find_duplicate_tets(mesh, entry, scratch, log);
+      face_log.add(DefectKind::NonManifoldFace, entry[0] / 4, entry[1] / 4,
+                   "face ({}, {}, {}) is shared by {} tets (first {}, {})", key[0], key[1], key[2], degree,
+                   entry[0] / 4, entry[1] / 4);
     }
-  }
+  });
+  for (Defect& d : face_defects) report.defects.push_back(std::move(d));
   report.boundary_faces = one_tet_faces.size();
   if (mesh.boundary.empty()) return one_tet_faces;
 
@@ -319,7 +350,6 @@ ValidationReport validate_mesh(const TetMesh& mesh, const SurfaceMesh* surface, 
   if (!ids_in_range(mesh, log)) return finish();  // nothing else can be looked at safely
 
   check_orientation(mesh, log, report);
-  check_duplicate_tets(mesh, log);
   const std::vector<TriangleIds> one_tet_faces = check_faces(mesh, log, report);
   if (surface != nullptr) {
     Box3 box;

@@ -1,5 +1,9 @@
 #include "mesh/adjacency.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <span>
+
 #include <catch2/catch.hpp>
 
 #include "mesh/surface_mesh.hpp"
@@ -112,4 +116,82 @@ TEST_CASE("boundary_surface: shares the points, keeps tags and names", "[mesh]")
   CHECK(s.tags == mesh.boundary_tags);
   CHECK(tag_name(s.tag_names, 4) == "seabed");
   CHECK(tag_name(s.tag_names, 7) == "tag7");
+}
+
+namespace {
+
+// Tets over `points` ids drawn by a fixed linear congruential generator: faces shared by 1, 2 or
+// more tets, repeated ids inside a tet (1 in 16) and exact copies of earlier tets (1 in 32).
+TetMesh random_tets(std::size_t tets, Index points) {
+  TetMesh m;
+  m.points.resize(points);
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<Index>((state >> 33) % points);
+  };
+  for (std::size_t t = 0; t < tets; ++t) {
+    TetIds tet{next(), next(), next(), next()};
+    if (t % 16 == 3) tet[2] = tet[0];
+    if (t % 32 == 9 && t > 0) tet = m.tets[t / 2];
+    m.tets.push_back(tet);
+  }
+  m.tet_regions.assign(tets, 1);
+  return m;
+}
+
+// The reference: every (face key, 4 t + i) pair, sorted, grouped.
+std::vector<std::pair<FaceKey, std::vector<Index>>> faces_by_global_sort(const TetMesh& mesh) {
+  std::vector<std::pair<FaceKey, Index>> pairs;
+  for (Index t = 0; t < mesh.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) pairs.push_back({face_key(tet_face(mesh.tets[t], i)), 4 * t + static_cast<Index>(i)});
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<std::pair<FaceKey, std::vector<Index>>> groups;
+  for (const auto& [key, entry] : pairs) {
+    if (groups.empty() || groups.back().first != key) groups.push_back({key, {}});
+    groups.back().second.push_back(entry);
+  }
+  return groups;
+}
+
+}  // namespace
+
+TEST_CASE("for_each_face: the faces, their order and their entries of a global sort", "[mesh]") {
+  // Few points for many tets: faces of degree 3 and more, and points owning many faces.
+  for (const auto& [tets, points] : {std::pair<std::size_t, Index>{2000, 40}, {5000, 3000}, {1, 4}}) {
+    const TetMesh mesh = random_tets(tets, points);
+    const auto expected = faces_by_global_sort(mesh);
+    std::vector<std::pair<FaceKey, std::vector<Index>>> visited;
+    for_each_face(mesh, [&](const FaceKey& key, std::span<const Index> entries) {
+      visited.push_back({key, std::vector<Index>(entries.begin(), entries.end())});
+    });
+    INFO(tets << " tets on " << points << " points");
+    REQUIRE(visited.size() == expected.size());
+    CHECK(visited == expected);
+
+    const FaceTets stored = build_face_tets(mesh);
+    REQUIRE(stored.face_count() == expected.size());
+    bool same = true;
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      same = same && stored.faces[k] == expected[k].first;
+      same = same && std::equal(stored.tet_faces.begin() + stored.offsets[k], stored.tet_faces.begin() + stored.offsets[k + 1],
+                                expected[k].second.begin(), expected[k].second.end());
+    }
+    CHECK(same);
+    CHECK(stored.offsets.back() == 4 * mesh.tets.size());
+
+    const std::vector<Index> neighbors = build_tet_neighbors(mesh);
+    std::vector<Index> expected_neighbors(4 * mesh.tets.size(), kNoIndex);
+    for (const auto& [key, entries] : expected)
+      if (entries.size() == 2) expected_neighbors[entries[0]] = entries[1], expected_neighbors[entries[1]] = entries[0];
+    CHECK(neighbors == expected_neighbors);
+  }
+}
+
+TEST_CASE("for_each_face: an empty mesh visits nothing", "[mesh]") {
+  const TetMesh empty;
+  std::size_t calls = 0;
+  for_each_face(empty, [&](const FaceKey&, std::span<const Index>) { ++calls; });
+  CHECK(calls == 0);
+  CHECK(build_face_tets(empty).offsets == std::vector<Index>{0});
 }

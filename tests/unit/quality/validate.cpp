@@ -74,6 +74,46 @@ TEST_CASE("validate_mesh: a duplicated tet is reported", "[quality][validate]") 
   CHECK(reports(r, DefectKind::DuplicateTet, static_cast<std::int64_t>(mesh.tets.size() - 1)));
 }
 
+TEST_CASE("validate_mesh: copies of tets, permuted or not, are each reported once, before the face defects",
+          "[quality][validate]") {
+  TetMesh mesh = test::box_mesh(3);
+  const std::size_t n = mesh.tets.size();
+  auto copy = [&](std::size_t t, bool rotate) {
+    TetIds tet = mesh.tets[t];
+    if (rotate) tet = {tet[1], tet[2], tet[0], tet[3]};  // an even permutation: same orientation
+    mesh.tets.push_back(tet);
+    mesh.tet_regions.push_back(1);
+  };
+  copy(40, false);
+  copy(5, true);
+  copy(40, true);
+  copy(77, false);
+  const ValidationReport r = validate_mesh(mesh);
+  // Reference: sorted point sets, ties by id; each copy names itself and the one before it.
+  std::vector<std::pair<TetIds, Index>> keys;
+  for (Index t = 0; t < mesh.tets.size(); ++t) {
+    TetIds k = mesh.tets[t];
+    std::sort(k.begin(), k.end());
+    keys.push_back({k, t});
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::pair<std::int64_t, std::int64_t>> expected, listed;
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (keys[i].first == keys[i - 1].first) expected.push_back({keys[i].second, keys[i - 1].second});
+  REQUIRE(expected.size() == 4);
+  std::size_t first_face_defect = r.defects.size(), last_duplicate = 0;
+  for (std::size_t i = 0; i < r.defects.size(); ++i) {
+    const Defect& d = r.defects[i];
+    if (d.kind == DefectKind::DuplicateTet) listed.push_back({d.element, d.other}), last_duplicate = i;
+    if (d.kind == DefectKind::NonManifoldFace) first_face_defect = std::min(first_face_defect, i);
+  }
+  CHECK(listed == expected);
+  CHECK(r.count(DefectKind::DuplicateTet) == 4);
+  CHECK(r.count(DefectKind::NonManifoldFace) > 0);  // each copy's faces are used three times or more
+  CHECK(last_duplicate < first_face_defect);
+  CHECK(reports(r, DefectKind::DuplicateTet, static_cast<std::int64_t>(n + 3)));
+}
+
 TEST_CASE("validate_mesh: two overlapping tets are reported by id", "[quality][validate]") {
   TetMesh mesh = test::box_mesh(3);
   // A big tet through the box's corner region, made of existing points: it overlaps many.
