@@ -17,7 +17,9 @@ std::string file_fnv1a64(const std::filesystem::path& file) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     hash = fnv1a64(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())), hash);
   }
-  return fmt::format("{:016x}", hash);
+  return fnv1a64_hex_digits(hash);
 }
+
+std::string fnv1a64_hex_digits(std::uint64_t hash) { return fmt::format("{:016x}", hash); }
 
 }  // namespace tetfront

@@ -60,6 +60,8 @@ void AtomicFile::discard() noexcept {
 
 void AtomicFile::write(std::string_view bytes) {
   if (finished_) throw InternalError("AtomicFile::write after finish: " + target_.string());
+  hash_ = fnv1a64(bytes, hash_);
+  bytes_ += bytes.size();
   if (buffer_.size() + bytes.size() > kBufferBytes) flush_buffer();
   if (bytes.size() >= kBufferBytes) {
     write_all(bytes.data(), bytes.size());  // a large block bypasses the buffer
@@ -125,6 +127,11 @@ void AtomicFile::commit() {
 void commit_all(std::span<AtomicFile* const> files) {
   for (AtomicFile* file : files) file->finish();
   for (AtomicFile* file : files) file->publish();
+}
+
+WrittenFile written_file(const AtomicFile& file) {
+  if (!file.published()) throw InternalError("written_file before commit: " + file.target().string());
+  return {file.target(), file.bytes_written(), file.content_hash()};
 }
 
 }  // namespace tetfront

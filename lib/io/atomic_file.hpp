@@ -11,15 +11,19 @@
 // reason. Several files that belong together (TetGen .node/.ele/.face) are written each to its
 // own AtomicFile and published with commit_all(): all are finished (flushed and closed, where a
 // full disk shows) before the first rename, so a failed write publishes none of them.
+// Every byte written is also hashed (FNV-1a 64, core/hash.hpp) as it arrives, so the hash of
+// the published content is known without reading the file back (content_hash()).
 // Not thread-safe: one AtomicFile is used by one thread.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace tetfront {
 
@@ -54,6 +58,12 @@ class AtomicFile {
   const std::filesystem::path& target() const { return target_; }
   const std::filesystem::path& temporary() const { return temporary_; }
 
+  // FNV-1a 64 of every byte written so far (after commit: of the published file, equal to
+  // fnv1a64 of its content) and their count.
+  std::uint64_t content_hash() const { return hash_; }
+  std::uint64_t bytes_written() const { return bytes_; }
+  bool published() const { return published_; }
+
  private:
   void flush_buffer();
   void write_all(const char* data, std::size_t size);
@@ -62,6 +72,8 @@ class AtomicFile {
   std::filesystem::path target_;
   std::filesystem::path temporary_;
   std::string buffer_;
+  std::uint64_t hash_ = kFnvOffset;
+  std::uint64_t bytes_ = 0;
   int fd_ = -1;
   bool finished_ = false;
   bool published_ = false;
@@ -71,5 +83,18 @@ class AtomicFile {
 // any write fails) none is. A rename failure after the first (practically only a vanished
 // folder) can leave the earlier targets replaced; the error says which.
 void commit_all(std::span<AtomicFile* const> files);
+
+// A published file: where it is, its size and the FNV-1a 64 hash of its content, as the writer
+// computed them (no second read of the file).
+struct WrittenFile {
+  std::filesystem::path path;
+  std::uint64_t bytes = 0;
+  std::uint64_t fnv1a64 = kFnvOffset;
+
+  std::string fnv1a64_hex() const { return fnv1a64_hex_digits(fnv1a64); }  // as file_fnv1a64 prints it
+};
+
+// The record of a committed file (InternalError if it was not committed).
+WrittenFile written_file(const AtomicFile& file);
 
 }  // namespace tetfront

@@ -78,14 +78,16 @@ MeshFormat format_from_path(const std::filesystem::path& path, std::string_view 
 
 namespace {
 
-void write_view(const io_detail::MeshView& view, const std::filesystem::path& path, MeshFormat format) {
+std::vector<WrittenFile> write_view(const io_detail::MeshView& view, const std::filesystem::path& path,
+                                    MeshFormat format) {
   using namespace io_detail;
   check_view(view, path);
+  std::vector<WrittenFile> written;
   if (format == MeshFormat::TetGen) {
     std::filesystem::path base = path;
     const std::string ext = lower_extension(path);
     if (ext == ".node" || ext == ".ele" || ext == ".face") base.replace_extension();
-    write_tetgen(view, base);
+    written = write_tetgen(view, base);
   } else {
     AtomicFile file(path);
     switch (format) {
@@ -96,25 +98,28 @@ void write_view(const io_detail::MeshView& view, const std::filesystem::path& pa
       case MeshFormat::TetGen: break;
     }
     file.commit();
+    written.push_back(written_file(file));
   }
   spdlog::debug("wrote {}: {} points, {} tets, {} triangles", path.string(), view.points.size(), view.tets.size(),
                 view.triangles.size());
+  return written;
 }
 
 }  // namespace
 
-void write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format) {
-  write_view({mesh.points, mesh.tets, mesh.tet_regions, mesh.boundary, mesh.boundary_tags, &mesh.region_names,
+std::vector<WrittenFile> write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format) {
+  return write_view({mesh.points, mesh.tets, mesh.tet_regions, mesh.boundary, mesh.boundary_tags, &mesh.region_names,
               &mesh.boundary_names},
              path, format);
 }
 
-void write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path, MeshFormat format) {
+std::vector<WrittenFile> write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path,
+                                            MeshFormat format) {
   if (format == MeshFormat::TetGen)
     throw InputError(location_in(path.string()), "TetGen files hold tet meshes, not surfaces",
                      "write the surface as .msh, .vtu or .mesh");
   const TagNames no_regions;
-  write_view({surface.points, {}, {}, surface.triangles, surface.tags, &no_regions, &surface.tag_names}, path, format);
+  return write_view({surface.points, {}, {}, surface.triangles, surface.tags, &no_regions, &surface.tag_names}, path, format);
 }
 
 }  // namespace tetfront

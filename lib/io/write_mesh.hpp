@@ -34,6 +34,7 @@
 
 #include "core/error.hpp"
 #include "core/mesh_format.hpp"
+#include "io/atomic_file.hpp"
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,15 +51,18 @@ namespace tetfront {
 MeshFormat format_from_path(const std::filesystem::path& path, std::string_view explicit_format = {});
 
 
-void write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format);
+// Returns the files published (one; three for TetGen: .node, .ele, .face), each with its size
+// and the FNV-1a 64 hash of its content computed while writing (io/atomic_file.hpp).
+std::vector<WrittenFile> write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format);
 
 // A surface as triangles only (Msh22, Msh41, Vtu, Medit; TetGen -> InputError: TetGen files
 // describe tet meshes). Tags and names as for a tet mesh's boundary.
-void write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path, MeshFormat format);
+std::vector<WrittenFile> write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path,
+                                            MeshFormat format);
 
 // A point set as VTK_VERTEX cells, with one Float64 PointData scalar `scalar_name` (skipped if
 // `point_scalar` is empty; otherwise it must have one value per point: InternalError if not).
-void write_points_vtu(const std::vector<Vec3>& points, const std::vector<double>& point_scalar, std::string scalar_name,
-                      const std::filesystem::path& path);
+WrittenFile write_points_vtu(const std::vector<Vec3>& points, const std::vector<double>& point_scalar,
+                             std::string scalar_name, const std::filesystem::path& path);
 
 }  // namespace tetfront

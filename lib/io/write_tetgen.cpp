@@ -5,7 +5,7 @@
 
 namespace tetfront::io_detail {
 
-void write_tetgen(const MeshView& mesh, const std::filesystem::path& base) {
+std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesystem::path& base) {
   auto with_extension = [&](const char* ext) {
     std::filesystem::path p = base;
     p += ext;
@@ -48,6 +48,7 @@ void write_tetgen(const MeshView& mesh, const std::filesystem::path& base) {
   }
   AtomicFile* files[] = {&node_file, &ele_file, &face_file};
   commit_all(files);
+  return {written_file(node_file), written_file(ele_file), written_file(face_file)};
 }
 
 }  // namespace tetfront::io_detail

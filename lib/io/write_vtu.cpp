@@ -166,8 +166,8 @@ void write_vtu(const MeshView& mesh, AtomicFile& file) {
 
 namespace tetfront {
 
-void write_points_vtu(const std::vector<Vec3>& points, const std::vector<double>& point_scalar, std::string scalar_name,
-                      const std::filesystem::path& path) {
+WrittenFile write_points_vtu(const std::vector<Vec3>& points, const std::vector<double>& point_scalar,
+                             std::string scalar_name, const std::filesystem::path& path) {
   using namespace io_detail;
   if (!point_scalar.empty() && point_scalar.size() != points.size())
     throw InternalError(fmt::format("writing {}: {} points but {} values of '{}'", path.string(), points.size(),
@@ -200,6 +200,7 @@ void write_points_vtu(const std::vector<Vec3>& points, const std::vector<double>
   out.print("\n  </AppendedData>\n</VTKFile>\n");
   out.flush();
   file.commit();
+  return written_file(file);
 }
 
 }  // namespace tetfront

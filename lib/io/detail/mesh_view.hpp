@@ -59,6 +59,6 @@ void write_msh41(const MeshView& mesh, AtomicFile& file);
 void write_vtu(const MeshView& mesh, AtomicFile& file);
 void write_medit(const MeshView& mesh, AtomicFile& file);
 // Writes base.node, base.ele, base.face (base without extension), committed together.
-void write_tetgen(const MeshView& mesh, const std::filesystem::path& base);
+std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesystem::path& base);
 
 }  // namespace tetfront::io_detail

@@ -6,6 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
+#include "core/hash.hpp"
 #include "io/write_mesh.hpp"
 #include "test_meshes.hpp"
 
@@ -114,4 +117,54 @@ TEST_CASE("commit_all: TetGen's three files appear together or not at all", "[io
   std::filesystem::create_directory(dir2 / "box.face");
   CHECK_THROWS_AS(write_tet_mesh(mesh, dir2 / "box.node", MeshFormat::TetGen), WriteError);
   CHECK(dir2.entries() == std::vector<std::string>{"box.face"});
+}
+
+TEST_CASE("AtomicFile: content_hash is the FNV-1a 64 of the published bytes, without reading them", "[io]") {
+  test::TempFolder dir("atomic_hash");
+  const auto target = dir / "out.bin";
+  std::string expected;
+  {
+    AtomicFile file(target);
+    CHECK(file.content_hash() == kFnvOffset);
+    // Small writes through the buffer, a block larger than the buffer, and bytes of every value.
+    for (int i = 0; i < 1000; ++i) {
+      const std::string line = fmt::format("line {}\n", i);
+      file.write(line);
+      expected += line;
+    }
+    std::string block(3 << 20, '\0');
+    for (std::size_t i = 0; i < block.size(); ++i) block[i] = static_cast<char>(i * 7 % 256);
+    file.write(block);
+    expected += block;
+    CHECK_THROWS_AS(written_file(file), InternalError);  // not committed yet
+    file.commit();
+    const WrittenFile record = written_file(file);
+    CHECK(record.path == target);
+    CHECK(record.bytes == expected.size());
+    CHECK(record.fnv1a64 == fnv1a64(expected));
+    CHECK(record.fnv1a64 == file.content_hash());
+  }
+  CHECK(content(target) == expected);
+  CHECK(file_fnv1a64(target) == fnv1a64_hex_digits(fnv1a64(expected)));
+}
+
+TEST_CASE("write_tet_mesh: the files it returns, with sizes and hashes equal to the files' own", "[io]") {
+  test::TempFolder dir("written_files");
+  const TetMesh mesh = test::make_box_mesh(3, 2, 2);
+  const std::pair<const char*, MeshFormat> cases[] = {{"m.msh", MeshFormat::Msh22}, {"m4.msh", MeshFormat::Msh41},
+                                                      {"m.vtu", MeshFormat::Vtu},   {"m.mesh", MeshFormat::Medit},
+                                                      {"t.node", MeshFormat::TetGen}};
+  for (const auto& [name, format] : cases) {
+    const std::vector<WrittenFile> written = write_tet_mesh(mesh, dir / name, format);
+    REQUIRE(written.size() == (format == MeshFormat::TetGen ? 3u : 1u));
+    for (const WrittenFile& w : written) {
+      INFO(w.path.string());
+      CHECK(std::filesystem::exists(w.path));
+      CHECK(w.bytes == std::filesystem::file_size(w.path));
+      CHECK(w.fnv1a64_hex() == file_fnv1a64(w.path));
+    }
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"m.mesh", "m.msh", "m.vtu", "m4.msh", "t.ele", "t.face", "t.node"});
+  const WrittenFile points = write_points_vtu(mesh.points, {}, "", dir / "p.vtu");
+  CHECK(points.fnv1a64_hex() == file_fnv1a64(dir / "p.vtu"));
 }
