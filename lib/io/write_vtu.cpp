@@ -1,11 +1,13 @@
 // VTK XML UnstructuredGrid writer with raw appended data (layout in write_mesh.hpp).
 // Each appended block is a UInt64 byte count followed by the little-endian values; the XML
 // offsets count from the byte after the '_' marker. Cost O(#points + #cells); the binary
-// blocks are written straight from typed buffers.
+// blocks are produced from the mesh's arrays a chunk at a time as they are written (no copy).
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 
 #include "geom/tet_measures.hpp"
 #include "io/detail/mesh_view.hpp"
@@ -45,33 +47,36 @@ double triangle_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c) {
   return denominator > 0.0 ? std::fmin(1.0, 4.0 * twice_area * twice_area / denominator) : 0.0;
 }
 
-// The appended blocks, in order, with their XML declarations.
+// The appended blocks, in order, with their XML declarations. A block is declared with its
+// value count and a function giving value i; the values are produced only when the blocks are
+// written, a chunk at a time, so no copy of the mesh's arrays is held (the writer's memory is
+// O(chunk), not ~50 bytes per tet).
 class AppendedData {
  public:
-  template <class T>
-  void add(std::string declaration, std::vector<T> values) {
+  template <class T, class Value>
+  void add(std::string declaration, std::size_t count, Value value) {
     declarations_.push_back(fmt::format("{} format=\"appended\" offset=\"{}\"/>", declaration, offset_));
-    Block block;
-    block.bytes.resize(values.size() * sizeof(T));
-    if (!values.empty()) std::memcpy(block.bytes.data(), values.data(), block.bytes.size());
-    offset_ += sizeof(std::uint64_t) + block.bytes.size();
-    blocks_.push_back(std::move(block));
+    const std::uint64_t bytes = count * sizeof(T);
+    offset_ += sizeof(std::uint64_t) + bytes;
+    writers_.push_back([count, bytes, value](AtomicFile& file) {
+      file.write(&bytes, sizeof bytes);
+      T chunk[kChunkValues];
+      for (std::size_t begin = 0; begin < count; begin += kChunkValues) {
+        const std::size_t end = std::min(count, begin + kChunkValues);
+        for (std::size_t i = begin; i < end; ++i) chunk[i - begin] = value(i);
+        file.write(chunk, (end - begin) * sizeof(T));
+      }
+    });
   }
   const std::string& declaration(std::size_t k) const { return declarations_[k]; }
   void write(AtomicFile& file) const {
-    for (const Block& b : blocks_) {
-      const std::uint64_t size = b.bytes.size();
-      file.write(&size, sizeof size);
-      file.write(b.bytes.data(), b.bytes.size());
-    }
+    for (const auto& writer : writers_) writer(file);
   }
 
  private:
-  struct Block {
-    std::vector<char> bytes;
-  };
+  static constexpr std::size_t kChunkValues = 4096;
   std::vector<std::string> declarations_;
-  std::vector<Block> blocks_;
+  std::vector<std::function<void(AtomicFile&)>> writers_;
   std::uint64_t offset_ = 0;
 };
 
@@ -81,57 +86,40 @@ void write_header(TextSink& out) {
   out.print("  <UnstructuredGrid>\n");
 }
 
-std::vector<double> flat_points(std::span<const Vec3> points) {
-  std::vector<double> xyz;
-  xyz.reserve(3 * points.size());
-  for (const Vec3& p : points) {
-    xyz.push_back(p.x);
-    xyz.push_back(p.y);
-    xyz.push_back(p.z);
-  }
-  return xyz;
-}
-
 }  // namespace
 
 void write_vtu(const MeshView& mesh, AtomicFile& file) {
-  const std::size_t cells = mesh.tets.size() + mesh.triangles.size();
-  std::vector<std::int64_t> connectivity, offsets;
-  std::vector<std::uint8_t> types, dims;
-  std::vector<std::int32_t> tags;
-  std::vector<double> quality;
-  connectivity.reserve(4 * mesh.tets.size() + 3 * mesh.triangles.size());
-  offsets.reserve(cells);
-  types.reserve(cells);
-  dims.reserve(cells);
-  tags.reserve(cells);
-  quality.reserve(cells);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    const TetIds& e = mesh.tets[t];
-    for (Index v : e) connectivity.push_back(v);
-    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-    types.push_back(kVtkTetra);
-    dims.push_back(3);
-    tags.push_back(mesh.regions[t]);
-    quality.push_back(tet_radius_ratio(mesh.points[e[0]], mesh.points[e[1]], mesh.points[e[2]], mesh.points[e[3]]));
-  }
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const TriangleIds& f = mesh.triangles[t];
-    for (Index v : f) connectivity.push_back(v);
-    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-    types.push_back(kVtkTriangle);
-    dims.push_back(2);
-    tags.push_back(mesh.triangle_tags[t]);
-    quality.push_back(triangle_radius_ratio(mesh.points[f[0]], mesh.points[f[1]], mesh.points[f[2]]));
-  }
+  // Cells: the tets, then the triangles. Cell c < tets is tet c, else triangle c - tets.
+  const std::size_t tets = mesh.tets.size();
+  const std::size_t cells = tets + mesh.triangles.size();
+  const std::size_t tet_ids = 4 * tets;
+  const MeshView* m = &mesh;
   AppendedData data;
-  data.add("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", flat_points(mesh.points));
-  data.add("<DataArray type=\"Int64\" Name=\"connectivity\"", std::move(connectivity));
-  data.add("<DataArray type=\"Int64\" Name=\"offsets\"", std::move(offsets));
-  data.add("<DataArray type=\"UInt8\" Name=\"types\"", std::move(types));
-  data.add("<DataArray type=\"Int32\" Name=\"tag\"", std::move(tags));
-  data.add("<DataArray type=\"Float64\" Name=\"quality\"", std::move(quality));
-  data.add("<DataArray type=\"UInt8\" Name=\"dim\"", std::move(dims));
+  data.add<double>("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", 3 * mesh.points.size(),
+                   [m](std::size_t i) { return m->points[i / 3][static_cast<int>(i % 3)]; });
+  data.add<std::int64_t>("<DataArray type=\"Int64\" Name=\"connectivity\"", tet_ids + 3 * mesh.triangles.size(),
+                         [m, tet_ids](std::size_t i) -> std::int64_t {
+                           return i < tet_ids ? m->tets[i / 4][i % 4] : m->triangles[(i - tet_ids) / 3][(i - tet_ids) % 3];
+                         });
+  data.add<std::int64_t>("<DataArray type=\"Int64\" Name=\"offsets\"", cells, [tets](std::size_t c) {
+    return static_cast<std::int64_t>(c < tets ? 4 * (c + 1) : 4 * tets + 3 * (c - tets + 1));
+  });
+  data.add<std::uint8_t>("<DataArray type=\"UInt8\" Name=\"types\"", cells,
+                         [tets](std::size_t c) { return c < tets ? kVtkTetra : kVtkTriangle; });
+  data.add<std::int32_t>("<DataArray type=\"Int32\" Name=\"tag\"", cells, [m, tets](std::size_t c) {
+    return static_cast<std::int32_t>(c < tets ? m->regions[c] : m->triangle_tags[c - tets]);
+  });
+  data.add<double>("<DataArray type=\"Float64\" Name=\"quality\"", cells, [m, tets](std::size_t c) {
+    const auto& p = m->points;
+    if (c < tets) {
+      const TetIds& e = m->tets[c];
+      return tet_radius_ratio(p[e[0]], p[e[1]], p[e[2]], p[e[3]]);
+    }
+    const TriangleIds& f = m->triangles[c - tets];
+    return triangle_radius_ratio(p[f[0]], p[f[1]], p[f[2]]);
+  });
+  data.add<std::uint8_t>("<DataArray type=\"UInt8\" Name=\"dim\"", cells,
+                         [tets](std::size_t c) { return static_cast<std::uint8_t>(c < tets ? 3 : 2); });
 
   TextSink out(file);
   write_header(out);
@@ -173,18 +161,20 @@ WrittenFile write_points_vtu(const std::vector<Vec3>& points, const std::vector<
     throw InternalError(fmt::format("writing {}: {} points but {} values of '{}'", path.string(), points.size(),
                                     point_scalar.size(), scalar_name));
   const std::size_t n = points.size();
-  std::vector<std::int64_t> connectivity(n), offsets(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    connectivity[i] = static_cast<std::int64_t>(i);
-    offsets[i] = static_cast<std::int64_t>(i + 1);
-  }
+  const std::vector<Vec3>* xyz = &points;
   AppendedData data;
-  data.add("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", flat_points(points));
-  data.add("<DataArray type=\"Int64\" Name=\"connectivity\"", std::move(connectivity));
-  data.add("<DataArray type=\"Int64\" Name=\"offsets\"", std::move(offsets));
-  data.add("<DataArray type=\"UInt8\" Name=\"types\"", std::vector<std::uint8_t>(n, kVtkVertex));
+  data.add<double>("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", 3 * n,
+                   [xyz](std::size_t i) { return (*xyz)[i / 3][static_cast<int>(i % 3)]; });
+  data.add<std::int64_t>("<DataArray type=\"Int64\" Name=\"connectivity\"", n,
+                         [](std::size_t i) { return static_cast<std::int64_t>(i); });
+  data.add<std::int64_t>("<DataArray type=\"Int64\" Name=\"offsets\"", n,
+                         [](std::size_t i) { return static_cast<std::int64_t>(i + 1); });
+  data.add<std::uint8_t>("<DataArray type=\"UInt8\" Name=\"types\"", n, [](std::size_t) { return kVtkVertex; });
   const bool has_scalar = !point_scalar.empty();
-  if (has_scalar) data.add(fmt::format("<DataArray type=\"Float64\" Name=\"{}\"", xml_escape(scalar_name)), point_scalar);
+  const std::vector<double>* scalar = &point_scalar;
+  if (has_scalar)
+    data.add<double>(fmt::format("<DataArray type=\"Float64\" Name=\"{}\"", xml_escape(scalar_name)), n,
+                     [scalar](std::size_t i) { return (*scalar)[i]; });
 
   AtomicFile file(path);
   TextSink out(file);
