@@ -3,7 +3,8 @@
 // the mesh and fills the stage report:
 //   tets, faces_tried, candidates_per_tet, rejected_wrong_side, rejected_node_inside,
 //   rejected_intersection, rejected_quality, deferrals, parked_faces, gap_regenerations,
-//   regeneration_tets_removed, largest_regeneration, steiner_points, unclosed_regions,
+//   regeneration_tets_removed, largest_regeneration, steiner_points, steiner_fan_tets,
+//   closure_seconds (gap closure alone), unclosed_regions,
 //   interior_nodes_used, interior_nodes_dropped, tets_per_second, bytes_per_tet,
 //   mean_radius_ratio, min_radius_ratio, tets_below_0.3 (quality before repair), seconds.
 #include "front/front.hpp"
@@ -34,6 +35,8 @@ void check_options(const FrontOptions& o) {
   require(o.gap_regeneration_attempts >= 0 && o.gap_regeneration_attempts <= 20, "gap_regeneration_attempts in [0, 20]");
   require(o.cavity_growth_factor > 1.0 && o.cavity_growth_factor <= 4.0, "cavity_growth_factor in (1, 4]");
   require(o.steiner_attempts >= 0 && o.steiner_attempts <= 30, "steiner_attempts in [0, 30]");
+  require(o.max_cavity_radius_factor >= 1.0 && o.max_cavity_radius_factor <= 64.0, "max_cavity_radius_factor in [1, 64]");
+  require(o.regeneration_budget >= 0.0 && o.regeneration_budget <= 10.0, "regeneration_budget in [0, 10]");
 }
 
 // The ordinary front: take faces from the queue until it is empty.
@@ -83,7 +86,10 @@ FrontResult run_front(const SurfaceMesh& surface, const std::vector<Vec3>& inter
   advance_queue(state, advancer, report, expected_tets);
   const std::size_t peak_bytes_main = state.memory_bytes();
   front_detail::Closer closer(state, advancer, [&] { advance_queue(state, advancer, report, 0); });
+  const auto closure_start = std::chrono::steady_clock::now();
   closer.close_all(result.unclosed);
+  const double closure_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - closure_start).count();
   const std::size_t peak_bytes = std::max(peak_bytes_main, state.memory_bytes());
 
   front_detail::AssembledMesh assembled = front_detail::assemble_mesh(state, surface);
@@ -121,6 +127,8 @@ FrontResult run_front(const SurfaceMesh& surface, const std::vector<Vec3>& inter
   report.add("regeneration_tets_removed", static_cast<double>(c.regeneration_tets_removed));
   report.add("largest_regeneration", static_cast<double>(c.largest_regeneration));
   report.add("steiner_points", static_cast<double>(result.steiner_points));
+  report.add("steiner_fan_tets", static_cast<double>(c.steiner_fan_tets));
+  report.add("closure_seconds", closure_seconds);
   report.add("unclosed_regions", static_cast<double>(result.unclosed.size()));
   report.add("interior_nodes_used", static_cast<double>(assembled.interior_nodes_used));
   report.add("interior_nodes_dropped", static_cast<double>(interior_nodes.size() - assembled.interior_nodes_used));

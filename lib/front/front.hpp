@@ -19,8 +19,11 @@
 //   4. The front is updated by the paper's four rules through a hash table keyed by the sorted
 //      vertex triple: a new face that is already on the front (opposite orientation) closes it.
 //   5. Faces that still cannot advance form gaps: tets with a vertex inside a ball around the
-//      gap are dug out and the cavity is re-advanced, the ball growing each attempt; then a
-//      Steiner point that sees every face of the cavity (exact) fans it. See detail/closure.hpp.
+//      gap are dug out and the cavity is re-advanced, then a Steiner point fans the gap's
+//      pocket (star-shaped as it stands, or made so by taking in the tets behind the faces the
+//      point does not see). Digs are capped in radius (max_cavity_radius_factor x the local
+//      length) and in total (regeneration_budget), so closure's cost is bounded; a gap left
+//      comes back Unclosed. See detail/closure.hpp, also for why gaps appear.
 //
 // Cost: O(n) expected for n tets on a mesh whose interior nodes follow the spacing. Measured
 // (2-core VM, one thread, tests/perf/front_bench): ~150k tets/s on the corpus sphere (204k
@@ -77,6 +80,15 @@ struct FrontOptions {
   double cavity_growth_factor = 1.6;
   // Steiner-point attempts (each one digs a bigger ball) per gap. Default 6, range [0, 30].
   int steiner_attempts = 6;
+  // Cap of the cavity ball radius of every dig, as a multiple of the gap's reference length
+  // h = max(spacing at the gap, the gap face's mean edge). Unit: 1. Default 4, range [1, 64].
+  // Digs never grow past it: the re-advance of a bigger ball does the same Delaunay work again.
+  double max_cavity_radius_factor = 4.0;
+  // Budget of the whole closure: at most max(4096, this x the tets of the ordinary front)
+  // tets are dug out over all gaps. Past it no more digging; the gaps left get a Steiner point
+  // in their pocket as it stands, or are returned Unclosed. Unit: 1. Default 0.25, range
+  // [0, 10]. Bounds closure's cost to about that many re-advanced tets (~8 us each).
+  double regeneration_budget = 0.25;
   // Allow Steiner points at all; without them a gap that regeneration cannot close is
   // returned as Unclosed. Default true.
   bool allow_steiner = true;

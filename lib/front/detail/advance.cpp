@@ -165,8 +165,7 @@ void Advancer::gather(Index face, const Vec3& centre, double radius) {
     const Vec3& x = s_.points[q];
     if (squared_distance(x, centre) > radius2) return;
     if (q == f[0] || q == f[1] || q == f[2] || !s_.is_candidate(q)) return;
-    for (Index done : checked_)
-      if (done == q) return;
+    if (checked_stamp_[q] == checked_epoch_) return;  // checked in a smaller ball already
     if (inner_side.sign(x) <= 0) return;  // not strictly on the inner side
     const Vec3 d = x - c0;
     const double num = squared_norm(d) - r0, den = dot(inner, d);
@@ -258,7 +257,14 @@ Choice Advancer::best_candidate(Index face) {
   const Vec3 centre = normal_norm > 0.0 ? centroid - (0.2 * length / normal_norm) * normal : centroid;
   double radius = s_.options.search_radius_factor * std::max(edge, h);
   const double max_radius = std::ldexp(radius, s_.options.search_radius_growths);
-  checked_.clear();
+  // Candidates checked in this call, by stamp: a face with no valid candidate checks up to
+  // max_candidates_checked per ball, and a list scanned per gathered node made gather
+  // quadratic on such faces (half the time of a jammed thin slab).
+  if (checked_stamp_.size() < s_.points.size()) checked_stamp_.resize(s_.points.size(), 0);
+  if (++checked_epoch_ == 0) {
+    std::fill(checked_stamp_.begin(), checked_stamp_.end(), 0u);
+    checked_epoch_ = 1;
+  }
   ++s_.counters.faces_tried;
   for (;;) {
     gather(face, centre, radius);
@@ -278,7 +284,7 @@ Choice Advancer::best_candidate(Index face) {
       }
       candidates_[pick].node = kNoIndex;  // tried
       ++s_.counters.candidates_examined;
-      checked_.push_back(cand.node);
+      checked_stamp_[cand.node] = checked_epoch_;
       switch (check_tet(face, cand.node)) {
         case Verdict::Valid:
           return {cand.node, gamma(face, cand.node, length)};

@@ -61,7 +61,8 @@ class Advancer {
 
   FrontState& s_;
   std::vector<Candidate> candidates_;
-  std::vector<Index> checked_;
+  std::vector<std::uint32_t> checked_stamp_;  // == checked_epoch_: checked for the current face
+  std::uint32_t checked_epoch_ = 0;
   // Per node: (check epoch << 8) | plane mask, the vertex masks of check_tet's face test.
   std::vector<std::uint32_t> vertex_tag_;
   std::uint32_t vertex_epoch_ = 0;

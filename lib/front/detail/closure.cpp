@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "front/detail/shape.hpp"
 #include "geom/predicates.hpp"
 
 namespace tetfront::front_detail {
@@ -10,6 +11,9 @@ namespace tetfront::front_detail {
 namespace {
 constexpr std::uint8_t kParked = 1;
 constexpr std::uint8_t kAbandoned = 2;
+// A pocket larger than this is not fanned (its kernel is then almost surely empty, and the
+// checks would cost O(pocket^2)).
+constexpr std::size_t kMaxPocket = 4096;
 }  // namespace
 
 Vec3 Closer::centroid(Index face) const {
@@ -28,17 +32,37 @@ std::vector<Index> Closer::live_parked() {
   return live;
 }
 
+template <class F>
+void Closer::for_each_parked_near(const Vec3& centre, double radius, F&& f) {
+  // A face whose centroid is within the radius has its box within the radius's box.
+  scratch_faces_.clear();
+  const Vec3 reach{radius, radius, radius};
+  const std::uint32_t stamp = s_.next_visit();
+  s_.face_grid.for_each_near(centre - reach, centre + reach, [&](Index g, const TriangleIds&) {
+    if (s_.faces[g].alive && s_.faces[g].parked == kParked && s_.first_visit(g, stamp) &&
+        distance(centroid(g), centre) <= radius)
+      scratch_faces_.push_back(g);
+  });
+  // Grid order is deterministic, but the callers may change the front: act on a sorted copy.
+  std::sort(scratch_faces_.begin(), scratch_faces_.end(), by_serial());
+  const std::vector<Index> found = scratch_faces_;
+  for (Index g : found) f(g);
+}
+
 void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
+  dig_budget_ = std::max<std::size_t>(
+      4096, static_cast<std::size_t>(s_.options.regeneration_budget * static_cast<double>(s_.tets.size())));
   std::size_t rounds_left = 4 * live_parked().size() + 64;
   for (;;) {
     const std::vector<Index> live = live_parked();
     if (live.empty()) return;
     const Index seed = live.front();
     if (rounds_left-- > 0 && close_gap(seed)) continue;
-    // Give up on this gap: report the parked faces edge-connected to it.
+    // Give up on this gap: report the faces edge-connected to the parked face nearest it.
     const Vec3 centre = centroid(seed);
+    const Index near = s_.faces[seed].alive && s_.faces[seed].parked == kParked ? seed : nearest_parked(centre, HUGE_VAL);
     std::vector<Index> pocket;
-    pocket_around(centre, 0.0, pocket);
+    if (near != kNoIndex) pocket_of(near, pocket);
     if (pocket.empty()) pocket.push_back(seed);
     UnclosedRegion region;
     Vec3 sum{};
@@ -56,26 +80,54 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
 bool Closer::close_gap(Index seed) {
   const Vec3 centre = centroid(seed);
   const double h = std::max(s_.spacing(centre), s_.face_mean_edge(seed));
+  const double growth = s_.options.cavity_growth_factor;
+  const double max_radius = s_.options.max_cavity_radius_factor * h;
   double radius = 0.0;
   for (Index v : s_.faces[seed].v) radius = std::max(radius, distance(centre, s_.points[v]));
-  radius = std::max(radius * s_.options.cavity_growth_factor, h);
-  const double growth = s_.options.cavity_growth_factor;
+  radius = std::min(max_radius, std::max(radius * growth, h));
+  const double first_radius = radius;
 
-  for (int attempt = 0; attempt < s_.options.gap_regeneration_attempts; ++attempt, radius *= growth) {
-    dig(centre, radius);
+  // 1. Regeneration, each re-advance followed by a Steiner point in the gap's pocket if it
+  // is still there (step 2 of the header), the ball growing while the budget lasts.
+  std::vector<Index> pocket;
+  const auto steiner_in_pocket = [&](double around) {
+    if (!s_.options.allow_steiner) return false;
+    const Index near = nearest_parked(centre, around);
+    if (near == kNoIndex || !pocket_of(near, pocket)) return false;
+    if (!fill_with_steiner(pocket) && !fill_star_cavity(pocket)) return false;
+    advance_queue_();  // whatever the fan left (nothing, for a closed pocket)
+    return true;
+  };
+  for (int attempt = 0; attempt < s_.options.gap_regeneration_attempts; ++attempt) {
+    const std::size_t before = parked_near(centre, radius * growth + h);
+    if (!dig(centre, radius)) break;
     unpark_near(centre, radius + h);
     advance_queue_();
-    if (!parked_near(centre, radius * growth + h)) return true;
+    const std::size_t after = parked_near(centre, radius * growth + h);
+    if (after == 0) return true;
+    if (steiner_in_pocket(radius + h)) return true;  // faces parked elsewhere are gaps of their own
+    // The apex choice does not depend on the order faces come in, so a re-advance that did not
+    // at least halve the faces parked around the gap will seldom do better in a bigger ball
+    // (measured on the archipelago: 74 -> 64 -> 64 and 34 -> 24 -> 24 at 5000 tets a dig).
+    if (2 * after > before && attempt > 0) break;
+    if (radius >= max_radius) break;
+    radius = std::min(max_radius, radius * growth);
   }
   if (!s_.options.allow_steiner) return false;
-  for (int attempt = 0; attempt < s_.options.steiner_attempts; ++attempt, radius *= growth) {
-    dig(centre, radius);
+
+  // 2. Without (more) regeneration: the pocket as it stands, then dug balls.
+  if (steiner_in_pocket(first_radius + h)) return true;
+  // 3. Digs of growing balls, each re-advanced and followed by a Steiner point in the new
+  // pocket: a dug ball's own boundary holds input facets a point seldom sees all of, but the
+  // re-advance leaves a different, smaller pocket.
+  radius = std::min(max_radius, first_radius * growth);
+  for (int attempt = 0; attempt < s_.options.steiner_attempts; ++attempt) {
+    if (!dig(centre, radius)) break;
     unpark_near(centre, radius + h);
-    std::vector<Index> pocket;
-    if (pocket_around(centre, radius + h, pocket) && fill_with_steiner(pocket)) {
-      advance_queue_();  // whatever the fan left (nothing, for a closed pocket)
-      return !parked_near(centre, radius * growth + h);
-    }
+    advance_queue_();
+    if (parked_near(centre, radius * growth + h) == 0 || steiner_in_pocket(radius + h)) return true;
+    if (radius >= max_radius) break;
+    radius = std::min(max_radius, radius * growth);
   }
   // Leave the gap re-advanced (no tets lost), then report it.
   advance_queue_();
@@ -97,9 +149,9 @@ void Closer::build_incidence() {
   incidence_tets_ = s_.tets.size();
 }
 
-void Closer::dig(const Vec3& centre, double radius) {
+bool Closer::dig(const Vec3& centre, double radius) {
   // Rebuild the incidence when the tets made since the last build would make the scan long.
-  if (incidence_offsets_.empty() || s_.tets.size() - incidence_tets_ > 4096 + incidence_tets_ / 4)
+  if (incidence_offsets_.empty() || s_.tets.size() - incidence_tets_ > 1024 + incidence_tets_ / 4)
     build_incidence();
   scratch_nodes_.clear();
   scratch_tets_.clear();
@@ -121,54 +173,56 @@ void Closer::dig(const Vec3& centre, double radius) {
   }
   std::sort(scratch_tets_.begin(), scratch_tets_.end());
   scratch_tets_.erase(std::unique(scratch_tets_.begin(), scratch_tets_.end()), scratch_tets_.end());
-  std::size_t removed = 0;
+  std::size_t live = 0;
+  for (Index t : scratch_tets_) live += s_.tet_alive(t);
+  if (live > dig_budget_) {
+    dig_budget_ = 0;  // spent: later gaps get only the no-dig Steiner fan
+    return false;
+  }
+  dig_budget_ -= live;
   for (Index t : scratch_tets_)
-    if (s_.tet_alive(t)) {
-      s_.remove_tet(t);
-      ++removed;
-    }
+    if (s_.tet_alive(t)) s_.remove_tet(t);
   ++s_.counters.regenerations;
-  s_.counters.regeneration_tets_removed += removed;
-  s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed);
+  s_.counters.regeneration_tets_removed += live;
+  s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, live);
+  return true;
 }
 
 void Closer::unpark_near(const Vec3& centre, double radius) {
-  for (Index f : live_parked())
-    if (distance(centroid(f), centre) <= radius) {
-      s_.faces[f].parked = 0;
-      s_.faces[f].deferrals = 0;
-      s_.queue(f);
-    }
+  for_each_parked_near(centre, radius, [&](Index f) {
+    s_.faces[f].parked = 0;
+    s_.faces[f].deferrals = 0;
+    s_.queue(f);
+  });
 }
 
-bool Closer::parked_near(const Vec3& centre, double radius) {
-  for (Index f : live_parked())
-    if (distance(centroid(f), centre) <= radius) return true;
-  return false;
+std::size_t Closer::parked_near(const Vec3& centre, double radius) {
+  std::size_t count = 0;
+  for_each_parked_near(centre, radius, [&](Index) { ++count; });
+  return count;
 }
 
-bool Closer::pocket_around(const Vec3& centre, double radius, std::vector<Index>& pocket) {
-  // Seed: the live front face nearest the centre among those within the radius (or the
-  // nearest parked face when radius is 0), then breadth-first over shared edges.
-  pocket.clear();
-  Index seed = kNoIndex;
-  double best = HUGE_VAL;
+Index Closer::nearest_parked(const Vec3& centre, double radius) {
+  Index best = kNoIndex;
+  double best_distance = HUGE_VAL;
   const auto consider = [&](Index f) {
-    if (!s_.faces[f].alive) return;
     const double d = distance(centroid(f), centre);
-    if (d < best || (d == best && (seed == kNoIndex || s_.faces[f].serial < s_.faces[seed].serial))) {
-      best = d;
-      seed = f;
+    if (d < best_distance || (d == best_distance && s_.faces[f].serial < s_.faces[best].serial)) {
+      best_distance = d;
+      best = f;
     }
   };
-  if (radius > 0.0) {
-    const Vec3 reach{radius, radius, radius};
-    s_.face_grid.for_each_near(centre - reach, centre + reach, [&](Index f, const TriangleIds&) { consider(f); });
+  if (std::isfinite(radius)) {
+    for_each_parked_near(centre, radius, consider);
   } else {
-    for (Index f : s_.parked) consider(f);
+    for (Index f : live_parked()) consider(f);
   }
-  if (seed == kNoIndex) return false;
-  constexpr std::size_t kMaxPocket = 50000;
+  return best;
+}
+
+bool Closer::pocket_of(Index seed, std::vector<Index>& pocket) {
+  // Breadth-first over shared edges, the neighbours found in the face grid.
+  pocket.clear();
   const std::uint32_t stamp = s_.next_visit();
   s_.first_visit(seed, stamp);
   pocket.push_back(seed);
@@ -190,10 +244,163 @@ bool Closer::pocket_around(const Vec3& centre, double radius, std::vector<Index>
       });
       closed = closed && has_neighbour;
     }
-    if (pocket.size() > kMaxPocket) return false;
+    if (pocket.size() > kMaxPocket) closed = false;
+    if (!closed) break;
   }
   std::sort(pocket.begin(), pocket.end(), by_serial());
   return closed;
+}
+
+Index Closer::tet_behind(const TriangleIds& face) {
+  // The live tet with the face's three vertices: among the tets of its first vertex (the
+  // incidence, then the tets made since it was built).
+  if (incidence_offsets_.empty() || s_.tets.size() - incidence_tets_ > 1024 + incidence_tets_ / 4)
+    build_incidence();
+  const auto has_all = [&](Index t) {
+    if (!s_.tet_alive(t)) return false;
+    const TetIds& x = s_.tets[t];
+    for (Index v : face)
+      if (x[0] != v && x[1] != v && x[2] != v && x[3] != v) return false;
+    return true;
+  };
+  const Index a = face[0];
+  if (a + 1 < incidence_offsets_.size())
+    for (Index k = incidence_offsets_[a]; k < incidence_offsets_[a + 1]; ++k)
+      if (has_all(incidence_[k])) return incidence_[k];
+  for (std::size_t t = incidence_tets_; t < s_.tets.size(); ++t)
+    if (has_all(static_cast<Index>(t))) return static_cast<Index>(t);
+  return kNoIndex;
+}
+
+bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
+  // P: first points of the kernel of the pocket's faces that no dig can remove (the input
+  // facets, with no tet behind them), then of all its faces, found by relaxation (P moved onto
+  // the inner side of each violated plane with a margin), then points just inside each face.
+  // P needs not be inside the pocket at first: the cavity grows until P sees all its faces,
+  // and a closed surface whose every face P strictly sees from its inner side is star-shaped
+  // around P, with P inside (the fan tets are checked all the same).
+  std::vector<Vec3> tries;
+  Vec3 sum{};
+  double size = 0.0;
+  std::vector<Index> fixed_faces;
+  for (Index f : pocket) {
+    for (Index v : s_.faces[f].v) sum += s_.points[v];
+    size = std::max(size, s_.face_mean_edge(f));
+    if (tet_behind(s_.faces[f].v) == kNoIndex) fixed_faces.push_back(f);
+  }
+  const Vec3 middle = sum / static_cast<double>(3 * pocket.size());
+  const auto relax = [&](const std::vector<Index>& planes, double margin) {
+    Vec3 p = middle;
+    for (int sweep = 0; sweep < 200; ++sweep) {
+      bool moved = false;
+      for (Index f : planes) {
+        const auto c = s_.corners(f);
+        const Vec3 n = normalized(cross(c[1] - c[0], c[2] - c[0]));
+        const double excess = dot(n, p - c[0]) + margin * size;
+        if (excess > 0.0) {
+          p -= excess * n;
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
+    return p;
+  };
+  for (double margin : {0.1, 0.02, 0.002}) {
+    if (!fixed_faces.empty()) tries.push_back(relax(fixed_faces, margin));
+    tries.push_back(relax(pocket, margin));
+  }
+  std::vector<std::pair<double, Index>> faces;  // nearest the middle first
+  for (Index f : pocket) faces.push_back({distance(centroid(f), middle), f});
+  std::sort(faces.begin(), faces.end(), [this](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : s_.faces[a.second].serial < s_.faces[b.second].serial;
+  });
+  for (std::size_t k = 0; k < faces.size() && k < 8; ++k) {
+    const Index f = faces[k].second;
+    const auto c = s_.corners(f);
+    const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
+    const double nn = norm(n);
+    if (!(nn > 0.0)) continue;
+    const double edge = s_.face_mean_edge(f);
+    for (double height : {0.5, 0.25, 0.1}) tries.push_back(centroid(f) - (height * edge / nn) * n);
+  }
+  constexpr std::size_t kMaxCavityTets = 128;
+  std::vector<Index> removed;
+  for (const Vec3& p : tries) {
+    const Index id = s_.add_steiner_point(p);
+    // Grow the cavity on a copy of the pocket's faces: a face P does not strictly see takes
+    // in the tet behind it (its faces toggle, as FrontState::remove_tet does). A surface facet
+    // P does not see, a tet touching another part of the front, or too many tets: give up P.
+    std::vector<TriangleIds> boundary;
+    for (Index f : pocket) boundary.push_back(s_.faces[f].v);
+    removed.clear();
+    bool ok = true;
+    for (std::size_t k = 0; ok && k < boundary.size();) {
+      const TriangleIds fv = boundary[k];
+      if (orient3d(s_.points[fv[0]], s_.points[fv[1]], s_.points[fv[2]], p) == Orientation::Negative) {
+        ++k;
+        continue;
+      }
+      const Index t = tet_behind(fv);
+      if (t == kNoIndex || removed.size() >= kMaxCavityTets ||
+          std::find(removed.begin(), removed.end(), t) != removed.end()) {
+        ok = false;
+        break;
+      }
+      removed.push_back(t);
+      for (int i = 0; i < 4 && ok; ++i) {
+        const TriangleIds out = tet_face(s_.tets[t], i);
+        const TriangleIds key = sorted_triple(out[0], out[1], out[2]);
+        const auto it = std::find_if(boundary.begin(), boundary.end(), [&](const TriangleIds& b) {
+          return sorted_triple(b[0], b[1], b[2]) == key;
+        });
+        if (it != boundary.end()) {
+          boundary.erase(it);
+        } else if (s_.find_face(out[0], out[1], out[2]) != kNoIndex) {
+          ok = false;  // the tet joins another part of the front
+        } else {
+          boundary.push_back(out);
+        }
+      }
+      k = 0;  // the boundary changed: check it again from the start
+    }
+    if (!ok || removed.size() > dig_budget_) {
+      s_.drop_last_steiner_point();
+      continue;
+    }
+    // Apply: remove the tets (the front becomes `boundary`), check every fan tet, fan.
+    dig_budget_ -= removed.size();
+    for (Index t : removed) s_.remove_tet(t);
+    std::vector<Index> cavity;
+    for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
+    bool valid = true;
+    for (Index f : cavity)
+      valid = valid && f != kNoIndex && advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) == Verdict::Valid;
+    if (valid) {
+      for (Index f : cavity) {
+        const TriangleIds v = s_.faces[f].v;
+        s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
+        ++s_.counters.steiner_fan_tets;
+      }
+      ++s_.counters.steiner_points;
+      if (!removed.empty()) {
+        ++s_.counters.regenerations;
+        s_.counters.regeneration_tets_removed += removed.size();
+        s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed.size());
+      }
+      return true;
+    }
+    // Not valid after all (a node or face the visibility test cannot see): the cavity is left
+    // open for the ordinary front to re-advance.
+    for (Index f : cavity)
+      if (f != kNoIndex) {
+        s_.faces[f].parked = 0;
+        s_.faces[f].deferrals = 0;
+      }
+    s_.drop_last_steiner_point();
+    return false;
+  }
+  return false;
 }
 
 bool Closer::sees_all(const Vec3& p, const std::vector<Index>& pocket) const {
@@ -259,7 +466,10 @@ bool Closer::fill_with_steiner(const std::vector<Index>& pocket) {
         valid = false;
         break;
       }
-    if (!valid) continue;  // the point stays unused (it is dropped from the output)
+    if (!valid) {
+      s_.drop_last_steiner_point();
+      continue;
+    }
     for (Index f : pocket) {
       if (!s_.faces[f].alive) continue;
       const TriangleIds v = s_.faces[f].v;

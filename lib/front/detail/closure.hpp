@@ -1,24 +1,50 @@
-// Closure of unclosurable gaps (paper section 4.1, made robust).
+// Closure of unclosurable gaps (paper section 4.1, made robust and bounded).
 //
 // When the queue is empty, every face still on the front is "parked": it found no valid
-// fourth point after all its deferrals. Gaps are taken one at a time, oldest face first:
+// fourth point after all its deferrals. Gaps are taken one at a time, oldest face first; the
+// gap's reference length is h = max(spacing at the face, its mean edge):
 //   1. Regeneration: dig out every tet with a vertex within a ball around the gap (centre:
 //      the face's centroid; radius: cavity_growth_factor x the distance to its farthest
-//      vertex, at least the local spacing). The input facets are never removed: a dug tet's
-//      surface face simply goes back on the front. The cavity is re-advanced by the ordinary
-//      front; if faces near the gap are parked again, the ball grows by cavity_growth_factor
-//      and we retry, up to gap_regeneration_attempts times.
-//   2. Steiner point: dig the ball again and take the pocket, the edge-connected component of
-//      the front around the gap. A point P that strictly sees every face of a closed pocket
-//      from inside (orient3d Negative for all, exact) makes the pocket star-shaped, so the fan
-//      of tets (face, P) fills it exactly. P is tried at the vertex centroid, the area-weighted
-//      centroid, a relaxation towards the kernel (project onto each violated half-space, with
-//      a shrinking margin), and face centroids pushed inward. Every fan tet is also given the
-//      ordinary exact checks (which catches a pocket holding another shell). If no P works the
-//      ball grows, up to steiner_attempts times. P is strictly inside the domain, so never on
+//      vertex, at least h). The input facets are never removed: a dug tet's surface face
+//      simply goes back on the front. The cavity is re-advanced by the ordinary front; if
+//      faces near the gap are parked again, the ball grows by cavity_growth_factor and we
+//      retry, up to gap_regeneration_attempts times. A re-advance that parks as many faces
+//      near the gap as before is futile and stops the regeneration at once: the apex choice
+//      is the (constrained) Delaunay one, which does not depend on the order the faces come
+//      in, so the same cavity comes back with the same gap, and a bigger ball only repeats
+//      more of the same work (that is what made closure run for minutes, see below).
+//   2. Steiner point, first in the pocket as it stands (the edge-connected component of the
+//      front around the gap, no dig), then after digs of growing balls. A point P that
+//      strictly sees every face of a closed pocket from inside (orient3d Negative for all,
+//      exact) makes the pocket star-shaped, so the fan of tets (face, P) fills it exactly. P
+//      is tried at the vertex centroid, the area-weighted centroid, a relaxation towards the
+//      kernel (project onto each violated half-space, with a shrinking margin), and face
+//      centroids pushed inward. Every fan tet is also given the ordinary exact checks (which
+//      catches a pocket holding another shell). P is strictly inside the domain, so never on
 //      the boundary.
-//   3. Otherwise the gap is left and reported as an UnclosedRegion.
-// Cost: O(tets) once to build the node -> tets incidence, then O(cavity) per attempt.
+//   3. Otherwise the gap is left and reported as an UnclosedRegion (the pipeline names it in
+//      a MeshingError).
+// Bounds: every dig's radius is at most max_cavity_radius_factor x h, and all digs together
+// remove at most max(4096, regeneration_budget x the ordinary front's tets) tets; past the
+// budget only the no-dig Steiner fan is tried. Finding parked faces near a gap and a gap's
+// pocket are face-grid queries (no scan of all parked faces). So closure costs
+// O(tets) once (the node -> tets incidence) plus O(budget) re-advanced tets at worst.
+//
+// Why gaps appear (measured on the archipelago reproducer, 14 312 facets, z x 8, a clustering
+// node of spacing 15): after the ordinary front 74 faces are left in 5 closed pockets of
+// 10-26 faces, all within 70-200 of the clustering node and all where the depth changes fast,
+// not in the thin shore wedge and not at the grading as such: one (26 faces) at the land wall
+// y = 2980, where the seabed drops from min_depth 1.5 m to 12.2 m along 16 m of wall (wall
+// facets fanned from one vertex, edges up to 58 against a spacing of ~25), and four on the
+// channel's seabed, whose vertices 12-20 m apart differ by 6-10 m in depth, i.e. facets
+// sloping up to ~5:1 after the x8 stretch. Such a surface is far from Delaunay (facets whose
+// circumspheres hold nodes behind neighbouring facets): a constrained Delaunay
+// tetrahedrization of facets and nodes need not exist (the Schönhardt prism is the extreme
+// case), and the pocket's faces see no valid apex: of their candidates ~60% lie on the wrong
+// side and ~40% make tets that cut the front (the whole run: 67.8k intersection and 13.3k
+// node-inside rejections for 62.8k tets; the sphere: 15 and 0). 4 of the 5 pockets are
+// star-shaped as they stand. The old closure regenerated each parked face's ball, growing it
+// 1.6x up to 9 times and re-advancing it the same way each time, and never finished.
 #pragma once
 
 #include <functional>
@@ -39,15 +65,30 @@ class Closer {
 
  private:
   bool close_gap(Index seed);
-  void dig(const Vec3& centre, double radius);
+  // Digs out the tets with a vertex strictly within the ball; false (and nothing dug) when the
+  // closure budget cannot pay for them.
+  bool dig(const Vec3& centre, double radius);
   void unpark_near(const Vec3& centre, double radius);
-  bool parked_near(const Vec3& centre, double radius);
-  bool pocket_around(const Vec3& centre, double radius, std::vector<Index>& pocket);
+  std::size_t parked_near(const Vec3& centre, double radius);
+  // The live parked face nearest `centre` within `radius` (ties: older), or kNoIndex.
+  Index nearest_parked(const Vec3& centre, double radius);
+  // The edge-connected component of live front faces holding `seed`, by serial; true when
+  // closed (every edge has a neighbour) and of at most kMaxPocket faces.
+  bool pocket_of(Index seed, std::vector<Index>& pocket);
   bool fill_with_steiner(const std::vector<Index>& pocket);
+  // A Steiner point P inside a closed pocket that is not star-shaped: the tets behind the
+  // faces P does not strictly see are taken into the pocket (at most 128, within the budget)
+  // until P sees every face, and the pocket is fanned from P. False when no tried P works.
+  bool fill_star_cavity(const std::vector<Index>& pocket);
+  // The live tet with these three vertices, or kNoIndex (an input facet's outer side).
+  Index tet_behind(const TriangleIds& face);
   bool sees_all(const Vec3& p, const std::vector<Index>& pocket) const;
   void build_incidence();
   std::vector<Index> live_parked();
   Vec3 centroid(Index face) const;
+  // Visits each live parked face whose centroid is within `radius` of `centre` once.
+  template <class F>
+  void for_each_parked_near(const Vec3& centre, double radius, F&& f);
   // Orders live face ids by creation serial (older first): the deterministic face order.
   auto by_serial() const {
     return [this](Index a, Index b) { return s_.faces[a].serial < s_.faces[b].serial; };
@@ -60,8 +101,10 @@ class Closer {
   std::vector<Index> incidence_offsets_;
   std::vector<Index> incidence_;
   std::size_t incidence_tets_ = 0;
+  std::size_t dig_budget_ = 0;  // tets that digs may still remove
   std::vector<Index> scratch_nodes_;
   std::vector<Index> scratch_tets_;
+  std::vector<Index> scratch_faces_;
 };
 
 }  // namespace tetfront::front_detail

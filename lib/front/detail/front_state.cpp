@@ -93,6 +93,13 @@ Index FrontState::add_steiner_point(const Vec3& p) {
   return id;
 }
 
+void FrontState::drop_last_steiner_point() {
+  points.pop_back();
+  node_front_faces.pop_back();
+  node_tets.pop_back();
+  point_grid.remove_last_added();
+}
+
 void FrontState::face_box(Index face, Vec3& lo, Vec3& hi) const {
   const Vec3& a = points[faces[face].v[0]];
   const Vec3& b = points[faces[face].v[1]];

@@ -92,6 +92,9 @@ class FrontState {
   // P may be a fourth vertex: on the front, or an interior node not yet in a tet.
   bool is_candidate(Index node) const { return on_front(node) || (unused(node) && node >= surface_points_); }
   Index add_steiner_point(const Vec3& p);
+  // Takes back the last Steiner point added, which must be in no tet and on no face (a trial
+  // position that failed), so that failed trials cost no query time later.
+  void drop_last_steiner_point();
 
   // --- faces
   std::array<Vec3, 3> corners(Index face) const {

@@ -24,6 +24,7 @@ class PointGrid {
   }
 
   void add_point(Index id) { added_.push_back(id); }
+  void remove_last_added() { added_.pop_back(); }
 
   // Calls f(id) for every point whose cell meets the box [lo, hi] (a superset of the points
   // in the box: the caller filters by coordinates).

@@ -1,0 +1,142 @@
+// Closure on the failure class of the archipelago reproducer (/tmp/front-repro, 14 312 facets,
+// z x 8): a thin slab whose seabed is steep and jagged, so that the facets are far from
+// Delaunay and the front leaves closed pockets no node can fill. Before the bounded closure
+// (closure.hpp) this 480-facet slab ran 98 s in Release (1152 regenerations, 340 927 tets dug
+// out, and still Unclosed); it must now close with a few regenerations and Steiner points.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "mesh_checks.hpp"
+
+using namespace tetfront;
+using namespace tetfront::test;
+
+namespace {
+
+// n x n plan cells of side `cell`; top at z = 0, seabed at a hashed depth in [shallow, deep]
+// per plan vertex (the rim at `shallow`), vertical walls; normals out.
+SurfaceMesh jagged_slab(int n, double cell, double shallow, double deep, std::uint32_t seed) {
+  SurfaceMesh s;
+  const auto depth = [&](int i, int j) {
+    std::uint32_t h = seed ^ (static_cast<std::uint32_t>(i) * 73856093u) ^ (static_cast<std::uint32_t>(j) * 19349663u);
+    h ^= h >> 13;
+    h *= 0x5bd1e995u;
+    h ^= h >> 15;
+    return shallow + (deep - shallow) * static_cast<double>(h % 1000) / 999.0;
+  };
+  const int m = n + 1;
+  const auto top = [&](int i, int j) { return static_cast<Index>(i * m + j); };
+  const auto bottom = [&](int i, int j) { return static_cast<Index>(m * m + i * m + j); };
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) s.points.push_back({i * cell, j * cell, 0.0});
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const bool rim = i == 0 || j == 0 || i == n || j == n;
+      s.points.push_back({i * cell, j * cell, -(rim ? shallow : depth(i, j))});
+    }
+  const auto tri = [&](Index a, Index b, Index c) {
+    s.triangles.push_back({a, b, c});
+    s.tags.push_back(1);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if ((i + j) % 2 == 0) {
+        tri(top(i, j), top(i + 1, j), top(i + 1, j + 1));
+        tri(top(i, j), top(i + 1, j + 1), top(i, j + 1));
+        tri(bottom(i, j), bottom(i + 1, j + 1), bottom(i + 1, j));
+        tri(bottom(i, j), bottom(i, j + 1), bottom(i + 1, j + 1));
+      } else {
+        tri(top(i, j), top(i + 1, j), top(i, j + 1));
+        tri(top(i + 1, j), top(i + 1, j + 1), top(i, j + 1));
+        tri(bottom(i, j), bottom(i, j + 1), bottom(i + 1, j));
+        tri(bottom(i + 1, j), bottom(i, j + 1), bottom(i + 1, j + 1));
+      }
+    }
+  const auto wall = [&](int i0, int j0, int i1, int j1) {  // outward quad, split in two
+    const Index a = top(i0, j0), b = top(i1, j1), c = bottom(i1, j1), d = bottom(i0, j0);
+    tri(a, c, d);
+    tri(a, b, c);
+  };
+  for (int i = 0; i < n; ++i) {
+    wall(i + 1, 0, i, 0);
+    wall(i, n, i + 1, n);
+  }
+  for (int j = 0; j < n; ++j) {
+    wall(0, j, 0, j + 1);
+    wall(n, j + 1, n, j);
+  }
+  return s;
+}
+
+// A lattice of spacing h kept 0.4 h above the shallowest seabed corner of its plan cell.
+std::vector<Vec3> slab_nodes(const SurfaceMesh& s, int n, double cell, double h) {
+  std::vector<Vec3> nodes;
+  const double side = n * cell;
+  const Index m = static_cast<Index>(n + 1);
+  for (double x = 0.5 * h; x < side - 0.3 * h; x += h)
+    for (double y = 0.5 * h; y < side - 0.3 * h; y += h) {
+      const int i = std::min(n - 1, static_cast<int>(x / cell)), j = std::min(n - 1, static_cast<int>(y / cell));
+      double shallowest = HUGE_VAL;
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b)
+          shallowest = std::min(shallowest, -s.points[m * m + static_cast<Index>(i + a) * m + static_cast<Index>(j + b)].z);
+      for (double z = -0.5 * h; -z < shallowest - 0.4 * h; z -= h) nodes.push_back({x, y, z});
+    }
+  return nodes;
+}
+
+}  // namespace
+
+TEST_CASE("run_front: a thin slab with a jagged steep seabed closes with bounded regeneration", "[front]") {
+  // 10 x 10 cells of 15, seabed 12 to 120 deep (the archipelago's channel after the x8
+  // stretch: drops of ~100 over 15 of plan), nodes at spacing 15.
+  const int n = 10;
+  const double cell = 15.0, h = 15.0;
+  const SurfaceMesh s = jagged_slab(n, cell, 12.0, 120.0, 1);
+  REQUIRE(s.size() == 480);
+  const std::vector<Vec3> nodes = slab_nodes(s, n, cell, h);
+  REQUIRE(nodes.size() > 50);
+  StageReport report;
+  const FrontResult r = run_simple(s, nodes, h, &report);
+  // The ordinary front does leave gaps here: this is the case closure is for.
+  CHECK(report.figure("parked_faces") > 0.0);
+  REQUIRE(r.status == FrontStatus::Closed);
+  const CheckedMesh check = check_front_output(r, s);
+  INFO(check.problems);
+  REQUIRE(check.valid);
+  // Bounded closure: a few small regenerations, never more tets dug out than the mesh holds.
+  const double tets = static_cast<double>(r.mesh.tets.size());
+  CHECK(report.figure("gap_regenerations") <= 10.0);
+  CHECK(report.figure("regeneration_tets_removed") <= tets);
+  CHECK(report.figure("regeneration_tets_removed") <= report.figure("gap_regenerations") * tets);
+  // Steiner points (after the surface points and the nodes used) strictly inside the slab's
+  // box, under its top: never on the walls or the free surface.
+  const double side = n * cell;
+  for (std::size_t p = s.points.size() + static_cast<std::size_t>(report.figure("interior_nodes_used"));
+       p < r.mesh.points.size(); ++p) {
+    const Vec3& x = r.mesh.points[p];
+    CHECK((x.x > 0.0 && x.x < side && x.y > 0.0 && x.y < side && x.z < 0.0));
+  }
+  CHECK(report.figure("steiner_points") == static_cast<double>(r.steiner_points));
+}
+
+TEST_CASE("run_front: closure of jagged slabs ends fast, closed or with the regions named", "[front]") {
+  // Seeds where the pockets are not all fillable: whatever the outcome, the work is bounded by
+  // the budget (max(4096, 0.25 x tets) dug out) and a failure names its regions.
+  for (std::uint32_t seed : {4u, 5u}) {
+    const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
+    StageReport report;
+    const FrontResult r = run_simple(s, slab_nodes(s, 10, 15.0, 15.0), 15.0, &report);
+    CHECK(report.figure("regeneration_tets_removed") <= 4096.0);
+    if (r.status == FrontStatus::Unclosed) {
+      REQUIRE_FALSE(r.unclosed.empty());
+      for (const UnclosedRegion& u : r.unclosed) CHECK(u.faces_left > 0);
+    } else {
+      const CheckedMesh check = check_front_output(r, s);
+      INFO(check.problems);
+      CHECK(check.valid);
+    }
+  }
+}
