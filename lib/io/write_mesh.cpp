@@ -34,9 +34,14 @@ void check_view(const MeshView& mesh, const std::filesystem::path& path) {
 }
 
 std::vector<Tag> used_tags(std::span<const Tag> tags, const TagNames* names) {
-  std::vector<Tag> used(tags.begin(), tags.end());
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
+  // Few distinct tags among many cells, in runs: a sorted insert on a change of tag costs one
+  // comparison per cell (a sort of a copy of the tags cost ~100 instructions per tet).
+  std::vector<Tag> used;
+  for (std::size_t i = 0; i < tags.size(); ++i) {
+    if (i > 0 && tags[i] == tags[i - 1]) continue;
+    const auto at = std::lower_bound(used.begin(), used.end(), tags[i]);
+    if (at == used.end() || *at != tags[i]) used.insert(at, tags[i]);
+  }
   if (names != nullptr) {
     for (const auto& [tag, name] : *names)
       if (tag >= 1 && !std::binary_search(used.begin(), used.end(), tag)) used.insert(std::lower_bound(used.begin(), used.end(), tag), tag);

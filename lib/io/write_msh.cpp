@@ -59,19 +59,21 @@ void write_msh22(const MeshView& mesh, AtomicFile& file) {
   out.print("$Nodes\n{}\n", mesh.points.size());
   for (std::size_t i = 0; i < mesh.points.size(); ++i) {
     const Vec3& p = mesh.points[i];
-    out.print("{} {:.17g} {:.17g} {:.17g}\n", i + 1, p.x, p.y, p.z);
+    out.print_compiled(FMT_COMPILE("{} {:.17g} {:.17g} {:.17g}\n"), i + 1, p.x, p.y, p.z);
   }
   out.print("$EndNodes\n$Elements\n{}\n", mesh.triangles.size() + mesh.tets.size());
   std::size_t element = 0;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const TriangleIds& f = mesh.triangles[i];
     const Tag t = mesh.triangle_tags[i];
-    out.print("{} {} 2 {} {} {} {} {}\n", ++element, kTriangleType, t, t, f[0] + 1, f[1] + 1, f[2] + 1);
+    out.print_compiled(FMT_COMPILE("{} {} 2 {} {} {} {} {}\n"), ++element, kTriangleType, t, t, f[0] + 1, f[1] + 1,
+                       f[2] + 1);
   }
   for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
     const TetIds& e = mesh.tets[i];
     const Tag t = mesh.regions[i];
-    out.print("{} {} 2 {} {} {} {} {} {}\n", ++element, kTetType, t, t, e[0] + 1, e[1] + 1, e[2] + 1, e[3] + 1);
+    out.print_compiled(FMT_COMPILE("{} {} 2 {} {} {} {} {} {}\n"), ++element, kTetType, t, t, e[0] + 1, e[1] + 1,
+                       e[2] + 1, e[3] + 1);
   }
   out.print("$EndElements\n");
   out.flush();
@@ -106,8 +108,8 @@ void write_msh41(const MeshView& mesh, AtomicFile& file) {
   out.print("$Nodes\n{} {} {} {}\n", n > 0 ? 1 : 0, n, n > 0 ? 1 : 0, n);
   if (n > 0) {
     out.print("{} {} 0 {}\n", node_dim, node_entity, n);
-    for (std::size_t i = 0; i < n; ++i) out.print("{}\n", i + 1);
-    for (const Vec3& p : mesh.points) out.print("{:.17g} {:.17g} {:.17g}\n", p.x, p.y, p.z);
+    for (std::size_t i = 0; i < n; ++i) out.print_compiled(FMT_COMPILE("{}\n"), i + 1);
+    for (const Vec3& p : mesh.points) out.print_compiled(FMT_COMPILE("{:.17g} {:.17g} {:.17g}\n"), p.x, p.y, p.z);
   }
   out.print("$EndNodes\n");
 
@@ -123,7 +125,7 @@ void write_msh41(const MeshView& mesh, AtomicFile& file) {
     out.print("2 {} {} {}\n", t, kTriangleType, end - k);
     for (; k < end; ++k) {
       const TriangleIds& f = mesh.triangles[triangle_order[k]];
-      out.print("{} {} {} {}\n", triangle_order[k] + 1, f[0] + 1, f[1] + 1, f[2] + 1);
+      out.print_compiled(FMT_COMPILE("{} {} {} {}\n"), triangle_order[k] + 1, f[0] + 1, f[1] + 1, f[2] + 1);
     }
   }
   const std::vector<std::size_t> tet_order = group_by_tag(mesh.regions, regions);
@@ -134,7 +136,8 @@ void write_msh41(const MeshView& mesh, AtomicFile& file) {
     out.print("3 {} {} {}\n", t, kTetType, end - k);
     for (; k < end; ++k) {
       const TetIds& e = mesh.tets[tet_order[k]];
-      out.print("{} {} {} {} {}\n", triangle_count + tet_order[k] + 1, e[0] + 1, e[1] + 1, e[2] + 1, e[3] + 1);
+      out.print_compiled(FMT_COMPILE("{} {} {} {} {}\n"), triangle_count + tet_order[k] + 1, e[0] + 1, e[1] + 1, e[2] + 1,
+                         e[3] + 1);
     }
   }
   out.print("$EndElements\n");

@@ -19,7 +19,7 @@ std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesyste
     out.print("{} 3 0 0\n", mesh.points.size());
     for (std::size_t i = 0; i < mesh.points.size(); ++i) {
       const Vec3& p = mesh.points[i];
-      out.print("{} {:.17g} {:.17g} {:.17g}\n", i + 1, p.x, p.y, p.z);
+      out.print_compiled(FMT_COMPILE("{} {:.17g} {:.17g} {:.17g}\n"), i + 1, p.x, p.y, p.z);
     }
     out.flush();
   }
@@ -30,7 +30,7 @@ std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesyste
     out.print("{} 4 1\n", mesh.tets.size());
     for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
       const TetIds& e = mesh.tets[i];
-      out.print("{} {} {} {} {} {}\n", i + 1, e[0] + 1, e[1] + 1, e[2] + 1, e[3] + 1, mesh.regions[i]);
+      out.print_compiled(FMT_COMPILE("{} {} {} {} {} {}\n"), i + 1, e[0] + 1, e[1] + 1, e[2] + 1, e[3] + 1, mesh.regions[i]);
     }
     out.flush();
   }
@@ -42,7 +42,7 @@ std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesyste
       const TriangleIds& f = mesh.triangles[i];
       // TetGen lists boundary faces with their normal pointing into the mesh: reversed here,
       // and again by the reader, so files match tetgen's own and round trips are exact.
-      out.print("{} {} {} {} {}\n", i + 1, f[0] + 1, f[2] + 1, f[1] + 1, mesh.triangle_tags[i]);
+      out.print_compiled(FMT_COMPILE("{} {} {} {} {}\n"), i + 1, f[0] + 1, f[2] + 1, f[1] + 1, mesh.triangle_tags[i]);
     }
     out.flush();
   }

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "io/atomic_file.hpp"
@@ -32,12 +33,21 @@ std::vector<Tag> used_tags(std::span<const Tag> tags, const TagNames* names);
 std::string clean_name(const std::string& name);
 
 // Buffered fmt output into an AtomicFile. flush() before committing.
+// fmt::appender writes straight into the memory buffer (a std::back_inserter goes through a
+// second buffer and a copy: ~2x the instructions for the tet lines). print_compiled takes a
+// FMT_COMPILE format, parsed at compile time, for the per-element lines: the same formatters,
+// so the same bytes, without parsing the format string again for every line.
 class TextSink {
  public:
   explicit TextSink(AtomicFile& file) : file_(file) {}
   template <class... Args>
   void print(fmt::format_string<Args...> format, Args&&... args) {
-    fmt::format_to(std::back_inserter(buffer_), format, std::forward<Args>(args)...);
+    fmt::format_to(fmt::appender(buffer_), format, std::forward<Args>(args)...);
+    if (buffer_.size() > kFlushBytes) flush();
+  }
+  template <class CompiledFormat, class... Args>
+  void print_compiled(const CompiledFormat& format, const Args&... args) {
+    fmt::format_to(fmt::appender(buffer_), format, args...);
     if (buffer_.size() > kFlushBytes) flush();
   }
   void flush() {
