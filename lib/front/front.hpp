@@ -80,8 +80,9 @@ struct FrontOptions {
   double cavity_growth_factor = 1.6;
   // Steiner-point attempts (each one digs a bigger ball) per gap. Default 6, range [0, 30].
   int steiner_attempts = 6;
-  // Cap of the cavity ball radius of every dig, as a multiple of the gap's reference length
-  // h = max(spacing at the gap, the gap face's mean edge). Unit: 1. Default 4, range [1, 64].
+  // Cap of the cavity ball radius of every dig, as a multiple of the spacing h at the gap
+  // (the first ball, which must hold the gap face, may exceed it). Unit: 1. Default 4, range
+  // [1, 64].
   // Digs never grow past it: the re-advance of a bigger ball does the same Delaunay work again.
   double max_cavity_radius_factor = 4.0;
   // Budget of the whole closure: at most max(4096, this x the tets of the ordinary front)

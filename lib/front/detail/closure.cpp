@@ -79,12 +79,16 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
 
 bool Closer::close_gap(Index seed) {
   const Vec3 centre = centroid(seed);
-  const double h = std::max(s_.spacing(centre), s_.face_mean_edge(seed));
+  // h: the local spacing (a long wall facet in a thin part is no measure of the cells there:
+  // the archipelago's and the slab's are 2-4x the spacing, and balls sized by them took in
+  // most of a slab at once).
+  const double spacing = s_.spacing(centre);
+  const double h = spacing > 0.0 ? spacing : s_.face_mean_edge(seed);
   const double growth = s_.options.cavity_growth_factor;
-  const double max_radius = s_.options.max_cavity_radius_factor * h;
   double radius = 0.0;
   for (Index v : s_.faces[seed].v) radius = std::max(radius, distance(centre, s_.points[v]));
-  radius = std::min(max_radius, std::max(radius * growth, h));
+  radius = std::max(radius * growth, h);
+  const double max_radius = std::max(s_.options.max_cavity_radius_factor * h, radius);
   const double first_radius = radius;
 
   // 1. Regeneration, each re-advance followed by a Steiner point in the gap's pocket if it
@@ -175,10 +179,7 @@ bool Closer::dig(const Vec3& centre, double radius) {
   scratch_tets_.erase(std::unique(scratch_tets_.begin(), scratch_tets_.end()), scratch_tets_.end());
   std::size_t live = 0;
   for (Index t : scratch_tets_) live += s_.tet_alive(t);
-  if (live > dig_budget_) {
-    dig_budget_ = 0;  // spent: later gaps get only the no-dig Steiner fan
-    return false;
-  }
+  if (live > dig_budget_) return false;  // smaller digs of later gaps may still be paid
   dig_budget_ -= live;
   for (Index t : scratch_tets_)
     if (s_.tet_alive(t)) s_.remove_tet(t);

@@ -2,7 +2,7 @@
 //
 // When the queue is empty, every face still on the front is "parked": it found no valid
 // fourth point after all its deferrals. Gaps are taken one at a time, oldest face first; the
-// gap's reference length is h = max(spacing at the face, its mean edge):
+// gap's reference length is h = the spacing at the face (its mean edge if there is none):
 //   1. Regeneration: dig out every tet with a vertex within a ball around the gap (centre:
 //      the face's centroid; radius: cavity_growth_factor x the distance to its farthest
 //      vertex, at least h). The input facets are never removed: a dug tet's surface face
