@@ -35,14 +35,23 @@ Index PointGrid::insert(const Vec3& p) {
 }
 
 bool PointGrid::any_within(const Vec3& p, double r) const {
+  Index hint = kNoIndex;
+  return any_within(p, r, hint);
+}
+
+bool PointGrid::any_within(const Vec3& p, double r, Index& hint) const {
   const double r2 = r * r;
+  if (hint < points_.size() && squared_distance(points_[hint], p) < r2) return true;
   const auto lo = cell_of(p - Vec3{r, r, r});
   const auto hi = cell_of(p + Vec3{r, r, r});
   for (std::size_t k = lo[2]; k <= hi[2]; ++k)
     for (std::size_t j = lo[1]; j <= hi[1]; ++j)
       for (std::size_t i = lo[0]; i <= hi[0]; ++i)
         for (Index q = head_[flat(i, j, k)]; q != kNoIndex; q = next_[q])
-          if (squared_distance(points_[q], p) < r2) return true;
+          if (squared_distance(points_[q], p) < r2) {
+            hint = q;
+            return true;
+          }
   return false;
 }
 

@@ -30,6 +30,10 @@ class PointGrid {
 
   // True when some point q has |q - p| < r (strictly).
   bool any_within(const Vec3& p, double r) const;
+  // The same answer, trying the point `hint` first (kNoIndex: none) and leaving in it the point
+  // found: a sweep whose successive queries are close (the seeding's lattice) is mostly answered
+  // by the previous query's witness, without visiting the cells.
+  bool any_within(const Vec3& p, double r, Index& hint) const;
 
   // The nearest point other than `exclude` (kNoIndex: none excluded); kNoIndex if none.
   // `squared_distance_out` receives its squared distance.

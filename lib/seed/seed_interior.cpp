@@ -187,6 +187,8 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
   const std::size_t columns = grid.n[0] * grid.n[1];
   std::vector<std::uint32_t> cursor(runs.start.begin(), runs.start.end() - 1);  // next run per column
   const std::size_t progress_every = std::max<std::size_t>(1, grid.n[2] / 100);
+  Index witness = kNoIndex;  // the point that excluded the previous lattice point, tried first
+  const double floor_radius2 = (alpha * field.minimum()) * (alpha * field.minimum());
   for (std::size_t k = 0; k < grid.n[2]; ++k) {
     const double z = grid.coordinate(2, k);
     for (std::size_t c = 0; c < columns; ++c) {
@@ -195,8 +197,11 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
       while (r < runs.start[c + 1] && runs.runs[2 * r + 1] <= k) ++r;
       if (r == runs.start[c + 1] || runs.runs[2 * r] > k) continue;
       const Vec3 p{grid.coordinate(0, c % grid.n[0]), grid.coordinate(1, c / grid.n[0]), z};
+      // The spacing is at least field.minimum(): a witness closer than alpha times that excludes
+      // p whatever its spacing, and spares the field's interpolation (the sweep's largest cost).
+      if (witness != kNoIndex && squared_distance(points.point(witness), p) < floor_radius2) continue;
       const double s = field.spacing_at(p);
-      if (points.any_within(p, alpha * s)) continue;
+      if (points.any_within(p, alpha * s, witness)) continue;
       if (clearance > 0.0 && facets.any_facet_within(p, clearance * s)) continue;
       const Vec3 node = jittered(p, k * columns + c, options, delta);
       points.insert(node);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "seed/facet_grid.hpp"
@@ -39,6 +40,42 @@ TEST_CASE("PointGrid: any_within and nearest agree with brute force", "[seed]") 
   const Index other = grid.nearest(points[7], 7, d2);
   CHECK(other != 7);
   CHECK(d2 > 0.0);
+}
+
+TEST_CASE("PointGrid: any_within with a hint gives the brute-force answer and names a witness", "[seed]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Box3 box;
+  box.add({-1, -1, -1});
+  box.add({1, 1, 1});
+  PointGrid grid(box, 0.15, 1 << 16);
+  std::vector<Vec3> points;
+  for (int i = 0; i < 3000; ++i) {
+    points.push_back({u(rng), u(rng), u(rng)});
+    grid.insert(points.back());
+  }
+  // A walk of close queries (the seeding's sweep), with a hint carried from one to the next; a
+  // stale or out-of-range hint must not change the answer.
+  Index hint = kNoIndex;
+  std::size_t found = 0, misses = 0;
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 p{-1.0 + 0.001 * q, 0.3 * std::sin(0.01 * q), 0.0};
+    const double r = q % 3 == 0 ? 0.02 : 0.12;
+    if (q == 1000) hint = 100000;  // not a point id
+    bool brute_any = false;
+    for (const Vec3& x : points) brute_any |= squared_distance(p, x) < r * r;
+    const bool any = grid.any_within(p, r, hint);
+    CHECK(any == brute_any);
+    if (any) {
+      ++found;
+      REQUIRE(hint < points.size());
+      CHECK(squared_distance(points[hint], p) < r * r);
+    } else {
+      ++misses;
+    }
+  }
+  CHECK(found > 100);
+  CHECK(misses > 100);
 }
 
 TEST_CASE("squared_distance_to_triangle: face, edge and vertex regions", "[seed]") {
