@@ -63,10 +63,10 @@ std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json
 std::string convert_mesh_file(const fs::path& in_file, const fs::path& out_file, const std::string& format) {
   const TetMesh mesh = read_tet_mesh(in_file);
   const MeshFormat target = format_from_path(out_file, format);
-  write_tet_mesh(mesh, out_file, target);
+  const std::vector<WrittenFile> written = write_tet_mesh(mesh, out_file, target);
   return fmt::format("wrote {} ({}: {} points, {} tets, {} boundary faces; fnv1a64 {})\n", out_file.string(),
                      format_extension(target), mesh.points.size(), mesh.tets.size(), mesh.boundary.size(),
-                     file_fnv1a64(out_file));
+                     written.front().fnv1a64_hex());
 }
 
 }  // namespace tetfront

@@ -1,5 +1,6 @@
 #include "pipeline/outputs.hpp"
 
+#include <algorithm>
 #include <cstdint>
 
 #include <fmt/format.h>
@@ -18,10 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void log_written(const fs::path& file) {
-  std::error_code ec;
-  const auto bytes = fs::file_size(file, ec);
-  spdlog::info("wrote {} ({} bytes, fnv1a64 {})", file.string(), ec ? 0 : bytes, file_fnv1a64(file));
+// Sizes and hashes come from the writers, which count and hash the bytes as they write them.
+void log_written(const std::vector<WrittenFile>& files) {
+  for (const WrittenFile& file : files)
+    spdlog::info("wrote {} ({} bytes, fnv1a64 {})", file.path.string(), file.bytes, file.fnv1a64_hex());
 }
 
 // Figures that measure time differ from run to run: they go to the log, never into a file.
@@ -52,12 +53,10 @@ fs::path Outputs::dump_path(Stage stage) const {
 fs::path Outputs::dump_surface(Stage stage, const SurfaceMesh& surface) const {
   // VTU for ParaView, and MSH 2.2 beside it for Gmsh, which does not read VTU.
   const fs::path file = dump_path(stage);
-  write_surface_mesh(surface, file, MeshFormat::Vtu);
-  log_written(file);
+  log_written(write_surface_mesh(surface, file, MeshFormat::Vtu));
   fs::path msh = file;
   msh.replace_extension(".msh");
-  write_surface_mesh(surface, msh, MeshFormat::Msh22);
-  log_written(msh);
+  log_written(write_surface_mesh(surface, msh, MeshFormat::Msh22));
   return file;
 }
 
@@ -66,31 +65,30 @@ fs::path Outputs::dump_points(Stage stage, const std::vector<Vec3>& points, cons
   const fs::path file = dump_path(stage);
   std::vector<double> spacing(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) spacing[i] = sizing.spacing_at(points[i]);
-  write_points_vtu(stretch_z(points, 1.0 / vertical_scale), spacing, "target_spacing", file);
-  log_written(file);
+  log_written({write_points_vtu(stretch_z(points, 1.0 / vertical_scale), spacing, "target_spacing", file)});
   return file;
 }
 
 fs::path Outputs::dump_mesh(Stage stage, const TetMesh& mesh) const {
   const fs::path file = dump_path(stage);
-  write_tet_mesh(mesh, file, MeshFormat::Vtu);
-  log_written(file);
+  log_written(write_tet_mesh(mesh, file, MeshFormat::Vtu));
   return file;
 }
 
-std::vector<fs::path> Outputs::write_meshes(const TetMesh& mesh, StageReport& report) const {
-  std::vector<fs::path> written;
+std::vector<WrittenFile> Outputs::write_meshes(const TetMesh& mesh, StageReport& report) const {
+  std::vector<WrittenFile> written;
   for (const deck::OutputSpec& spec : deck_.output) {
     const fs::path file = spec.file.is_absolute() ? spec.file : dir_ / spec.file;
-    write_tet_mesh(mesh, file, spec.format);
-    log_written(file);
-    written.push_back(file);
+    const std::vector<WrittenFile> files = write_tet_mesh(mesh, file, spec.format);
+    log_written(files);
+    written.insert(written.end(), files.begin(), files.end());
   }
   report.add("files", static_cast<double>(written.size()));
   return written;
 }
 
-std::optional<fs::path> Outputs::write_report(const RunResult& result, const StageReport& write_stage) const {
+std::optional<fs::path> Outputs::write_report(const RunResult& result, const StageReport& write_stage,
+                                              const std::vector<WrittenFile>& meshes) const {
   if (!deck_.report) return std::nullopt;
   const fs::path file = deck_.report->is_absolute() ? *deck_.report : dir_ / *deck_.report;
   JsonWriter json;
@@ -128,17 +126,16 @@ std::optional<fs::path> Outputs::write_report(const RunResult& result, const Sta
     json.begin_object();
     json.field("file", spec.file.generic_string());
     json.field("format", format_extension(spec.format));
-    json.field("fnv1a64", file_fnv1a64(mesh_file));
+    const auto written = std::find_if(meshes.begin(), meshes.end(), [&](const WrittenFile& w) { return w.path == mesh_file; });
+    json.field("fnv1a64", written != meshes.end() ? written->fnv1a64_hex() : file_fnv1a64(mesh_file));
     json.end_object();
   }
   json.end_array();
   json.end_object();
-  {
-    AtomicFile out(file);
-    out.write(json.str());
-    out.commit();
-  }
-  log_written(file);
+  AtomicFile out(file);
+  out.write(json.str());
+  out.commit();
+  log_written({written_file(out)});
   return file;
 }
 

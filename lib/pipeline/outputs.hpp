@@ -9,6 +9,7 @@
 
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
+#include "io/atomic_file.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "pipeline/run.hpp"
 #include "pipeline/stage.hpp"
@@ -28,12 +29,15 @@ class Outputs {
                                     double vertical_scale) const;
   std::filesystem::path dump_mesh(Stage stage, const TetMesh& mesh) const;
 
-  // The deck's `output` files; returns them in deck order.
-  std::vector<std::filesystem::path> write_meshes(const TetMesh& mesh, StageReport& report) const;
+  // The deck's `output` files, in deck order (a TetGen output is its .node, .ele and .face),
+  // with their sizes and hashes as written.
+  std::vector<WrittenFile> write_meshes(const TetMesh& mesh, StageReport& report) const;
 
   // The JSON quality report (deck `report`), unless the deck turned it off. It holds the stages'
-  // figures and the quality, never timings: the same deck gives the same bytes.
-  std::optional<std::filesystem::path> write_report(const RunResult& result, const StageReport& write_stage) const;
+  // figures, the quality and the hashes of `meshes`, never timings: the same deck gives the
+  // same bytes.
+  std::optional<std::filesystem::path> write_report(const RunResult& result, const StageReport& write_stage,
+                                                    const std::vector<WrittenFile>& meshes) const;
 
  private:
   std::filesystem::path dump_path(Stage stage) const;

@@ -133,8 +133,9 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   }
 
   stages.run(Stage::Write, [&](StageReport& r) {
-    for (const fs::path& file : outputs.write_meshes(mesh, r)) result.written.push_back(file);
-    if (const auto report = outputs.write_report(result, r)) result.written.push_back(*report);
+    const std::vector<WrittenFile> meshes = outputs.write_meshes(mesh, r);
+    for (const WrittenFile& file : meshes) result.written.push_back(file.path);
+    if (const auto report = outputs.write_report(result, r, meshes)) result.written.push_back(*report);
     return 0;
   });
   return result;
