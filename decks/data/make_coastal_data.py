@@ -10,7 +10,7 @@ a fixed-seed generator of its own.
                        the upstream end `inflow`, the downstream end `outflow` (Figure 10).
   river_soundings.xyz  scattered x y z soundings of the river bed (elevations, positive up).
   archipelago.asc      a 4 km x 3.2 km grid of elevations with five islands, two narrow channels
-                       (60 m and 40 m wide: three and two cells), one-cell islets, and a NODATA
+                       (60 m and 40 m wide: three and two cells), islets of 2 x 2 cells, and a NODATA
                        land mass along the north: the shoreline is derived from the grid.
 """
 import math
@@ -100,9 +100,9 @@ def archipelago(x, y):
         return -3.0
     if 2250.0 < x < 2650.0 and 3000.0 < y < 3120.0:
         return -5.0            # the lagoon behind the shore
-    # One-cell islets, specks the deck drops with min_island_area.
+    # Islets of 2 x 2 cells, specks the deck drops with min_island_area.
     for cx, cy in ((500.0, 500.0), (3600.0, 400.0)):
-        if abs(x - cx) < 10.0 and abs(y - cy) < 10.0:
+        if abs(x - cx) < 15.0 and abs(y - cy) < 15.0:
             e = 2.0
     return e
 

@@ -111,3 +111,24 @@ TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sam
   CHECK(volume < expected);
   CHECK(volume == Approx(expected).epsilon(0.03));
 }
+
+TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA land", "[pipeline][coastal]") {
+  const Built archipelago = build(TETFRONT_SOURCE_DIR "/decks/archipelago.yaml");
+  REQUIRE(archipelago.ordered.shells.size() == 1);
+  // Five islands, two of them joined and cut by the 60 m channel: four holes through the water.
+  // The two 2 x 2-cell islets are under min_island_area and dropped.
+  CHECK(archipelago.ordered.shells[0].genus == 4);
+  CHECK(archipelago.ordered.facets_flipped == 0);
+  CHECK(tag_names_used(archipelago.domain.surface) ==
+        std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
+  const coastal::Bathymetry& grid = *archipelago.domain.bathymetry;
+  double expected = 0.0;
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i) {
+      const double elevation = grid.at(i, j);
+      if (!std::isnan(elevation) && elevation < 0.0) expected += grid.dx * grid.dy * std::max(-elevation, 1.5);
+    }
+  const double volume = enclosed_volume(archipelago.ordered);
+  INFO("surface " << volume << " grid " << expected);
+  CHECK(volume == Approx(expected).epsilon(0.03));
+}
