@@ -20,19 +20,15 @@ def main():
         mesh.Add(Element2D(1, [ids[a], ids[b], ids[c]]))
     mesh.CalcLocalH(0.3)
     mesh.GenerateVolumeMesh(MeshingParameters(maxh=maxh))
-    mesh.Export(out, "Gmsh2 Format")
-    # Netgen numbers a tet's vertices with the opposite handedness (negative volume in the usual
-    # convention): swap two vertices of each tet, so that the validator sees positive tets, as
-    # every other tool writes them. The boundary triangles are written outward already.
-    written = meshio.read(out)
-    cells = []
-    for block in written.cells:
-        data = block.data.copy()
-        if block.type == "tetra":
-            data[:, [1, 2]] = data[:, [2, 1]]
-        cells.append((block.type, data))
-    meshio.write(out, meshio.Mesh(written.points, cells), file_format="gmsh22", binary=False)
-
+    # Written by meshio at full precision (Netgen's own Gmsh export prints 6 digits, and the
+    # surface would no longer match the input). Netgen numbers a tet's vertices with the opposite
+    # handedness (negative volume in the usual convention): two are swapped, so that the
+    # validator sees positive tets, as every other tool writes them.
+    points = [p.p for p in mesh.Points()]
+    tets = [[v.nr - 1 for v in (e.vertices[0], e.vertices[2], e.vertices[1], e.vertices[3])]
+            for e in mesh.Elements3D()]
+    faces = [[v.nr - 1 for v in e.vertices] for e in mesh.Elements2D()]
+    meshio.write(out, meshio.Mesh(points, [("triangle", faces), ("tetra", tets)]), file_format="gmsh22", binary=False)
 
 if __name__ == "__main__":
     main()
