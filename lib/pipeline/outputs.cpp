@@ -7,7 +7,6 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
-#include "core/hash.hpp"
 #include "core/json_writer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/write_mesh.hpp"
@@ -127,7 +126,8 @@ std::optional<fs::path> Outputs::write_report(const RunResult& result, const Sta
     json.field("file", spec.file.generic_string());
     json.field("format", format_extension(spec.format));
     const auto written = std::find_if(meshes.begin(), meshes.end(), [&](const WrittenFile& w) { return w.path == mesh_file; });
-    json.field("fnv1a64", written != meshes.end() ? written->fnv1a64_hex() : file_fnv1a64(mesh_file));
+    if (written == meshes.end()) throw InternalError("the report lists an output that was not written: " + mesh_file.string());
+    json.field("fnv1a64", written->fnv1a64_hex());
     json.end_object();
   }
   json.end_array();

@@ -8,11 +8,11 @@
 
 #include "core/error.hpp"
 #include "front/front.hpp"
-#include "pipeline/vertical_scale.hpp"
 #include "io/read_surface.hpp"
-#include "seed/seed_interior.hpp"
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/sizing_inputs.hpp"
+#include "pipeline/vertical_scale.hpp"
+#include "seed/seed_interior.hpp"
 #include "surface/prepare.hpp"
 #include "surface/remesh.hpp"
 #include "surface/shapes.hpp"

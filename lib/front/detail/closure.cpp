@@ -16,6 +16,26 @@ constexpr std::uint8_t kAbandoned = 2;
 constexpr std::size_t kMaxPocket = 4096;
 }  // namespace
 
+Vec3 Closer::relax_into_kernel(Vec3 start, const std::vector<Index>& faces, double margin) const {
+  // Each sweep moves P across every face plane it lies on the normal side of, `margin` deep;
+  // it stops when a sweep moves nothing (P is in the kernel) or after 200 sweeps.
+  Vec3 p = start;
+  for (int sweep = 0; sweep < 200; ++sweep) {
+    bool moved = false;
+    for (Index f : faces) {
+      const auto c = s_.corners(f);
+      const Vec3 n = normalized(cross(c[1] - c[0], c[2] - c[0]));
+      const double excess = dot(n, p - c[0]) + margin;
+      if (excess > 0.0) {
+        p -= excess * n;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  return p;
+}
+
 Vec3 Closer::centroid(Index face) const {
   const auto c = s_.corners(face);
   return (c[0] + c[1] + c[2]) / 3.0;
@@ -290,26 +310,9 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
     if (tet_behind(s_.faces[f].v) == kNoIndex) fixed_faces.push_back(f);
   }
   const Vec3 middle = sum / static_cast<double>(3 * pocket.size());
-  const auto relax = [&](const std::vector<Index>& planes, double margin) {
-    Vec3 p = middle;
-    for (int sweep = 0; sweep < 200; ++sweep) {
-      bool moved = false;
-      for (Index f : planes) {
-        const auto c = s_.corners(f);
-        const Vec3 n = normalized(cross(c[1] - c[0], c[2] - c[0]));
-        const double excess = dot(n, p - c[0]) + margin * size;
-        if (excess > 0.0) {
-          p -= excess * n;
-          moved = true;
-        }
-      }
-      if (!moved) break;
-    }
-    return p;
-  };
   for (double margin : {0.1, 0.02, 0.002}) {
-    if (!fixed_faces.empty()) tries.push_back(relax(fixed_faces, margin));
-    tries.push_back(relax(pocket, margin));
+    if (!fixed_faces.empty()) tries.push_back(relax_into_kernel(middle, fixed_faces, margin * size));
+    tries.push_back(relax_into_kernel(middle, pocket, margin * size));
   }
   std::vector<std::pair<double, Index>> faces;  // nearest the middle first
   for (Index f : pocket) faces.push_back({distance(centroid(f), middle), f});
@@ -435,23 +438,8 @@ bool Closer::fill_with_steiner(const std::vector<Index>& pocket) {
   if (area_total > 0.0) tries.push_back(area_sum / area_total);
   // Relaxation towards the kernel: P moves onto the inner side of each violated face plane
   // with a margin; the margin shrinks when a sweep does not converge.
-  for (double margin : {0.2, 0.05, 0.01, 0.001}) {
-    Vec3 p = vertex_centroid;
-    for (int sweep = 0; sweep < 200; ++sweep) {
-      bool moved = false;
-      for (Index f : pocket) {
-        const auto c = s_.corners(f);
-        const Vec3 n = normalized(cross(c[1] - c[0], c[2] - c[0]));
-        const double excess = dot(n, p - c[0]) + margin * size;
-        if (excess > 0.0) {
-          p -= excess * n;
-          moved = true;
-        }
-      }
-      if (!moved) break;
-    }
-    tries.push_back(p);
-  }
+  for (double margin : {0.2, 0.05, 0.01, 0.001})
+    tries.push_back(relax_into_kernel(vertex_centroid, pocket, margin * size));
   for (std::size_t k = 0; k < pocket.size() && k < 64; ++k) {
     const auto c = s_.corners(pocket[k]);
     const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);

@@ -86,6 +86,9 @@ class Closer {
   void build_incidence();
   std::vector<Index> live_parked();
   Vec3 centroid(Index face) const;
+  // A point moved from `start` towards the kernel of the faces: onto the side of each face
+  // plane its normal points away from, `margin` beyond each plane it had to cross.
+  Vec3 relax_into_kernel(Vec3 start, const std::vector<Index>& faces, double margin) const;
   // Visits each live parked face whose centroid is within `radius` of `centre` once.
   template <class F>
   void for_each_parked_near(const Vec3& centre, double radius, F&& f);

@@ -38,6 +38,18 @@ std::set<std::string> tag_names_used(const SurfaceMesh& surface) {
   return names;
 }
 
+// Independent of the plan: every water cell of the grid (below the free surface z = 0; NODATA
+// is land) holds its cell area times its depth, at least min_depth.
+double water_in_cells(const coastal::Bathymetry& grid, double min_depth) {
+  double volume = 0.0;
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i) {
+      const double elevation = grid.at(i, j);
+      if (!std::isnan(elevation) && elevation < 0.0) volume += grid.dx * grid.dy * std::max(-elevation, min_depth);
+    }
+  return volume;
+}
+
 // Crossing-parity point-in-polygon (floating point is fine for a sampling estimate).
 bool inside(const std::vector<std::pair<double, double>>& ring, double x, double y) {
   bool in = false;
@@ -71,15 +83,7 @@ TEST_CASE("coastal deck bay: a shoreline with two islands, volume from the grid"
   CHECK(bay.ordered.shells[0].genus == 2);  // the two islands are holes through the water
   CHECK(bay.ordered.facets_flipped == 0);   // built outward
   CHECK(tag_names_used(bay.domain.surface) == std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
-  // Independent: every water cell (depth > 0, NODATA is land) holds its cell area times its
-  // depth, at least min_depth (2 m).
-  const coastal::Bathymetry& grid = *bay.domain.bathymetry;
-  double expected = 0.0;
-  for (std::size_t j = 0; j < grid.ny; ++j)
-    for (std::size_t i = 0; i < grid.nx; ++i) {
-      const double elevation = grid.at(i, j);
-      if (!std::isnan(elevation) && elevation < 0.0) expected += grid.dx * grid.dy * std::max(-elevation, 2.0);
-    }
+  const double expected = water_in_cells(*bay.domain.bathymetry, 2.0);
   const double volume = enclosed_volume(bay.ordered);
   INFO("surface " << volume << " grid " << expected);
   // The plan follows the shoreline through the cells it cuts, and samples the seabed at nodes
@@ -121,13 +125,7 @@ TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA la
   CHECK(archipelago.ordered.facets_flipped == 0);
   CHECK(tag_names_used(archipelago.domain.surface) ==
         std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
-  const coastal::Bathymetry& grid = *archipelago.domain.bathymetry;
-  double expected = 0.0;
-  for (std::size_t j = 0; j < grid.ny; ++j)
-    for (std::size_t i = 0; i < grid.nx; ++i) {
-      const double elevation = grid.at(i, j);
-      if (!std::isnan(elevation) && elevation < 0.0) expected += grid.dx * grid.dy * std::max(-elevation, 1.5);
-    }
+  const double expected = water_in_cells(*archipelago.domain.bathymetry, 1.5);
   const double volume = enclosed_volume(archipelago.ordered);
   INFO("surface " << volume << " grid " << expected);
   CHECK(volume == Approx(expected).epsilon(0.03));
