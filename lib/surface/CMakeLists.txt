@@ -7,6 +7,8 @@ tetfront_add_library(surface
     repair.cpp
     shapes.cpp
     shapes_cylinder.cpp
+    shapes_sized.cpp
+    detail/shape_geometry.cpp
     stats.cpp
     prepare.cpp
     remesh.cpp

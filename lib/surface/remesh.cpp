@@ -143,8 +143,8 @@ SurfaceMesh remesh_surface(const SurfaceMesh& surface, const SurfaceSpacing& spa
   const detail::BezierSurface bezier(surface, features, !options.smooth_geometry);
   detail::RemeshLocator locator(surface, features);
   RemeshMesh mesh = initial_mesh(surface, features, region);
-  detail::RemeshContext ctx{mesh, locator, bezier, spacing, std::cos(options.max_normal_change_deg * kPi / 180.0),
-                            report};
+  detail::RemeshContext ctx{mesh,   locator,  bezier, spacing, std::cos(options.max_normal_change_deg * kPi / 180.0),
+                            report, features, options.exact};
 
   for (int it = 0; it < options.iterations; ++it) {
     detail::split_long_edges(ctx);

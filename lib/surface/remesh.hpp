@@ -37,6 +37,9 @@
 //   set of input facets bounded by features) or feature chain; it is projected by a closest-point
 //   query on the flat input facets of that region (a uniform grid, O(1) expected), and the PN
 //   patch of the facet found is evaluated at the barycentric coordinates of that closest point.
+//   With RemeshOptions::exact the facet (or feature edge) found only names the piece of surface,
+//   and the caller's callback places the node on the exact geometry (shapes_sized.hpp uses it for
+//   spheres, cylinders and boxes: nodes on the true surface to rounding).
 //   Every operation is guarded: the normals of the triangles it creates must stay within
 //   max_normal_change_deg of the ones they replace, and their area above a floor; rejected
 //   operations are counted.
@@ -67,6 +70,23 @@ namespace tetfront {
 // the surface.
 using SurfaceSpacing = std::function<double(const Vec3&)>;
 
+// The exact geometry of the input, for a caller who knows it (analytic shapes, CAD): where a
+// callback is set, the remesher places its nodes with it instead of on the PN patches, so that
+// they lie on the true surface. Both callbacks receive the point q to place (an edge midpoint or a
+// tangentially smoothed position, within about a spacing of the surface) and the input facet(s)
+// that say which piece of the surface it belongs to:
+//   onto_surface(facet, q)       facet = the input facet of q's smooth region nearest to q;
+//   onto_feature(fa, fb, q)      fa, fb = the two input facets of the input feature edge of q's
+//                                feature chain nearest to q (fa holds the edge's lower half-edge).
+// Each must return a point of that piece (feature curve), ideally the one nearest to q; it must
+// be a pure, deterministic function. An empty callback (the default) keeps the PN geometry (or
+// the flat facets, smooth_geometry = false) for that kind of node. Corners of the input never
+// move, so they must already lie on the exact geometry.
+struct ExactSurface {
+  std::function<Vec3(Index facet, const Vec3& q)> onto_surface;
+  std::function<Vec3(Index facet_a, Index facet_b, const Vec3& q)> onto_feature;
+};
+
 struct RemeshOptions {
   // Dihedral angle (degrees) between neighbouring facet normals above which their edge is a crease
   // (kept sharp, a feature line). Default 30, range (0, 180).
@@ -80,6 +100,8 @@ struct RemeshOptions {
   double max_normal_change_deg = 60.0;
   // true: nodes lie on the PN-triangle surface; false: on the flat input facets (for comparison).
   bool smooth_geometry = true;
+  // Exact placement of the nodes (see ExactSurface); default: none, the PN/flat geometry.
+  ExactSurface exact;
 };
 
 // Remesh only part of the input: the facets whose centroid lies in `box` (inclusive; an empty

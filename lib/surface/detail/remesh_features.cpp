@@ -54,6 +54,7 @@ void pair_halfedges(const SurfaceMesh& m, SurfaceFeatures& out) {
     out.opposite[g] = h;
     const Index e = static_cast<Index>(out.edges.size());
     out.edges.push_back(keyed[k].first);
+    out.edge_halfedge.push_back(std::min(h, g));
     out.edge_of_halfedge[h] = out.edge_of_halfedge[g] = e;
     k = end;
   }

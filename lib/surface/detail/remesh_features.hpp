@@ -31,6 +31,7 @@ struct SurfaceFeatures {
   std::vector<Index> opposite;             // #3T opposite half-edge
   std::vector<Index> edge_of_halfedge;     // #3T undirected edge id
   std::vector<EdgeKey> edges;              // #E sorted
+  std::vector<Index> edge_halfedge;        // #E the edge's lower half-edge id
   std::vector<std::uint8_t> edge_crease;   // #E 1 when the dihedral exceeds the feature angle
   std::vector<Index> edge_chain;           // #E feature chain, kNoIndex on a non-feature edge
   std::vector<Index> facet_region;         // #T smooth region

@@ -132,12 +132,19 @@ double RemeshContext::spacing_at(const Vec3& p) const {
 
 Vec3 RemeshContext::project_to_region(Index region, const Vec3& q) const {
   const RemeshLocator::FacetHit hit = locator.nearest_facet(q, region);
-  return hit.facet == kNoTriangle ? q : surface.point_on_facet(hit.facet, hit.weights);
+  if (hit.facet == kNoTriangle) return q;
+  if (exact.onto_surface) return exact.onto_surface(hit.facet, q);
+  return surface.point_on_facet(hit.facet, hit.weights);
 }
 
 Vec3 RemeshContext::project_to_chain(Index chain, const Vec3& q) const {
   const RemeshLocator::EdgeHit hit = locator.nearest_feature_edge(q, chain);
-  return hit.edge == kNoIndex ? q : surface.point_on_edge(hit.edge, hit.t);
+  if (hit.edge == kNoIndex) return q;
+  if (exact.onto_feature) {
+    const Index h = features.edge_halfedge[hit.edge];
+    return exact.onto_feature(h / 3, features.opposite[h] / 3, q);
+  }
+  return surface.point_on_edge(hit.edge, hit.t);
 }
 
 void split_long_edges(RemeshContext& ctx) {

@@ -18,13 +18,17 @@ struct RemeshContext {
   const SurfaceSpacing& spacing;
   double cos_max_normal_change;  // cos(max_normal_change_deg)
   RemeshReport& report;
+  const SurfaceFeatures& features;
+  const ExactSurface& exact;  // the caller's exact geometry; empty callbacks: the Bezier surface
 
   // The spacing at a point; throws InputError when it is not finite and > 0.
   double spacing_at(const Vec3& p) const;
   double target_length(Index a, Index b) const { return spacing_at(0.5 * (mesh.position[a] + mesh.position[b])); }
-  // The point of the smooth surface of `region` nearest (through the flat facets) to q.
+  // The point of the smooth surface of `region` nearest (through the flat facets) to q; with
+  // exact.onto_surface, the exact surface's point for the input facet found.
   Vec3 project_to_region(Index region, const Vec3& q) const;
-  // The point of feature chain `chain` nearest (through the input polyline) to q.
+  // The point of feature chain `chain` nearest (through the input polyline) to q; with
+  // exact.onto_feature, the exact curve's point for the two facets of the input edge found.
   Vec3 project_to_chain(Index chain, const Vec3& q) const;
 };
 
