@@ -87,6 +87,10 @@ struct CoastalOptions {
   std::string open_tag = "open_sea";     // shoreline only: where the water meets the grid border
   double free_surface = 0.0;    // length; z of the still water level
   double min_depth = 1.0;       // length > 0; required in the deck: seabed at least this deep
+  // The plan spacing is at most this x the water depth x vertical_scale (graded by
+  // sizing.growth away from shallow water), so that the shore's walls and the shallow water get
+  // triangles and tets of sane shape; 0 = no depth limit. Dimensionless, [0, 100].
+  double depth_spacing_ratio = 2.0;
   std::string top_tag = "free_surface";  // tag of the free-surface faces
   std::string bottom_tag = "seabed";     // tag of the seabed faces
   DeckMark where;

@@ -41,10 +41,12 @@ std::string domain_text(const DomainOptions& domain) {
         coastal.outline_file
             ? coastal.outline_file->filename().string()
             : fmt::format("the shoreline at the free surface (islands under {:g} dropped)", coastal.min_island_area);
-    text = fmt::format("coastal; bathymetry {} ({}), outline {}, free surface z {:g}, min depth {:g}, tags {}/{}",
+    text = fmt::format("coastal; bathymetry {} ({}), outline {}, free surface z {:g}, min depth {:g}, spacing <= "
+                       "{:g} x depth x vertical scale, tags {}/{}",
                        coastal.bathymetry_file.filename().string(),
                        coastal.bathymetry_values == BathymetryValues::Depth ? "depth" : "elevation", outline,
-                       coastal.free_surface, coastal.min_depth, coastal.top_tag, coastal.bottom_tag);
+                       coastal.free_surface, coastal.min_depth, coastal.depth_spacing_ratio, coastal.top_tag,
+                       coastal.bottom_tag);
   }
   if (domain.remesh.enabled)
     text += fmt::format("; remeshed{} (creases over {:g} deg kept)", domain.remesh.within ? " within a box" : "",

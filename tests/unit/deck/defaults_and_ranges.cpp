@@ -44,6 +44,8 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
       {"domain.repair.max_hole_edges", [](const Deck& d, const Deck&) { return text(d.domain.max_hole_edges); }},
       {"domain.coastal.free_surface",
        [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).free_surface); }},
+      {"domain.coastal.depth_spacing_ratio",
+       [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).depth_spacing_ratio); }},
       {"domain.vertical_scale", [](const Deck& d, const Deck&) { return text(d.domain.vertical_scale); }},
       {"domain.remesh.feature_angle", [](const Deck& d, const Deck&) { return text(d.domain.remesh.feature_angle_deg); }},
       {"domain.coastal.outline.tag",
@@ -193,6 +195,31 @@ TEST_CASE("parse_deck: every bounded number is checked against the schema's rang
     }
   }
   CHECK(probes >= 40);
+}
+
+TEST_CASE("parse_deck: domain.coastal.depth_spacing_ratio, its default, 0 = off and its range", "[deck]") {
+  const auto with_ratio = [](const std::string& value) {
+    std::string yaml = kMinimalCoastal;
+    const std::string key = "    min_depth: 2\n";
+    return yaml.replace(yaml.find(key), key.size(), key + "    depth_spacing_ratio: " + value + "\n");
+  };
+  CHECK(std::get<CoastalOptions>(parse_text(kMinimalCoastal).domain.source).depth_spacing_ratio == 2.0);
+  CHECK(std::get<CoastalOptions>(parse_text(with_ratio("1.25")).domain.source).depth_spacing_ratio == 1.25);
+  CHECK(std::get<CoastalOptions>(parse_text(with_ratio("0")).domain.source).depth_spacing_ratio == 0.0);
+  CHECK(std::get<CoastalOptions>(parse_text(with_ratio("100")).domain.source).depth_spacing_ratio == 100.0);
+  const InputError negative = tetfront::test::parse_error(with_ratio("-0.5"));
+  CHECK(negative.message() == "domain.coastal.depth_spacing_ratio must be [0, 100], got -0.5");
+  CHECK(negative.where().line == 7);
+  CHECK(tetfront::test::parse_error(with_ratio("101")).message() ==
+        "domain.coastal.depth_spacing_ratio must be [0, 100], got 101");
+  CHECK(tetfront::test::parse_error(with_ratio("two")).message() ==
+        "expected a number for domain.coastal.depth_spacing_ratio, got 'two'");
+  // A misspelling is caught by the schema, with the key suggested.
+  std::string misspelt = kMinimalCoastal;
+  misspelt.insert(misspelt.find("    min_depth"), "    depth_spacing_raito: 1\n");
+  const InputError unknown = tetfront::test::parse_error(misspelt);
+  CHECK(unknown.message().find("depth_spacing_raito") != std::string::npos);
+  CHECK(unknown.hint().find("depth_spacing_ratio") != std::string::npos);
 }
 
 TEST_CASE("parse_deck: ranges inside list items", "[deck]") {
