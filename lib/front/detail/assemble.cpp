@@ -8,21 +8,25 @@ namespace tetfront::front_detail {
 AssembledMesh assemble_mesh(FrontState& s, const SurfaceMesh& surface) {
   AssembledMesh out;
   TetMesh& mesh = out.mesh;
+  // Everything below is in the caller's numbering (FrontState::external_id), so the output
+  // keeps the input's node order whatever order the front worked in.
   const std::size_t n = s.points.size();
   std::vector<Index> new_id(n, kNoIndex);
   std::vector<std::uint8_t> used(n, 0);
+  std::vector<Vec3> position(n);
+  for (Index i = 0; i < n; ++i) position[s.external_id(i)] = s.points[i];
   for (const TriangleIds& f : surface.triangles)
     for (Index v : f) used[v] = 1;
   std::size_t live = 0;
   for (std::size_t t = 0; t < s.tets.size(); ++t)
     if (s.tet_alive(static_cast<Index>(t))) {
       ++live;
-      for (Index v : s.tets[t]) used[v] = 1;
+      for (Index v : s.tets[t]) used[s.external_id(v)] = 1;
     }
   for (std::size_t i = 0; i < n; ++i)
     if (used[i]) {
       new_id[i] = static_cast<Index>(mesh.points.size());
-      mesh.points.push_back(s.points[i]);
+      mesh.points.push_back(position[i]);
       if (i >= s.interior_end()) ++out.steiner_points;
       else if (i >= s.surface_point_count()) ++out.interior_nodes_used;
     }
@@ -43,7 +47,8 @@ AssembledMesh assemble_mesh(FrontState& s, const SurfaceMesh& surface) {
   for (std::size_t t = 0; t < s.tets.size(); ++t) {
     if (!s.tet_alive(static_cast<Index>(t))) continue;
     const TetIds& e = s.tets[t];
-    mesh.tets.push_back({new_id[e[0]], new_id[e[1]], new_id[e[2]], new_id[e[3]]});
+    mesh.tets.push_back({new_id[s.external_id(e[0])], new_id[s.external_id(e[1])], new_id[s.external_id(e[2])],
+                         new_id[s.external_id(e[3])]});
     mesh.tet_regions.push_back(static_cast<Tag>(root_region[s.find_label(s.tet_label[t])]));
   }
   // Regions that got no tet (an unclosed body) keep their name: harmless, and it names them.

@@ -5,17 +5,41 @@
 #include <climits>
 #include <numeric>
 
+#include "front/detail/morton.hpp"
 #include "mesh/adjacency.hpp"
 
 namespace tetfront::front_detail {
 
 namespace {
 
-std::vector<Vec3> concatenate(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+// The caller's ids in the front's order: the surface points, then the interior nodes, each
+// group sorted by Morton key (ties by id), so that nodes close in space are close in memory.
+std::vector<Index> morton_order(const std::vector<Vec3>& surface, const std::vector<Vec3>& interior) {
+  Box3 box;
+  for (const Vec3& p : surface) box.add(p);
+  for (const Vec3& p : interior) box.add(p);
+  if (box.empty()) box.add(Vec3{});
+  const MortonKeys morton(box);
+  std::vector<std::pair<std::uint64_t, Index>> keyed;
+  keyed.reserve(surface.size() + interior.size());
+  std::vector<Index> order;
+  order.reserve(surface.size() + interior.size());
+  const auto append_sorted = [&](const std::vector<Vec3>& group, Index first) {
+    keyed.clear();
+    for (Index i = 0; i < group.size(); ++i) keyed.push_back({morton.key(group[i]), first + i});
+    std::sort(keyed.begin(), keyed.end());
+    for (const auto& [key, id] : keyed) order.push_back(id);
+  };
+  append_sorted(surface, 0);
+  append_sorted(interior, static_cast<Index>(surface.size()));
+  return order;
+}
+
+std::vector<Vec3> gather_points(const std::vector<Vec3>& surface, const std::vector<Vec3>& interior,
+                                const std::vector<Index>& order) {
   std::vector<Vec3> all;
-  all.reserve(a.size() + b.size());
-  all.insert(all.end(), a.begin(), a.end());
-  all.insert(all.end(), b.begin(), b.end());
+  all.reserve(order.size());
+  for (Index id : order) all.push_back(id < surface.size() ? surface[id] : interior[id - surface.size()]);
   return all;
 }
 
@@ -27,10 +51,15 @@ bool same_cycle(const TriangleIds& x, const TriangleIds& y) {
 
 }  // namespace
 
-UniformGrid make_grid(const std::vector<Vec3>& points) {
+Box3 grid_box(const std::vector<Vec3>& points) {
   Box3 box;
   for (const Vec3& p : points) box.add(p);
   if (box.empty()) box.add(Vec3{});
+  return box;
+}
+
+UniformGrid make_grid(const std::vector<Vec3>& points) {
+  const Box3 box = grid_box(points);
   const Vec3 extent = box.hi - box.lo;
   const double diagonal = std::max(norm(extent), 1e-300);
   // Flat or thin boxes: measure the volume with every side at least 1% of the diagonal.
@@ -45,12 +74,15 @@ FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& inte
                        const SpacingFn& spacing_fn, const FrontOptions& opts)
     : spacing(spacing_fn),
       options(opts),
-      points(concatenate(surface.points, interior)),
+      external_id_(morton_order(surface.points, interior)),
+      points(gather_points(surface.points, interior, external_id_)),
       grid(make_grid(points)),
       point_grid(points, grid),
       face_grid(grid) {
   surface_points_ = static_cast<Index>(surface.points.size());
   interior_end_ = static_cast<Index>(points.size());
+  std::vector<Index> internal_id(points.size());
+  for (Index i = 0; i < points.size(); ++i) internal_id[external_id_[i]] = i;
   node_front_faces.assign(points.size(), 0);
   node_tets.assign(points.size(), 0);
 
@@ -73,6 +105,7 @@ FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& inte
   // ~5.9 tets per node (measured: 5.8 on the corpus sphere and icospheres).
   tets.reserve(6 * points.size() + 64);
   tet_label.reserve(tets.capacity());
+  std::vector<Index> label_of_facet(n);
   for (Index t = 0; t < n; ++t) {
     const Index r = root(t);
     if (label_of_root[r] == kNoIndex) {
@@ -80,7 +113,21 @@ FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& inte
       label_parent.push_back(label_of_root[r]);
       label_min_facet.push_back(t);  // t ascending: the first facet met is the lowest
     }
-    add_face(surface.triangles[t], label_of_root[r]);
+    label_of_facet[t] = label_of_root[r];
+  }
+  // The input facets enter the front in Morton order of their centroids: the faces they give
+  // rise to inherit that order generation after generation, so consecutive steps work in the
+  // same region (an input's own facet order may jump all over its surface).
+  const MortonKeys morton(grid_box(points));
+  std::vector<std::pair<std::uint64_t, Index>> order(n);
+  for (Index t = 0; t < n; ++t) {
+    const TriangleIds& f = surface.triangles[t];
+    order[t] = {morton.key((surface.points[f[0]] + surface.points[f[1]] + surface.points[f[2]]) / 3.0), t};
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [key, t] : order) {
+    const TriangleIds& f = surface.triangles[t];
+    add_face({internal_id[f[0]], internal_id[f[1]], internal_id[f[2]]}, label_of_facet[t]);
   }
 }
 

@@ -1,7 +1,12 @@
 // FrontState: everything one run of the front owns, in one object passed by reference (no
 // globals), so that a later MPI/threaded version can run one per subdomain.
 //
-//   points        all nodes: the surface points, then the interior nodes, then Steiner points
+//   points        all nodes: the surface points, then the interior nodes, then Steiner points;
+//                 within the first two groups in Morton order (external_id() gives the
+//                 caller's id), so that the nodes, grid cells and faces one step touches are
+//                 close in memory. With the input facets queued in Morton order too, the front
+//                 of 1.78M tets went from 12.8-13.3 s to 10.0-10.7 s (per tet: within a few
+//                 percent of a 222k-tet run, against +20 % before).
 //   faces         the faces on the front, and free slots: a removed face's slot is reused by a
 //                 later face (so the array holds about the peak front, not every face ever
 //                 made: ~40 bytes per tet less). Each face carries its creation serial, which
@@ -85,6 +90,11 @@ class FrontState {
              const SpacingFn& spacing, const FrontOptions& options);
 
   // --- nodes
+  // The front numbers the nodes its own way (Morton order within the surface points and
+  // within the interior nodes, Steiner points appended); this is the caller's id of a node:
+  // surface point i is i, interior node j is surface_point_count() + j, a Steiner point keeps
+  // its own id.
+  Index external_id(Index node) const { return node < external_id_.size() ? external_id_[node] : node; }
   Index surface_point_count() const { return surface_points_; }
   Index interior_end() const { return interior_end_; }
   bool on_front(Index node) const { return node_front_faces[node] > 0; }
@@ -137,6 +147,11 @@ class FrontState {
 
   const SpacingFn& spacing;
   const FrontOptions& options;
+
+ private:
+  std::vector<Index> external_id_;  // declared before `points`, which is built from it
+
+ public:
   std::vector<Vec3> points;
   std::vector<Index> node_front_faces;  // live front faces per node
   std::vector<Index> node_tets;         // live tets per node
@@ -181,5 +196,6 @@ class FrontState {
 // The bounding box and reference cell size for the grids: the box of all points, and a cell
 // side of about 1.3 x the mean spacing between nodes ((box volume / nodes)^(1/3)).
 UniformGrid make_grid(const std::vector<Vec3>& points);
+Box3 grid_box(const std::vector<Vec3>& points);  // the box of the points (a point when empty)
 
 }  // namespace tetfront::front_detail
