@@ -1,6 +1,7 @@
 #include "pipeline/stages.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <fmt/format.h>
@@ -16,6 +17,7 @@
 #include "surface/prepare.hpp"
 #include "surface/remesh.hpp"
 #include "surface/shapes.hpp"
+#include "surface/shapes_sized.hpp"
 
 namespace tetfront::stages {
 namespace {
@@ -55,6 +57,79 @@ void add_surface_figures(const SurfaceMesh& surface, StageReport& report) {
     report.add(fmt::format("facets[{}]", tag_name(surface.tag_names, tag)), static_cast<double>(count));
 }
 
+// Bounding box of a shape (a cylinder's: its end discs' boxes).
+Box3 shape_bounds(const ShapeSpec& s) {
+  Box3 box;
+  switch (s.kind) {
+    case ShapeKind::Box:
+      box.add(s.min);
+      box.add(s.max);
+      break;
+    case ShapeKind::Sphere:
+      box.add(s.center - Vec3{s.radius, s.radius, s.radius});
+      box.add(s.center + Vec3{s.radius, s.radius, s.radius});
+      break;
+    case ShapeKind::Cylinder: {
+      const Vec3 w = normalized(s.axis);
+      // Half-extent of a disc of radius r normal to w along axis i: r sqrt(1 - w_i^2).
+      const Vec3 r{s.radius * std::sqrt(std::max(0.0, 1.0 - w.x * w.x)), s.radius * std::sqrt(std::max(0.0, 1.0 - w.y * w.y)),
+                   s.radius * std::sqrt(std::max(0.0, 1.0 - w.z * w.z))};
+      for (const Vec3& end : {s.base, s.base + s.axis}) {
+        box.add(end - r);
+        box.add(end + r);
+      }
+      break;
+    }
+  }
+  return box;
+}
+
+// domain.shapes: every shape remeshed from its parametric start mesh at the deck's spacing
+// (sizing.default, clustering nodes, growth, refinement regions, clamps; a shape's own spacing an
+// upper bound on its surface), nodes on the exact surface (surface/shapes_sized.hpp). Without
+// sizing.default every shape has its own spacing (the deck check above), and the largest of them
+// stands in for the default of the field.
+SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& shapes, double vertical_scale,
+                         StageReport& report) {
+  Box3 box;
+  double largest_own = 0.0;
+  for (const ShapeSpec& s : shapes) {
+    const Box3 b = shape_bounds(s);
+    box.add(stretch_z(b.lo, vertical_scale));
+    box.add(stretch_z(b.hi, vertical_scale));
+    largest_own = std::max(largest_own, s.spacing);
+  }
+  const SizingField field = [&] {
+    if (!deck.sizing.from_surface()) return spacing_without_surface(deck, box, nullptr, vertical_scale);
+    deck::Deck with_default = deck;
+    with_default.sizing.default_spacing = largest_own;
+    return spacing_without_surface(with_default, box, nullptr, vertical_scale);
+  }();
+  // The field lives in the (possibly stretched) meshing space; the shapes are meshed in true
+  // coordinates, isotropic there.
+  const SurfaceSpacing spacing = [&field, vertical_scale](const Vec3& p) {
+    return field.spacing_at(stretch_z(p, vertical_scale));
+  };
+  ShapeMeshReport figures;
+  SurfaceMesh all = mesh_shapes_sized(shapes, spacing, ShapeMeshOptions{}, figures);
+  report.add("shapes_facets_start", static_cast<double>(figures.facets_start));
+  report.add("shapes_feature_edges", static_cast<double>(figures.feature_edges));
+  report.add("shapes_feature_corners", static_cast<double>(figures.feature_corners));
+  report.add("shapes_min_angle_deg", figures.min_angle_deg);
+  report.add("shapes_facets_below_25_deg", static_cast<double>(figures.facets_below_25_deg));
+  report.add("shapes_edges_within_1.5", figures.edges_within_1_5);
+  report.add("shapes_mean_edge_ratio", figures.mean_edge_ratio);
+  report.add("shapes_max_distance_to_surface", figures.max_distance_to_surface);
+  report.add("shapes_rejected_operations", static_cast<double>(figures.rejected_operations));
+  report.note(fmt::format("{} shape(s) meshed at the deck's spacing: {} facets (from {}), min angle {:.1f} deg, "
+                          "{:.1f} % of edges within 1.5 x the spacing (mean length {:.2f} x), nodes within {:.2g} of the exact surface "
+                          "({:.2g} of the shape's size), {:.3f} s",
+                          figures.shapes, figures.facets, figures.facets_start, figures.min_angle_deg,
+                          100.0 * figures.edges_within_1_5, figures.mean_edge_ratio, figures.max_distance_to_surface,
+                          figures.max_distance_to_surface_rel, figures.seconds));
+  return all;
+}
+
 }  // namespace
 
 DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, StageReport& report) {
@@ -76,8 +151,9 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
     std::vector<ShapeSpec> shapes;
     for (const deck::ShapeSpec& spec : std::get<std::vector<deck::ShapeSpec>>(deck.domain.source)) {
       ShapeSpec shape;
-      shape.spacing = spec.spacing.value_or(deck.sizing.default_spacing.value_or(0.0));
-      if (!(shape.spacing > 0.0)) {
+      // The shape's own spacing bounds the deck's field on its surface (0: the field alone).
+      shape.spacing = spec.spacing.value_or(0.0);
+      if (!spec.spacing && deck.sizing.from_surface()) {
         throw InputError(deck.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
                          "give sizing.default or the shape's own `spacing`");
       }
@@ -100,7 +176,7 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
       shape.name = spec.tag;
       shapes.push_back(shape);
     }
-    all = mesh_shapes(shapes, shapes.front().spacing);
+    all = sized_shapes(deck, shapes, vertical_scale, report);
   }
   all.tag_names = tags.names();
   add_surface_figures(all, report);

@@ -29,6 +29,8 @@ void check_options(const RemeshOptions& o) {
   if (o.iterations < 1 || o.iterations > 100) bad(fmt::format("iterations {} is outside [1, 100]", o.iterations));
   if (o.final_rounds < 0 || o.final_rounds > 100)
     bad(fmt::format("final_rounds {} is outside [0, 100]", o.final_rounds));
+  if (!(o.min_angle_target_deg >= 0.0 && o.min_angle_target_deg <= 35.0))
+    bad(fmt::format("min_angle_target_deg {} is outside [0, 35]", o.min_angle_target_deg));
   if (!(o.max_normal_change_deg > 0.0 && o.max_normal_change_deg <= 90.0))
     bad(fmt::format("max_normal_change_deg {} is outside (0, 90]", o.max_normal_change_deg));
 }
@@ -157,6 +159,11 @@ SurfaceMesh remesh_surface(const SurfaceMesh& surface, const SurfaceSpacing& spa
     detail::smooth_tangentially(ctx);
   }
   detail::flip_for_angles(ctx, 10);
+  for (int round = 0; round < 3 && options.min_angle_target_deg > 0.0; ++round) {
+    // No smoothing after it: the area-weighted centroid would undo the corner moves.
+    if (detail::improve_small_angles(ctx, options.min_angle_target_deg) == 0) break;
+    detail::flip_for_angles(ctx, 10);
+  }
 
   measure(mesh, ctx, report);
   SurfaceMesh out = compact(mesh, surface.tag_names);

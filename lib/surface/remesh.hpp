@@ -32,7 +32,9 @@
 //     tangential smoothing: area-weighted centroid of the ring, moved in the tangent plane (along
 //       the feature line for feature vertices), then projected onto the Bezier surface.
 //   finish: flips that raise the smaller angle of the two triangles (Delaunay criterion), then a
-//   few rounds of smoothing + angle flips.
+//   few rounds of smoothing + angle flips; optionally (min_angle_target_deg) up to 3 rounds of
+//   repairing the facets still under a given angle (corner moves by a compass search on the
+//   smallest angle of their star, else the edge collapse that raises it most) and angle flips.
 //   Projection: a node keeps nothing but its position, its kind and its smooth region (a connected
 //   set of input facets bounded by features) or feature chain; it is projected by a closest-point
 //   query on the flat input facets of that region (a uniform grid, O(1) expected), and the PN
@@ -100,6 +102,10 @@ struct RemeshOptions {
   double max_normal_change_deg = 60.0;
   // true: nodes lie on the PN-triangle surface; false: on the flat input facets (for comparison).
   bool smooth_geometry = true;
+  // Clean-up after the final rounds: a facet with a smaller angle (degrees) gets its corners moved
+  // by a compass search on the smallest angle around them, else the edge collapse that raises it
+  // most (if any does), then angle flips; up to 3 times. Default 0 = off, range [0, 35].
+  double min_angle_target_deg = 0.0;
   // Exact placement of the nodes (see ExactSurface); default: none, the PN/flat geometry.
   ExactSurface exact;
 };

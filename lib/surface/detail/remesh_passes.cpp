@@ -238,6 +238,133 @@ std::size_t flip_for_angles(RemeshContext& ctx, int max_passes) {
   return total;
 }
 
+namespace {
+
+// Smallest angle of the faces around v, skipping faces skip0 and skip1; with `moved`, v placed
+// at *moved.
+double star_min_angle(const RemeshMesh& m, Index v, Index skip0, Index skip1, const Vec3* moved) {
+  double smallest = kPi;
+  const Vec3 p = moved ? *moved : m.position[v];
+  m.for_each_outgoing(v, [&](Index x) {
+    const Index f = x / 3;
+    if (f == skip0 || f == skip1) return;
+    smallest = std::min(smallest, min_angle(p, m.position[m.target(x)], m.position[m.origin[prev_halfedge(x)]]));
+  });
+  return smallest;
+}
+
+}  // namespace
+
+namespace {
+
+// The directions in which a corner may move to repair an angle: 8 in its tangent plane (the
+// plane of the summed normals of its faces) for a smooth vertex, the two along its feature line
+// (the chord of its two feature neighbours) for a feature vertex; empty when it has none.
+std::vector<Vec3> move_directions(const RemeshMesh& m, Index v) {
+  std::vector<Vec3> out;
+  if (m.kind[v] == NodeKind::Smooth) {
+    Vec3 normal{0, 0, 0};
+    m.for_each_outgoing(v, [&](Index x) { normal += m.face_normal_unnormalized(x / 3); });
+    const Vec3 n = normalized(normal);
+    const Vec3 seed = std::abs(n.x) < 0.6 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 t1 = normalized(cross(n, seed)), t2 = cross(n, t1);
+    for (int k = 0; k < 8; ++k) out.push_back(std::cos(k * kPi / 4) * t1 + std::sin(k * kPi / 4) * t2);
+    return out;
+  }
+  std::array<Index, 2> ends{kNoIndex, kNoIndex};
+  int found = 0;
+  m.for_each_outgoing(v, [&](Index x) {
+    if (m.is_feature(x) && found < 2) ends[found++] = m.target(x);
+  });
+  if (found == 2) {
+    const Vec3 t = normalized(m.position[ends[1]] - m.position[ends[0]]);
+    out = {t, -1.0 * t};
+  }
+  return out;
+}
+
+// Moves the movable corners of face f, one at a time, by a compass search that maximises the
+// smallest angle of the corner's star (steps of 0.3 x its shortest edge, halved when no
+// direction helps, 12 steps at most), each step projected onto the surface and guarded. Returns
+// true when a corner moved.
+bool relocate_for_angle(RemeshContext& ctx, Index f) {
+  RemeshMesh& m = ctx.mesh;
+  bool moved = false;
+  for (Index k = 3 * f; k < 3 * f + 3; ++k) {
+    const Index v = m.origin[k];
+    if (!m.movable(v)) continue;
+    const std::vector<Vec3> directions = move_directions(m, v);
+    if (directions.empty()) continue;
+    const Index region = m.kind[v] == NodeKind::Smooth ? m.face_region[m.vertex_halfedge[v] / 3] : kNoIndex;
+    double step = HUGE_VAL;
+    m.for_each_outgoing(v, [&](Index x) { step = std::min(step, distance(m.position[v], m.position[m.target(x)])); });
+    step *= 0.3;
+    Vec3 best_position = m.position[v];
+    double best = star_min_angle(m, v, kNoIndex, kNoIndex, nullptr);
+    for (int iteration = 0; iteration < 12; ++iteration) {
+      bool improved = false;
+      for (const Vec3& d : directions) {
+        const Vec3 q = best_position + step * d;
+        const Vec3 candidate = region != kNoIndex ? ctx.project_to_region(region, q) : ctx.project_to_chain(m.vertex_chain[v], q);
+        const double value = star_min_angle(m, v, kNoIndex, kNoIndex, &candidate);
+        if (value <= best + 1e-9) continue;
+        bool ok = true;
+        m.for_each_outgoing(v, [&](Index x) {
+          if (ok && !acceptable(ctx, candidate, m.position[m.target(x)], m.position[m.origin[prev_halfedge(x)]],
+                                unit_normal(m, x / 3)))
+            ok = false;
+        });
+        if (!ok) continue;
+        best = value;
+        best_position = candidate;
+        improved = true;
+      }
+      if (!improved) step *= 0.5;
+    }
+    if (best_position == m.position[v]) continue;
+    m.position[v] = best_position;
+    ++ctx.report.moves;
+    moved = true;
+  }
+  return moved;
+}
+
+}  // namespace
+
+std::size_t improve_small_angles(RemeshContext& ctx, double min_angle_deg) {
+  RemeshMesh& m = ctx.mesh;
+  const double threshold = min_angle_deg * kPi / 180.0;
+  std::size_t done = 0;
+  const auto face_min_angle = [&](Index f) {
+    return min_angle(m.position[m.origin[3 * f]], m.position[m.origin[3 * f + 1]], m.position[m.origin[3 * f + 2]]);
+  };
+  for (Index f = 0; f < m.face_slots(); ++f) {
+    if (!m.face_alive[f] || m.face_frozen[f] || face_min_angle(f) >= threshold) continue;
+    if (relocate_for_angle(ctx, f)) {
+      ++done;
+      if (face_min_angle(f) >= threshold) continue;
+    }
+    Index best = kNoIndex;
+    double best_after = -1.0;
+    for (Index e = 3 * f; e < 3 * f + 3; ++e)
+      for (const Index h : {e, m.opposite[e]}) {
+        const Index a = m.origin[h], b = m.target(h), g = m.opposite[h];
+        const double before =
+            std::min(star_min_angle(m, a, kNoIndex, kNoIndex, nullptr), star_min_angle(m, b, kNoIndex, kNoIndex, nullptr));
+        const double after = std::min(star_min_angle(m, a, h / 3, g / 3, &m.position[b]),
+                                      star_min_angle(m, b, h / 3, g / 3, nullptr));
+        if (after <= before + 1e-9 || after <= best_after || !collapse_allowed(ctx, h)) continue;
+        best = h;
+        best_after = after;
+      }
+    if (best == kNoIndex) continue;
+    m.collapse(best);
+    ++ctx.report.collapses;
+    ++done;
+  }
+  return done;
+}
+
 void smooth_tangentially(RemeshContext& ctx) {
   RemeshMesh& m = ctx.mesh;
   const std::size_t nv = m.vertex_slots();

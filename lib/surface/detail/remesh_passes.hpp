@@ -41,6 +41,13 @@ void flip_for_valence(RemeshContext& ctx);
 // Flips non-feature edges whose two opposite angles sum above pi when the flip raises the smaller
 // angle of the pair of triangles; repeated until none (at most `max_passes`). Returns the count.
 std::size_t flip_for_angles(RemeshContext& ctx, int max_passes);
+// Repairs facets whose smallest angle is under `min_angle_deg`, in face id order: first each
+// movable corner is moved (tangentially, or along its feature line) by a compass search that
+// raises the smallest angle around it; if the
+// facet is still bad, the collapse of one of its edges (either direction, under
+// collapse_short_edges' rules except the shortness) that raises the smallest angle around the
+// two ends most. Only changes that raise the local minimum are made. Returns their number.
+std::size_t improve_small_angles(RemeshContext& ctx, double min_angle_deg);
 // Moves every movable vertex toward the area-weighted centroid of its ring, tangentially (along
 // its feature line for feature vertices), then onto the Bezier surface.
 void smooth_tangentially(RemeshContext& ctx);

@@ -113,23 +113,23 @@ double longest_edge(const SurfaceMesh& m) {
 
 struct Run {
   SurfaceMesh mesh;
-  RemeshReport report;
-  double distance = 0.0;
+  ShapeFigures figures;
 };
 
 Run run(const ShapeSpec& shape, const SurfaceSpacing& spacing) {
   Run r;
-  r.mesh = mesh_shape_sized(shape, spacing, RemeshOptions{}, 0, r.report, r.distance);
+  r.mesh = mesh_shape_sized(shape, spacing, ShapeMeshOptions{}, 0, r.figures);
   return r;
 }
 
-void check_shape(const ShapeSpec& shape, const SurfaceSpacing& spacing) {
+void check_shape(const ShapeSpec& shape, const SurfaceSpacing& spacing, bool uniform) {
   const Run r = run(shape, spacing);
+  const RemeshReport& report = r.figures.remesh;
   const SurfaceMesh& m = r.mesh;
   const double tol = 1e-9 * shape_size(shape);
-  INFO("kind " << static_cast<int>(shape.kind) << ": facets " << m.size() << " (from " << r.report.facets_in
-               << "), min angle " << r.report.min_angle_deg << ", within 1.5 " << r.report.edges_within_1_5
-               << ", distance " << r.distance << ", seconds " << r.report.seconds);
+  INFO("kind " << static_cast<int>(shape.kind) << ": facets " << m.size() << " (from " << report.facets_in
+               << "), min angle " << report.min_angle_deg << ", within 1.5 " << r.figures.edges_within_1_5
+               << ", distance " << r.figures.max_distance_to_surface << ", seconds " << report.seconds);
 
   const OrderedSurface ordered = require_valid(m);
   REQUIRE(ordered.shells.size() == 1);
@@ -146,13 +146,21 @@ void check_shape(const ShapeSpec& shape, const SurfaceSpacing& spacing) {
     const TriangleIds& f = m.triangles[t];
     REQUIRE((held[f[0]] & held[f[1]] & held[f[2]]) != 0);
   }
-  CHECK(r.distance <= tol);
+  CHECK(r.figures.max_distance_to_surface <= tol);
 
   const Measures q = measure(m, [&](const Vec3& p) { return std::min(spacing(p), shape.spacing > 0 ? shape.spacing : HUGE_VAL); });
   INFO("measured: min angle " << q.min_angle_deg << ", within 1.5 " << q.within_1_5);
   CHECK(q.min_angle_deg >= 25.0);
   CHECK(q.within_1_5 >= 0.95);
-  CHECK(r.report.min_angle_deg == Approx(q.min_angle_deg).margin(1e-9));
+  CHECK(report.min_angle_deg == Approx(q.min_angle_deg).margin(1e-9));
+  CHECK(r.figures.edges_within_1_5 == Approx(q.within_1_5).margin(1e-12));
+  CHECK(r.figures.mean_edge_ratio == Approx(q.mean_ratio).epsilon(1e-12));
+  // At a uniform spacing the mean length stays near s (shapes_sized.hpp: 1.01-1.09 measured on
+  // its shapes, 1.2 for this sphere, whose start icosphere has n = round(8.4) = 8 per edge).
+  if (uniform) {
+    CHECK(q.mean_ratio >= 0.85);
+    CHECK(q.mean_ratio <= 1.25);
+  }
 
   const double volume = enclosed_volume(m);
   const double L = longest_edge(m);
@@ -228,9 +236,9 @@ const ShapeSpec kCylinder = make_cylinder({0.1, 0.0, -0.2}, {0.3, -0.2, 1.2}, 0.
 
 TEST_CASE("mesh_shape_sized: box, sphere, cylinder at a uniform spacing", "[surface][shapes]") {
   const SurfaceSpacing uniform = [](const Vec3&) { return 0.1; };
-  SECTION("box") { check_shape(kBox, uniform); }
-  SECTION("sphere") { check_shape(kSphere, uniform); }
-  SECTION("cylinder") { check_shape(kCylinder, uniform); }
+  SECTION("box") { check_shape(kBox, uniform, true); }
+  SECTION("sphere") { check_shape(kSphere, uniform, true); }
+  SECTION("cylinder") { check_shape(kCylinder, uniform, true); }
 }
 
 TEST_CASE("mesh_shape_sized: a point source 4x finer on one side is followed", "[surface][shapes]") {
@@ -241,11 +249,12 @@ TEST_CASE("mesh_shape_sized: a point source 4x finer on one side is followed", "
   const Case cases[] = {{kBox, {1.1, 0.5, 0.6}}, {kSphere, {1.1, -0.1, 0.3}}, {kCylinder, {0.4, -0.2, 1.1}}};
   for (const Case& c : cases) {
     const SurfaceSpacing graded = point_source(c.source, 0.04, 0.16, 0.25);
-    check_shape(c.shape, graded);
+    check_shape(c.shape, graded, false);
     const Run r = run(c.shape, graded);
     const double near = mean_edge_near(r.mesh, c.source, 0.3, true), far = mean_edge_near(r.mesh, c.source, 0.8, false);
     INFO("mean edge within 0.3 of the source " << near << ", beyond 0.8 " << far);
-    CHECK(near < 0.1);
+    // The targets there: 0.04 + 0.25 d, d in [0.1, 0.3] (0.065-0.115), and 0.16 beyond d = 0.48.
+    CHECK(near < 0.7 * far);
     CHECK(far > 0.12);
   }
 }
@@ -254,7 +263,7 @@ TEST_CASE("mesh_shape_sized: the shape's own spacing bounds the field", "[surfac
   ShapeSpec sphere = kSphere;
   sphere.spacing = 0.08;
   const SurfaceSpacing coarse = [](const Vec3&) { return 0.3; };
-  check_shape(sphere, coarse);
+  check_shape(sphere, coarse, true);
   const Run r = run(sphere, coarse);
   CHECK(mean_edge_length(r.mesh) < 0.08 * 1.25);
   CHECK(mean_edge_length(r.mesh) > 0.08 / 1.25);
@@ -262,9 +271,11 @@ TEST_CASE("mesh_shape_sized: the shape's own spacing bounds the field", "[surfac
   const Run alone = run(sphere, nullptr);
   CHECK(alone.mesh.points == r.mesh.points);
   sphere.spacing = 0.0;
-  RemeshReport report;
-  double distance = 0.0;
-  CHECK_THROWS_AS(mesh_shape_sized(sphere, nullptr, RemeshOptions{}, 0, report, distance), InputError);
+  ShapeFigures figures;
+  CHECK_THROWS_AS(mesh_shape_sized(sphere, nullptr, ShapeMeshOptions{}, 0, figures), InputError);
+  ShapeMeshOptions too_long;
+  too_long.target_scale = 2.0;
+  CHECK_THROWS_AS(mesh_shape_sized(sphere, coarse, too_long, 0, figures), InputError);
 }
 
 TEST_CASE("mesh_shape_sized: same input twice, same mesh", "[surface][shapes]") {
@@ -286,7 +297,7 @@ TEST_CASE("mesh_shapes_sized: a box with a sphere and a cylinder inside gives tw
   post.tag = 2;
   post.name = "obstacle";
   ShapeMeshReport report;
-  const SurfaceMesh all = mesh_shapes_sized({box, ball, post}, [](const Vec3&) { return 0.12; }, RemeshOptions{}, report);
+  const SurfaceMesh all = mesh_shapes_sized({box, ball, post}, [](const Vec3&) { return 0.12; }, ShapeMeshOptions{}, report);
   INFO("facets " << report.facets << " min angle " << report.min_angle_deg << " within " << report.edges_within_1_5
                  << " distance " << report.max_distance_to_surface);
   CHECK(report.shapes == 3);
