@@ -18,7 +18,9 @@ domain:
 
 sizing:
   default: 120.0
-  min: 15.0
+  # Down to depth_spacing_ratio (1.5) x min_depth 1.5 m x vertical scale 4 = 9 m at the shore
+  # (its 6 m walls in the meshing space); a floor of 15 m (as before) leaves them at ~22 deg.
+  min: 9.0
   clustering:
     # The channels: fine enough for a few elements across; the spacing grows away from them
     # by at most 0.3 m per m (growth 1.3).

@@ -20,7 +20,11 @@ domain:
 
 sizing:
   default: 150.0
-  min: 50.0
+  # The shore is a 2 m wall, 16 m high in the meshing space (x 8): its triangles keep >= 25 deg
+  # only under plan edges of at most ~2 x that, so the spacing near the shore falls to
+  # depth_spacing_ratio (1.5) x 2 m x 8 = 24 m. A floor above that (this deck had 50) would
+  # leave the walls at ~17 deg.
+  min: 24.0
   max: 200.0
   clustering:
     # Near the islands: the Courant condition, dl = sqrt(g h) dt / C with h read from the

@@ -12,7 +12,9 @@ domain:
     bathymetry: {file: data/river_soundings.xyz, values: elevation, cell_size: 10.0}
     outline: {file: data/river_outline.csv}
     free_surface: 0.0
-    min_depth: 1.0
+    min_depth: 2.0           # the bed is >= 2 m deep at the banks; the soundings stop short of
+                             # the reach's two ends, where no data means min_depth: at 1 m those
+                             # corners had 4 m walls under ~9 m plan edges (23 deg)
   vertical_scale: 4          # 2-8 m deep, 120 m wide
 
 sizing:

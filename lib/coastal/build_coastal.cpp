@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <numbers>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
@@ -43,6 +46,137 @@ struct Column {
   double height = 0.0;
 };
 
+// The smallest angle of triangle abc, in degrees.
+double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto angle = [](const Vec3& apex, const Vec3& p, const Vec3& q) {
+    const Vec3 u = p - apex, v = q - apex;
+    return std::atan2(norm(cross(u, v)), dot(u, v));
+  };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180.0 / std::numbers::pi;
+}
+
+// The triangles of the wall strip between columns a and b (water on the left of a -> b in plan,
+// so the wall faces right), as (first, second, third) ids in the surface's orientation.
+// Every triangulation of the strip that uses only the columns' nodes is a monotone path from
+// the top edge (a[0], b[0]) to the bottom edge (a[na], b[nb]), each step advancing one column;
+// the path chosen maximises the smallest angle in the meshing space (dynamic programming over
+// the (na + 1) x (nb + 1) states, O(na nb)). Between columns of very different heights (a
+// steep seabed at the shore) the old rule - advance the column behind in relative height -
+// made needles where a better diagonal exists. Ties: advance a.
+template <class Stretched>
+std::vector<std::array<Index, 3>> zip_strip(const Column& a, const Column& b, const Stretched& stretched) {
+  const std::size_t na = a.points.size() - 1, nb = b.points.size() - 1;
+  const auto angle_a = [&](std::size_t i, std::size_t j) {  // triangle a[i], a[i+1], b[j]
+    return min_angle_deg(stretched(a.points[i]), stretched(a.points[i + 1]), stretched(b.points[j]));
+  };
+  const auto angle_b = [&](std::size_t i, std::size_t j) {  // triangle a[i], b[j+1], b[j]
+    return min_angle_deg(stretched(a.points[i]), stretched(b.points[j + 1]), stretched(b.points[j]));
+  };
+  // best[i][j]: the largest smallest angle of a path from (0, 0) to (i, j); from_a: its last
+  // step advanced a.
+  const std::size_t width = nb + 1;
+  std::vector<double> best((na + 1) * width, -1.0);
+  std::vector<char> from_a((na + 1) * width, 0);
+  best[0] = 180.0;
+  for (std::size_t i = 0; i <= na; ++i)
+    for (std::size_t j = 0; j <= nb; ++j) {
+      if (i == 0 && j == 0) continue;
+      double via_a = -1.0, via_b = -1.0;
+      if (i > 0) via_a = std::min(best[(i - 1) * width + j], angle_a(i - 1, j));
+      if (j > 0) via_b = std::min(best[i * width + j - 1], angle_b(i, j - 1));
+      from_a[i * width + j] = via_a >= via_b;
+      best[i * width + j] = std::max(via_a, via_b);
+    }
+  std::vector<std::array<Index, 3>> triangles;
+  for (std::size_t i = na, j = nb; i > 0 || j > 0;) {
+    if (from_a[i * width + j]) {
+      --i;
+      triangles.push_back({a.points[i], a.points[i + 1], b.points[j]});
+    } else {
+      --j;
+      triangles.push_back({a.points[i], b.points[j + 1], b.points[j]});
+    }
+  }
+  std::reverse(triangles.begin(), triangles.end());  // top to bottom
+  return triangles;
+}
+
+// The wall slope limit (CoastalSurfaceOptions::max_wall_slope): along every boundary loop, the
+// wall height H (true units) is lowered to min over the loop's nodes u of H(u) + slope x
+// path_length(u, v) / vertical_scale, i.e. the seabed at the boundary nodes is raised where
+// it falls along the shore faster than the slope in the meshing space. Exact for a cycle by
+// sweeping it twice in each direction (a shortest path runs at most once around). O(loop).
+struct SlopeLimit {
+  std::size_t nodes_raised = 0;
+  double largest_raise = 0.0;  // true units
+};
+
+SlopeLimit limit_wall_slopes(const plan::PlanMesh& plan, const CoastalSurfaceOptions& options,
+                             std::vector<Vec3>& points, std::size_t n) {
+  SlopeLimit result;
+  if (!(options.max_wall_slope > 0.0)) return result;
+  const double fs = options.free_surface;
+  const double per_length = options.max_wall_slope / options.vertical_scale;  // height per plan length
+  for (const plan::BoundaryLoop& loop : plan.loops) {
+    const std::size_t m = loop.nodes.size();
+    if (m < 2) continue;
+    std::vector<double> height(m);
+    for (std::size_t k = 0; k < m; ++k) height[k] = fs - points[loop.nodes[k] + n].z;
+    const std::vector<double> original = height;
+    const auto length = [&](std::size_t k, std::size_t next) {
+      const plan::Vec2 d = plan.points[loop.nodes[next]] - plan.points[loop.nodes[k]];
+      return std::sqrt(plan::dot(d, d));
+    };
+    for (std::size_t step = 1; step < 2 * m; ++step) {  // forward, twice around
+      const std::size_t k = step % m, before = (step - 1) % m;
+      height[k] = std::min(height[k], height[before] + per_length * length(before, k));
+    }
+    for (std::size_t step = 2 * m - 1; step-- > 0;) {  // backward, twice around
+      const std::size_t k = step % m, after = (step + 1) % m;
+      height[k] = std::min(height[k], height[after] + per_length * length(k, after));
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      if (height[k] >= original[k]) continue;
+      points[loop.nodes[k] + n].z = fs - height[k];
+      ++result.nodes_raised;
+      result.largest_raise = std::max(result.largest_raise, original[k] - height[k]);
+    }
+  }
+  return result;
+}
+
+// Shape of the walls in the meshing space (z x vertical_scale), where their triangles are
+// meant to be near the target: the smallest angle, and the fraction of the walls' distinct
+// edges within [1/1.5, 1.5] x the spacing at their midpoint. O(W log W).
+struct WallShape {
+  double min_angle_deg = 180.0;
+  double edges_within_1_5 = 1.0;
+};
+
+WallShape measure_walls(const SurfaceMesh& surface, std::size_t first_wall, const SpacingAt& spacing, double scale) {
+  WallShape shape;
+  const auto stretched = [&](Index v) {
+    const Vec3& p = surface.points[v];
+    return Vec3{p.x, p.y, p.z * scale};
+  };
+  std::vector<std::pair<Index, Index>> edges;
+  for (std::size_t t = first_wall; t < surface.triangles.size(); ++t) {
+    const auto& f = surface.triangles[t];
+    shape.min_angle_deg = std::min(shape.min_angle_deg, min_angle_deg(stretched(f[0]), stretched(f[1]), stretched(f[2])));
+    for (int k = 0; k < 3; ++k) edges.emplace_back(std::minmax(f[k], f[(k + 1) % 3]));
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::size_t within = 0;
+  for (const auto& [a, b] : edges) {
+    const Vec3 p = stretched(a), q = stretched(b);
+    const double ratio = norm(q - p) / spacing(0.5 * (p + q));
+    within += ratio >= 1.0 / 1.5 && ratio <= 1.5;
+  }
+  if (!edges.empty()) shape.edges_within_1_5 = static_cast<double>(within) / static_cast<double>(edges.size());
+  return shape;
+}
+
 }  // namespace
 
 double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
@@ -71,17 +205,23 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
     else if (seabed > fs - options.min_depth) ++raised;
     surface.points.push_back({p.x, p.y, fs - water_depth(bathymetry, p.x, p.y, fs, options.min_depth)});
   }
+  const auto bottom_of = [n](Index v) { return static_cast<Index>(v + n); };
+  const SlopeLimit limited = limit_wall_slopes(plan, options, surface.points, n);
   for (const auto& t : plan.triangles) {
     surface.triangles.push_back({t[0], t[1], t[2]});
     surface.tags.push_back(tags.top);
   }
-  const auto bottom_of = [n](Index v) { return static_cast<Index>(v + n); };
   for (const auto& t : plan.triangles) {
     surface.triangles.push_back({bottom_of(t[0]), bottom_of(t[2]), bottom_of(t[1])});
     surface.tags.push_back(tags.bottom);
   }
 
   // One column per boundary node (a node is on one loop only: the rings do not touch).
+  const std::size_t first_wall = surface.triangles.size();
+  const auto stretched = [&surface, &options](Index v) {
+    const Vec3& p = surface.points[v];
+    return Vec3{p.x, p.y, p.z * options.vertical_scale};
+  };
   std::vector<Column> columns(n);
   std::size_t min_layers = SIZE_MAX, max_layers = 0, wall_triangles = 0;
   auto column_of = [&](Index v) -> const Column& {
@@ -111,30 +251,8 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
       const Column& a = column_of(loop.nodes[k]);
       const Column& b = column_of(loop.nodes[(k + 1) % m]);
       const Tag tag = tags.wall(loop.segment_tags[k]);
-      const std::size_t na = a.points.size() - 1, nb = b.points.size() - 1;
-      std::size_t i = 0, j = 0;
-      while (i < na || j < nb) {
-        // Advance the column that is behind in relative depth; on a tie the shorter diagonal.
-        bool advance_a;
-        if (i == na) advance_a = false;
-        else if (j == nb) advance_a = true;
-        else {
-          const double fa = static_cast<double>(i + 1) / static_cast<double>(na);
-          const double fb = static_cast<double>(j + 1) / static_cast<double>(nb);
-          if (fa != fb) advance_a = fa < fb;
-          else {
-            const double diagonal_a = squared_distance(surface.points[a.points[i + 1]], surface.points[b.points[j]]);
-            const double diagonal_b = squared_distance(surface.points[a.points[i]], surface.points[b.points[j + 1]]);
-            advance_a = diagonal_a <= diagonal_b;
-          }
-        }
-        if (advance_a) {
-          surface.triangles.push_back({a.points[i], a.points[i + 1], b.points[j]});
-          ++i;
-        } else {
-          surface.triangles.push_back({a.points[i], b.points[j + 1], b.points[j]});
-          ++j;
-        }
+      for (const std::array<Index, 3>& t : zip_strip(a, b, stretched)) {
+        surface.triangles.push_back({t[0], t[1], t[2]});
         surface.tags.push_back(tag);
         ++wall_triangles;
       }
@@ -146,9 +264,16 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
   report.add("seabed_nodes_without_data", static_cast<double>(without_data));
   report.add("seabed_nodes_raised_to_min_depth", static_cast<double>(raised));
   report.add("wall_triangles", static_cast<double>(wall_triangles));
+  if (options.max_wall_slope > 0.0) {
+    report.add("wall_nodes_raised_by_slope_limit", static_cast<double>(limited.nodes_raised));
+    report.add("wall_largest_raise", limited.largest_raise);
+  }
   if (max_layers > 0) {
     report.add("wall_layers_min", static_cast<double>(min_layers));
     report.add("wall_layers_max", static_cast<double>(max_layers));
+    const WallShape walls = measure_walls(surface, first_wall, spacing, options.vertical_scale);
+    report.add("wall min angle deg", walls.min_angle_deg);
+    report.add("wall edges within 1.5 of spacing", walls.edges_within_1_5);
   }
   if (without_data > 0)
     report.note(fmt::format("{} seabed node(s) lie where the bathymetry has no data; they are {} below the free "

@@ -10,13 +10,20 @@
 //            max(1, round(height_v x vertical_scale / spacing_v)) layers of equal height
 //            (spacing_v is the target spacing at the column's mid-height, in the stretched
 //            space in which the volume will be meshed), so the walls' triangles are near the
-//            target size; two columns of different layer counts are zipped together, the
-//            column that is behind in relative height advancing first (ties: the shorter
-//            diagonal, then the left column). Each wall triangle takes its segment's tag.
+//            target size; two neighbouring columns are zipped together by the ladder of
+//            triangles (each one an edge of a column and a node of the other) whose smallest
+//            angle in the stretched space is the largest (dynamic programming over the two
+//            columns' layers; ties: the left column advances). Each wall triangle takes its
+//            segment's tag.
+//
+// Wall slope limit: along every boundary loop the seabed at the boundary nodes is raised where
+// it falls faster than max_wall_slope in the meshing space (figures "wall_nodes_raised_by_slope_
+// limit", "wall_largest_raise"); interior seabed nodes keep the bathymetry.
 //
 // Top and bottom share the plan's boundary nodes with the walls and the walls share their
 // columns with each other, so the surface is closed and manifold by construction, with no
-// welding. Cost O(plan triangles + wall triangles). The seabed is sampled at the plan nodes
+// welding. Cost O(plan triangles + sum over wall strips of
+// layers_a x layers_b). The seabed is sampled at the plan nodes
 // only: features of the bathymetry finer than the spacing are smoothed away.
 #pragma once
 
@@ -36,6 +43,13 @@ struct CoastalSurfaceOptions {
   double free_surface = 0.0;   // z of the still water level
   double min_depth = 1.0;      // > 0
   double vertical_scale = 1.0; // > 0; the wall layers are sized for the volume meshed with z x this
+  // Steepest fall of the seabed along the shore, in the meshing space (rise over run with z x
+  // vertical_scale), at the boundary nodes: where the seabed falls faster along a boundary loop,
+  // those nodes' seabed is raised (their wall shortened) to this slope. A wall strip whose
+  // bottom edge is steeper than s has a corner of atan(1 / s) at the foot of its taller column
+  // that no triangulation of the strip can beat; the default 2.1445 = tan 65 deg keeps that
+  // corner >= 25 deg. 0 = off (the seabed as sampled). >= 0.
+  double max_wall_slope = 1.0;
   std::string top_tag = "free_surface";
   std::string bottom_tag = "seabed";
 };
@@ -46,7 +60,9 @@ using SpacingAt = std::function<double(const Vec3&)>;
 // The surface in true coordinates. Tags: 1 = top, 2 = bottom, then the plan's segment tags in
 // increasing order of their plan ids (a segment tag named like top or bottom joins it).
 // Figures: seabed nodes without data (they take free_surface - min_depth), nodes raised to
-// min_depth, wall layers min/max, wall triangles.
+// min_depth, wall layers min/max, wall triangles, and the walls' shape in the stretched space
+// (where the volume is meshed): "wall min angle deg", "wall edges within 1.5 of spacing" (the
+// fraction of their distinct edges within [1/1.5, 1.5] x the spacing at the edge's midpoint).
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& bathymetry,
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report);

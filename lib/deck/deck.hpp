@@ -90,7 +90,7 @@ struct CoastalOptions {
   // The plan spacing is at most this x the water depth x vertical_scale (graded by
   // sizing.growth away from shallow water), so that the shore's walls and the shallow water get
   // triangles and tets of sane shape; 0 = no depth limit. Dimensionless, [0, 100].
-  double depth_spacing_ratio = 2.0;
+  double depth_spacing_ratio = 1.5;
   std::string top_tag = "free_surface";  // tag of the free-surface faces
   std::string bottom_tag = "seabed";     // tag of the seabed faces
   DeckMark where;

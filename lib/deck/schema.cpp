@@ -83,7 +83,7 @@ const KeyInfo kSchema[] = {
   {"domain.coastal.free_surface", Number, "length", "0", any(), "", "z of the still water level"},
   {"domain.coastal.min_depth", Number, "length", "required", positive(), "",
    "the seabed lies at least this far below the free surface, so the shore is a wall"},
-  {"domain.coastal.depth_spacing_ratio", Number, "-", "2", closed(0, 100), "",
+  {"domain.coastal.depth_spacing_ratio", Number, "-", "1.5", closed(0, 100), "",
    "the spacing is at most this x the water depth x vertical_scale, graded by sizing.growth (walls and shallow water get well-shaped triangles); 0 = no depth limit"},
   {"domain.coastal.tags", Map, "-", "see top, bottom", any(), "",
    "tags of the horizontal faces; lateral faces take their outline segment's tag"},

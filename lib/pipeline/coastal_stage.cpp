@@ -1,5 +1,10 @@
 #include "pipeline/coastal_stage.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
 #include <spdlog/spdlog.h>
 
 #include "coastal/build_coastal.hpp"
@@ -16,7 +21,60 @@ const deck::CoastalOptions& coastal_options(const deck::Deck& deck) {
   return std::get<deck::CoastalOptions>(deck.domain.source);
 }
 
+SizingField plan_field(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale) {
+  const double z = coastal_options(deck).free_surface * vertical_scale;
+  const coastal::Box2 grid = bathymetry.box();
+  return spacing_without_surface(deck, Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, &bathymetry,
+                                 vertical_scale);
+}
+
+// The smallest angle of a right triangle strip of height `height` under edges `edge` long, as
+// build_coastal layers it: max(1, round(height / edge)) layers.
+double strip_min_angle_deg(double height, double edge) {
+  const double layers = std::max(1.0, std::round(height / edge));
+  const double layer = height / layers;
+  return std::atan(std::min(layer, edge) / std::max(layer, edge)) * 180.0 / std::numbers::pi;
+}
+
 }  // namespace
+
+CoastalSpacing::CoastalSpacing(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale)
+    : bathymetry_(&bathymetry),
+      field_(plan_field(deck, bathymetry, vertical_scale)),
+      cap_(depth_spacing_cap(deck, bathymetry, vertical_scale)) {
+  const deck::CoastalOptions& coastal = coastal_options(deck);
+  ratio_ = coastal.depth_spacing_ratio;
+  scale_ = vertical_scale;
+  floor_ = deck.sizing.min_spacing.value_or(0.0);
+  free_surface_ = coastal.free_surface;
+  min_depth_ = coastal.min_depth;
+  const double wall = coastal.min_depth * vertical_scale;  // the shore's wall, stretched
+  if (ratio_ > 0.0 && ratio_ * wall < floor_) {
+    spdlog::warn("surface: domain.coastal.depth_spacing_ratio {:g} x min_depth {:g} x domain.vertical_scale {:g} = "
+                 "{:g} is below sizing.min {:g}: the spacing keeps sizing.min, and the shore's walls ({:g} high in "
+                 "the meshing space) get triangles of about {:.1f} deg; lower sizing.min to {:g} or raise min_depth "
+                 "or vertical_scale",
+                 ratio_, coastal.min_depth, vertical_scale, ratio_ * wall, floor_, wall,
+                 strip_min_angle_deg(wall, floor_), ratio_ * wall);
+  }
+}
+
+double CoastalSpacing::depth_limit(double x, double y) const {
+  if (cap_.empty()) return std::numeric_limits<double>::infinity();
+  const double depth = coastal::water_depth(*bathymetry_, x, y, free_surface_, min_depth_);
+  return std::min(cap_.at(x, y), ratio_ * depth * scale_);
+}
+
+double CoastalSpacing::at(const Vec3& p) const {
+  const double s = field_.spacing_at(p);
+  if (cap_.empty()) return s;
+  return std::max(floor_, std::min(s, depth_limit(p.x, p.y)));
+}
+
+double CoastalSpacing::minimum() const {
+  if (cap_.empty()) return field_.minimum();
+  return std::min(field_.minimum(), std::max(floor_, std::min(cap_.minimum(), ratio_ * min_depth_ * scale_)));
+}
 
 coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck) {
   const deck::CoastalOptions& coastal = coastal_options(deck);
@@ -30,12 +88,14 @@ SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& b
   const deck::CoastalOptions& coastal = coastal_options(deck);
   report.add("bathymetry_cells", static_cast<double>(bathymetry.nx * bathymetry.ny));
   report.add("bathymetry_nodata_cells", static_cast<double>(bathymetry.nodata_count()));
-  // The plan's spacing: the deck's rules on the free surface (in the meshing space).
+  // The plan's spacing: the deck's rules on the free surface (in the meshing space), depth-limited.
   const double z = coastal.free_surface * vertical_scale;
-  const coastal::Box2 grid = bathymetry.box();
-  const SizingField sizing =
-      spacing_without_surface(deck, Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, &bathymetry,
-                              vertical_scale);
+  const CoastalSpacing sizing(deck, bathymetry, vertical_scale);
+  if (sizing.depth_limited()) {
+    report.add("depth_spacing_cap_min", sizing.cap().minimum());
+    report.add("depth_spacing_cap_max", sizing.cap().maximum());
+    report.add("depth_spacing_cap_cells", static_cast<double>(sizing.cap().values().size()));
+  }
 
   coastal::Outline outline;
   if (coastal.outline_file) {
@@ -60,16 +120,19 @@ SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& b
   report.add("water_bodies", static_cast<double>(domain.regions.size()));
   report.add("islands", static_cast<double>(islands));
 
-  const plan::PlanSpacing plan_spacing = [&sizing, z](plan::Vec2 p) { return sizing.spacing_at({p.x, p.y, z}); };
+  const plan::PlanSpacing plan_spacing = [&sizing, z](plan::Vec2 p) { return sizing.at({p.x, p.y, z}); };
   const plan::PlanMesh plan = plan::mesh_plan(domain, plan_spacing, plan::PlanMeshOptions{}, report);
 
   coastal::CoastalSurfaceOptions options;
   options.free_surface = coastal.free_surface;
   options.min_depth = coastal.min_depth;
   options.vertical_scale = vertical_scale;
+  // The depth limit and the wall slope limit are the two halves of well-shaped walls: ratio 0
+  // turns both off (the surface as before them).
+  if (!sizing.depth_limited()) options.max_wall_slope = 0.0;
   options.top_tag = coastal.top_tag;
   options.bottom_tag = coastal.bottom_tag;
-  const coastal::SpacingAt spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
+  const coastal::SpacingAt spacing = [&sizing](const Vec3& p) { return sizing.at(p); };
   return coastal::build_coastal_surface(plan, bathymetry, spacing, options, report);
 }
 

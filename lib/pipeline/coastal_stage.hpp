@@ -8,16 +8,47 @@
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
 #include "mesh/surface_mesh.hpp"
+#include "sizing/sizing_field.hpp"
+#include "sizing/spacing_cap.hpp"
 
 namespace tetfront::stages {
 
 // The deck's bathymetry, read with its sign convention.
 coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck);
 
+// The spacing of a coastal surface (the plan, and the layers of its walls), in the meshing space
+// (z x vertical_scale): the deck's field on the free surface (spacing_without_surface), capped
+// by the depth limit (depth_spacing_cap: ratio x depth x vertical_scale, graded by
+// sizing.growth) and, exactly at every point, by ratio x water_depth(x, y) x vertical_scale
+// itself (the raster's bilinear lookup alone would overshoot at the shoreline, between a dry
+// and a wet cell centre); never below sizing.min, the user's explicit floor. Logs a warning
+// when that floor is above the depth limit at min_depth (the walls then keep thin triangles).
+class CoastalSpacing {
+ public:
+  CoastalSpacing(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale);
+
+  // The spacing at p (meshing space): > 0, finite.
+  double at(const Vec3& p) const;
+  // A lower bound of at() over the grid (tight: the field's minimum or the cap at min_depth).
+  double minimum() const;
+  bool depth_limited() const { return !cap_.empty(); }
+  // The depth limit alone at (x, y), before sizing.min; +inf when there is none.
+  double depth_limit(double x, double y) const;
+  const SizingField& field() const { return field_; }
+  const SpacingCap& cap() const { return cap_; }
+
+ private:
+  const coastal::Bathymetry* bathymetry_;
+  SizingField field_;
+  SpacingCap cap_;
+  double ratio_ = 0.0, scale_ = 1.0, floor_ = 0.0, free_surface_ = 0.0, min_depth_ = 1.0;
+};
+
 // The closed surface of the sea. The plan is sized by the deck's spacing rules evaluated on the
 // free surface in the meshing space (z x vertical_scale): the clustering nodes (Courant ones
 // take h from the bathymetry) interpolated by inverse powers together with the default spacing
-// at the four corners of the bathymetry grid, then the refinement regions and the clamps.
+// at the four corners of the bathymetry grid, then the refinement regions and the clamps, then
+// the depth limit (CoastalSpacing). The walls' layers take the same spacing.
 SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale,
                             StageReport& report);
 

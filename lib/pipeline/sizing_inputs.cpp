@@ -1,6 +1,8 @@
 #include "pipeline/sizing_inputs.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <spdlog/spdlog.h>
 
@@ -83,6 +85,35 @@ SizingField spacing_without_surface(const deck::Deck& deck, const Box3& box, con
   StageReport ignored;  // the size stage reports the volume's field
   return SizingField::from_nodes(std::move(corners), refinement_regions(deck, vertical_scale), sizing_options(deck),
                                  ignored, clustering);
+}
+
+SpacingCap depth_spacing_cap(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale,
+                             std::size_t max_cells) {
+  const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
+  const double ratio = coastal.depth_spacing_ratio;
+  if (ratio <= 0.0 || bathymetry.nx == 0 || bathymetry.ny == 0) return {};
+  const double floor = deck.sizing.min_spacing.value_or(0.0);
+  // Square blocks of `block` x `block` cells keep the raster under max_cells (1 for every
+  // example grid: a block of cells keeps its shallowest cell, so the cap stays a cap).
+  const double cells = static_cast<double>(bathymetry.nx) * static_cast<double>(bathymetry.ny);
+  const auto block = static_cast<std::size_t>(
+      std::max(1.0, std::ceil(std::sqrt(cells / static_cast<double>(std::max<std::size_t>(max_cells, 1))))));
+  const std::size_t nx = (bathymetry.nx + block - 1) / block, ny = (bathymetry.ny + block - 1) / block;
+  std::vector<double> values(nx * ny, std::numeric_limits<double>::infinity());
+  for (std::size_t j = 0; j < bathymetry.ny; ++j)
+    for (std::size_t i = 0; i < bathymetry.nx; ++i) {
+      const double z = bathymetry.at(i, j);
+      const double depth = std::isnan(z) ? coastal.min_depth : std::max(coastal.free_surface - z, coastal.min_depth);
+      double& v = values[(j / block) * nx + i / block];
+      v = std::min(v, std::max(floor, ratio * depth * vertical_scale));
+    }
+  // Block centres: the mean of the block's cell centres (a last, partial block is narrower).
+  const double step = static_cast<double>(block);
+  const double x0 = bathymetry.x0 + 0.5 * (std::min(step, static_cast<double>(bathymetry.nx)) - 1.0) * bathymetry.dx;
+  const double y0 = bathymetry.y0 + 0.5 * (std::min(step, static_cast<double>(bathymetry.ny)) - 1.0) * bathymetry.dy;
+  SpacingCap cap(x0, y0, step * bathymetry.dx, step * bathymetry.dy, nx, ny, std::move(values));
+  cap.limit_gradation(deck.sizing.growth - 1.0);
+  return cap;
 }
 
 }  // namespace tetfront::stages

@@ -9,6 +9,7 @@
 #include "deck/deck.hpp"
 #include "sizing/refinement_region.hpp"
 #include "sizing/sizing_field.hpp"
+#include "sizing/spacing_cap.hpp"
 #include "sizing/spacing_nodes.hpp"
 
 namespace tetfront::stages {
@@ -33,5 +34,14 @@ Vec3 deck_point(const deck::DeckPoint& p);
 // corners of `box` (meshing space), then growth, the refinement regions and the clamps.
 SizingField spacing_without_surface(const deck::Deck& deck, const Box3& box, const coastal::Bathymetry* bathymetry,
                                     double vertical_scale);
+
+// The depth limit of a coastal deck's spacing (domain.coastal.depth_spacing_ratio r > 0), in
+// the meshing space: at the bathymetry's cell centres max(sizing.min, r x water_depth x
+// vertical_scale) (water_depth as the seabed uses it: min_depth on NODATA and dry cells), then
+// graded by sizing.growth - 1 (limit_gradation: the cap rises by at most that per unit length
+// away from shallow water). A grid of more than max_cells cells is sampled in square blocks of
+// cells, each block's smallest value at the block's centre. Empty when r = 0. Cost O(cells).
+SpacingCap depth_spacing_cap(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale,
+                             std::size_t max_cells = std::size_t{1} << 22);
 
 }  // namespace tetfront::stages

@@ -203,7 +203,7 @@ TEST_CASE("parse_deck: domain.coastal.depth_spacing_ratio, its default, 0 = off 
     const std::string key = "    min_depth: 2\n";
     return yaml.replace(yaml.find(key), key.size(), key + "    depth_spacing_ratio: " + value + "\n");
   };
-  CHECK(std::get<CoastalOptions>(parse_text(kMinimalCoastal).domain.source).depth_spacing_ratio == 2.0);
+  CHECK(std::get<CoastalOptions>(parse_text(kMinimalCoastal).domain.source).depth_spacing_ratio == 1.5);
   CHECK(std::get<CoastalOptions>(parse_text(with_ratio("1.25")).domain.source).depth_spacing_ratio == 1.25);
   CHECK(std::get<CoastalOptions>(parse_text(with_ratio("0")).domain.source).depth_spacing_ratio == 0.0);
   CHECK(std::get<CoastalOptions>(parse_text(with_ratio("100")).domain.source).depth_spacing_ratio == 100.0);

@@ -21,13 +21,15 @@ namespace {
 struct Built {
   stages::DomainSurface domain;
   OrderedSurface ordered;
+  double min_depth = 0.0;  // the deck's
 };
 
 Built build(const std::string& deck_path) {
   const deck::Deck deck = deck::load_deck(deck_path);
   StageReport surface_report, order_report;
   const double scale = exact_vertical_scale(deck.domain.vertical_scale);
-  Built built{stages::surface_stage(deck, scale, surface_report), {}};
+  Built built{stages::surface_stage(deck, scale, surface_report), {},
+              std::get<deck::CoastalOptions>(deck.domain.source).min_depth};
   built.ordered = stages::order_stage(deck, built.domain.surface, 1.0, order_report);  // true coordinates
   return built;
 }
@@ -83,7 +85,7 @@ TEST_CASE("coastal deck bay: a shoreline with two islands, volume from the grid"
   CHECK(bay.ordered.shells[0].genus == 2);  // the two islands are holes through the water
   CHECK(bay.ordered.facets_flipped == 0);   // built outward
   CHECK(tag_names_used(bay.domain.surface) == std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
-  const double expected = water_in_cells(*bay.domain.bathymetry, 2.0);
+  const double expected = water_in_cells(*bay.domain.bathymetry, bay.min_depth);
   const double volume = enclosed_volume(bay.ordered);
   INFO("surface " << volume << " grid " << expected);
   // The plan follows the shoreline through the cells it cuts, and samples the seabed at nodes
@@ -107,7 +109,7 @@ TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sam
   double expected = 0.0;
   for (double y = lo_y + 0.5 * step; y < hi_y; y += step)
     for (double x = lo_x + 0.5 * step; x < hi_x; x += step)
-      if (inside(ring, x, y)) expected += step * step * coastal::water_depth(*river.domain.bathymetry, x, y, 0.0, 1.0);
+      if (inside(ring, x, y)) expected += step * step * coastal::water_depth(*river.domain.bathymetry, x, y, 0.0, river.min_depth);
   const double volume = enclosed_volume(river.ordered);
   INFO("surface " << volume << " sampled " << expected);
   // The bed is parabolic across the channel and the seabed linear between nodes 30 m apart, so
@@ -125,7 +127,7 @@ TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA la
   CHECK(archipelago.ordered.facets_flipped == 0);
   CHECK(tag_names_used(archipelago.domain.surface) ==
         std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
-  const double expected = water_in_cells(*archipelago.domain.bathymetry, 1.5);
+  const double expected = water_in_cells(*archipelago.domain.bathymetry, archipelago.min_depth);
   const double volume = enclosed_volume(archipelago.ordered);
   INFO("surface " << volume << " grid " << expected);
   CHECK(volume == Approx(expected).epsilon(0.03));
