@@ -29,6 +29,7 @@ tetfront_add_library(coastal
     detail/csv_outline.cpp
     detail/marching_squares.cpp
     detail/simplify_rings.cpp
+    detail/border_corners.cpp
     build_coastal.cpp
   DEPS ${TETFRONT_COASTAL_DEPS}
   PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})

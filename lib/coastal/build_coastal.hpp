@@ -46,9 +46,10 @@ struct CoastalSurfaceOptions {
   // Steepest fall of the seabed along the shore, in the meshing space (rise over run with z x
   // vertical_scale), at the boundary nodes: where the seabed falls faster along a boundary loop,
   // those nodes' seabed is raised (their wall shortened) to this slope. A wall strip whose
-  // bottom edge is steeper than s has a corner of atan(1 / s) at the foot of its taller column
-  // that no triangulation of the strip can beat; the default 2.1445 = tan 65 deg keeps that
-  // corner >= 25 deg. 0 = off (the seabed as sampled). >= 0.
+  // bottom edge has slope s has a corner of atan(1 / s) at the foot of its taller column, and
+  // that foot fans over about s layers of the taller column: s = 1 (45 deg) keeps the fan's
+  // triangles >= 25 deg on the example decks (1.5 left 22.4 deg on the archipelago, 2.14 left
+  // 17 deg). 0 = off (the seabed as sampled). >= 0.
   double max_wall_slope = 1.0;
   std::string top_tag = "free_surface";
   std::string bottom_tag = "seabed";

@@ -1,10 +1,12 @@
 // shoreline_from_bathymetry: contour, area filter, simplification (contract in the header).
 #include "coastal/shoreline.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
+#include "coastal/detail/border_corners.hpp"
 #include "coastal/detail/marching_squares.hpp"
 #include "coastal/detail/simplify_rings.hpp"
 #include "coastal/detail/tag_table.hpp"
@@ -60,6 +62,13 @@ Outline shoreline_from_bathymetry(const Bathymetry& grid, double free_surface, d
   const detail::SimplifyReport simplified = detail::simplify_rings(outline.rings, simplify_tolerance);
   r.vertices_kept = simplified.vertices_after;
   r.vertices_restored = simplified.restored;
+  const detail::BorderCornerReport corners =
+      detail::cut_sharp_border_corners(outline.rings, open, std::max(grid.dx, grid.dy));
+  r.border_corners = corners.corners;
+  r.border_corners_cut = corners.cut;
+  r.border_corners_left_sharp = corners.left_sharp;
+  r.sharpest_border_corner_before_deg = corners.sharpest_before_deg;
+  r.sharpest_border_corner_deg = corners.sharpest_after_deg;
 
   // Name only the tags some segment uses (a basin that never reaches the border has no open sea).
   for (const auto& [id, name] : tags.names()) {

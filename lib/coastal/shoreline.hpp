@@ -17,6 +17,14 @@ struct ShorelineReport {
   std::size_t vertices_traced = 0;     // vertices of the kept rings before simplification
   std::size_t vertices_kept = 0;       // after simplification
   std::size_t vertices_restored = 0;   // put back by the simplifier to keep the rings simple
+  // Corners between the shore and the grid border (open_tag): how many, how many sharper than
+  // 30 deg were cut (detail/border_corners.hpp), how many of those could not be, and the
+  // sharpest before and after (180 when there is none).
+  std::size_t border_corners = 0;
+  std::size_t border_corners_cut = 0;
+  std::size_t border_corners_left_sharp = 0;
+  double sharpest_border_corner_before_deg = 180.0;
+  double sharpest_border_corner_deg = 180.0;
 };
 
 // The water's outline at elevation `free_surface` (same units and sign as the grid: elevations).
@@ -32,6 +40,9 @@ struct ShorelineReport {
 //   - Each ring is simplified by Douglas-Peucker at simplify_tolerance (plan units, 0 = none),
 //     keeping the vertices where the tag changes and never creating a crossing or changing the
 //     nesting (detail/simplify_rings.hpp).
+//   - A corner sharper than 30 deg between the shore and the border (an artefact of where the
+//     grid ends) is cut off where the wedge of water is one grid cell wide: two corners of
+//     90 + theta / 2 deg instead (detail/border_corners.hpp).
 // Channels one cell wide stay connected along grid rows and columns (the contour passes
 // between cell centres); diagonal links follow the saddle rule.
 // Deterministic; O(cells) for the contour plus O(n log n) in the contour's n vertices.

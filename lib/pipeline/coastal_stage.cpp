@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "coastal/build_coastal.hpp"
@@ -112,6 +113,16 @@ SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& b
     report.add("shoreline_water_bodies_dropped", static_cast<double>(shoreline.water_bodies_dropped));
     report.add("shoreline_vertices_traced", static_cast<double>(shoreline.vertices_traced));
     report.add("shoreline_vertices_kept", static_cast<double>(shoreline.vertices_kept));
+    if (shoreline.border_corners > 0) {
+      report.add("shoreline_border_corners", static_cast<double>(shoreline.border_corners));
+      report.add("shoreline_sharpest_border_corner_before_deg", shoreline.sharpest_border_corner_before_deg);
+      report.add("shoreline_border_corners_cut", static_cast<double>(shoreline.border_corners_cut));
+      report.add("shoreline_sharpest_border_corner_deg", shoreline.sharpest_border_corner_deg);
+    }
+    if (shoreline.border_corners_left_sharp > 0)
+      report.note(fmt::format("shoreline: {} corner(s) between the shore and the grid border stay under 30 deg "
+                              "(sharpest {:.1f} deg): cutting them would touch another ring",
+                              shoreline.border_corners_left_sharp, shoreline.sharpest_border_corner_deg));
   }
   report.add("outline_rings", static_cast<double>(outline.rings.size()));
   const plan::PlanDomain domain = plan::arrange_rings(std::move(outline.rings), outline.tag_names, outline.source);

@@ -1,7 +1,8 @@
-tetfront_add_test(coastal bathymetry.cpp xyz.cpp outline.cpp shoreline.cpp arrange_inputs.cpp)
+tetfront_add_test(coastal bathymetry.cpp xyz.cpp outline.cpp shoreline.cpp arrange_inputs.cpp border_corners.cpp
+                  build_coastal.cpp)
 # The tests write their GeoTIFF / NetCDF / GeoJSON inputs through GDAL's C API.
 find_package(GDAL REQUIRED)
-target_link_libraries(test_coastal PRIVATE GDAL::GDAL fmt::fmt tetfront_geom)
+target_link_libraries(test_coastal PRIVATE GDAL::GDAL fmt::fmt tetfront_geom tetfront_surface)
 # The hand-off to the plan mesher is checked once lib/plan is built.
 if(TARGET tetfront_plan)
   target_link_libraries(test_coastal PRIVATE tetfront_plan)
