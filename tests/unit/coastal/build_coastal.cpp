@@ -159,3 +159,123 @@ TEST_CASE("build_coastal_surface: an island, a shallow shore raised to min_depth
   CHECK(enclosed_volume(ordered) == Approx(expected).epsilon(1e-12));
   CHECK(surface.tag_names.at(4) == "island");
 }
+
+namespace {
+
+// Smallest angle of a triangle in degrees (test's own, from the law of cosines).
+double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double la = distance(b, c), lb = distance(c, a), lc = distance(a, b);
+  const auto opposite = [](double x, double y, double z) { return std::acos((y * y + z * z - x * x) / (2.0 * y * z)); };
+  return std::min({opposite(la, lb, lc), opposite(lb, lc, la), opposite(lc, la, lb)}) * 180.0 / 3.14159265358979323846;
+}
+
+// The best smallest angle over every ladder triangulation of the strip between columns a and
+// b (points top to bottom), by brute force over all monotone paths.
+double best_ladder(const std::vector<Vec3>& a, const std::vector<Vec3>& b, std::size_t i = 0, std::size_t j = 0) {
+  if (i + 1 == a.size() && j + 1 == b.size()) return 180.0;
+  double best = -1.0;
+  if (i + 1 < a.size()) best = std::max(best, std::min(smallest_angle_deg(a[i], a[i + 1], b[j]), best_ladder(a, b, i + 1, j)));
+  if (j + 1 < b.size()) best = std::max(best, std::min(smallest_angle_deg(a[i], b[j + 1], b[j]), best_ladder(a, b, i, j + 1)));
+  return best;
+}
+
+// The points of the column at plan position (x, y), top to bottom.
+std::vector<Vec3> column_at(const SurfaceMesh& surface, double x, double y, double scale) {
+  std::vector<Vec3> column;
+  for (const Vec3& p : surface.points)
+    if (p.x == x && p.y == y) column.push_back({p.x, p.y, p.z * scale});
+  std::sort(column.begin(), column.end(), [](const Vec3& p, const Vec3& q) { return p.z > q.z; });
+  return column;
+}
+
+}  // namespace
+
+TEST_CASE("build_coastal_surface: walls zipped by the ladder with the largest smallest angle", "[coastal]") {
+  // The seabed falls from 2 m at x = 0 to 9 m at x = 100: in the meshing space (x 8) the south
+  // wall is one strip between a column 16 high at spacing 8 (2 layers) and one 72 high at
+  // spacing 18 (4 layers), 15 ladders to choose from.
+  coastal::Bathymetry grid = flat_grid(0.0);
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i) grid.z[j * grid.nx + i] = -(2.0 + 7.0 * grid.centre(i, j).x / 100.0);
+  coastal::CoastalSurfaceOptions options;
+  options.min_depth = 1.0;
+  options.vertical_scale = 8.0;
+  options.max_wall_slope = 0.0;  // the seabed as sampled: a steep strip in the meshing space
+  StageReport report;
+  const coastal::SpacingAt spacing = [](const Vec3& p) { return 8.0 + 0.1 * p.x; };
+  const SurfaceMesh surface = build_coastal_surface(square_plan(), grid, spacing, options, report);
+  checked(surface);
+  const std::vector<Vec3> west = column_at(surface, 0.0, 0.0, 8.0), east = column_at(surface, 100.0, 0.0, 8.0);
+  REQUIRE(west.size() == 3);
+  REQUIRE(east.size() == 5);
+  double strip = 180.0;
+  for (Index t = 0; t < surface.size(); ++t) {
+    if (surface.tags[t] != 4) continue;  // the open (south) wall: that one strip
+    const auto c = surface.corners(t);
+    strip = std::min(strip, smallest_angle_deg({c[0].x, c[0].y, 8 * c[0].z}, {c[1].x, c[1].y, 8 * c[1].z},
+                                               {c[2].x, c[2].y, 8 * c[2].z}));
+  }
+  CHECK(strip == Approx(best_ladder(west, east)).epsilon(1e-9));
+  CHECK(figure(report, "wall min angle deg") <= strip + 1e-9);
+}
+
+TEST_CASE("build_coastal_surface: the wall slope limit raises the seabed at boundary nodes only", "[coastal]") {
+  // A 10 x 10 plan grid of nodes over [0, 90]^2 (spacing 10), the seabed falling steeply
+  // eastwards: 1 m at x = 0 to 19 m at x = 90, a slope of 0.2, 1.6 in the meshing space (x 8).
+  plan::PlanMesh plan;
+  for (int j = 0; j < 10; ++j)
+    for (int i = 0; i < 10; ++i) plan.points.push_back({10.0 * i, 10.0 * j});
+  const auto id = [](int i, int j) { return static_cast<Index>(j * 10 + i); };
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 9; ++i) {
+      plan.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      plan.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  plan.triangle_region.assign(plan.triangles.size(), 0);
+  plan::BoundaryLoop loop;
+  for (int i = 0; i < 9; ++i) loop.nodes.push_back(id(i, 0));
+  for (int j = 0; j < 9; ++j) loop.nodes.push_back(id(9, j));
+  for (int i = 9; i > 0; --i) loop.nodes.push_back(id(i, 9));
+  for (int j = 9; j > 0; --j) loop.nodes.push_back(id(0, j));
+  loop.segment_tags.assign(loop.nodes.size(), 1);
+  plan.loops.push_back(loop);
+  plan.tag_names = {{1, "land"}};
+  coastal::Bathymetry grid = flat_grid(0.0);
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i) grid.z[j * grid.nx + i] = -(1.0 + 0.2 * grid.centre(i, j).x);
+  const coastal::SpacingAt spacing = [](const Vec3&) { return 10.0; };
+  coastal::CoastalSurfaceOptions options;
+  options.min_depth = 1.0;
+  options.vertical_scale = 8.0;
+
+  options.max_wall_slope = 0.0;
+  StageReport off_report;
+  const SurfaceMesh off = build_coastal_surface(plan, grid, spacing, options, off_report);
+  options.max_wall_slope = 1.0;
+  StageReport on_report;
+  const SurfaceMesh on = build_coastal_surface(plan, grid, spacing, options, on_report);
+  checked(on);
+
+  const std::size_t n = plan.points.size();
+  std::vector<bool> boundary(n, false);
+  for (Index v : loop.nodes) boundary[v] = true;
+  std::size_t raised = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    const double before = off.points[n + v].z, after = on.points[n + v].z;
+    if (!boundary[v]) CHECK(after == before);  // interior seabed as sampled
+    CHECK(after >= before);                     // only raised
+    raised += after > before;
+  }
+  CHECK(raised > 0);
+  CHECK(figure(on_report, "wall_nodes_raised_by_slope_limit") == static_cast<double>(raised));
+  // Along the loop the bottom edges now rise at most 1 in the meshing space.
+  for (std::size_t k = 0; k < loop.nodes.size(); ++k) {
+    const Index a = loop.nodes[k], b = loop.nodes[(k + 1) % loop.nodes.size()];
+    const double run = std::hypot(plan.points[a].x - plan.points[b].x, plan.points[a].y - plan.points[b].y);
+    CHECK(8.0 * std::fabs(on.points[n + a].z - on.points[n + b].z) <= run * (1.0 + 1e-12));
+  }
+  // The walls: better than without, and >= 25 deg.
+  CHECK(figure(on_report, "wall min angle deg") > figure(off_report, "wall min angle deg"));
+  CHECK(figure(on_report, "wall min angle deg") >= 25.0);
+  CHECK(figure(off_report, "wall min angle deg") < 25.0);
+}

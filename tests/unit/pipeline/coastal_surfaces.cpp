@@ -5,9 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include "coastal/build_coastal.hpp"
 #include "deck/deck.hpp"
@@ -131,4 +135,127 @@ TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA la
   const double volume = enclosed_volume(archipelago.ordered);
   INFO("surface " << volume << " grid " << expected);
   CHECK(volume == Approx(expected).epsilon(0.03));
+}
+
+namespace {
+
+// A synthetic bay (2 km x 1.5 km of 25 m cells, depths positive down): land (NODATA) west of
+// x = 300, a 2.5 m shelf to x = 800, a ramp to 20 m at x = 1000, open sea to the east, north
+// and south. Meshed like decks/bay.yaml: min_depth 2, vertical scale 8, default spacing 150,
+// growth 1.3, and the given depth_spacing_ratio ("" = the default).
+std::filesystem::path shelf_deck(const std::string& name, const std::string& ratio_line) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("tetfront_walls_" + name);
+  std::filesystem::create_directories(dir);
+  std::ofstream grid(dir / "shelf.asc");
+  grid << "ncols 80\nnrows 60\nxllcorner 0\nyllcorner 0\ncellsize 25\nNODATA_value -9999\n";
+  for (int row = 0; row < 60; ++row) {
+    for (int i = 0; i < 80; ++i) {
+      const double x = 12.5 + 25.0 * i;
+      const double depth = x < 300.0 ? -9999.0 : x < 800.0 ? 2.5 : x < 1000.0 ? 2.5 + 17.5 * (x - 800.0) / 200.0 : 20.0;
+      grid << depth << (i + 1 < 80 ? " " : "\n");
+    }
+  }
+  grid.close();
+  std::ofstream(dir / "shelf.yaml") << "tetfront: 1\n"
+                                       "domain:\n"
+                                       "  coastal:\n"
+                                       "    bathymetry: {file: shelf.asc, values: depth}\n"
+                                       "    outline: {shoreline: {open_tag: open_sea}}\n"
+                                       "    min_depth: 2.0\n"
+                                    << ratio_line
+                                    << "  vertical_scale: 8\n"
+                                       "sizing: {default: 150.0}\n";
+  return dir / "shelf.yaml";
+}
+
+double smallest_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double la = distance(b, c), lb = distance(c, a), lc = distance(a, b);
+  const auto opposite = [](double x, double y, double z) { return std::acos((y * y + z * z - x * x) / (2.0 * y * z)); };
+  return std::min({opposite(la, lb, lc), opposite(lb, lc, la), opposite(lc, la, lb)}) * 180.0 / 3.14159265358979323846;
+}
+
+struct WallFigures {
+  double min_angle_deg = 180.0;    // over every wall triangle, in the meshing space
+  double longest_shore_edge = 0.0;  // top edges of the land walls (the plan's shore edges)
+  std::size_t shore_edges = 0;
+};
+
+WallFigures walls_of(const SurfaceMesh& surface, double scale) {
+  WallFigures f;
+  for (Index t = 0; t < surface.size(); ++t) {
+    const std::string tag = tag_name(surface.tag_names, surface.tags[t]);
+    if (tag == "free_surface" || tag == "seabed") continue;
+    auto c = surface.corners(t);
+    for (Vec3& p : c) p.z *= scale;
+    f.min_angle_deg = std::min(f.min_angle_deg, smallest_angle_deg(c[0], c[1], c[2]));
+    if (tag != "land") continue;
+    for (int k = 0; k < 3; ++k)
+      if (c[k].z == 0.0 && c[(k + 1) % 3].z == 0.0) {
+        f.longest_shore_edge = std::max(f.longest_shore_edge, distance(c[k], c[(k + 1) % 3]));
+        ++f.shore_edges;
+      }
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("coastal shelf: the depth limit gives the shore's walls >= 25 deg; ratio 0 does not", "[pipeline][coastal]") {
+  StageReport capped_report, plain_report;
+  const deck::Deck capped = deck::load_deck(shelf_deck("capped", ""));
+  const deck::Deck plain = deck::load_deck(shelf_deck("plain", "    depth_spacing_ratio: 0\n"));
+  const stages::DomainSurface with = stages::surface_stage(capped, 8.0, capped_report);
+  const stages::DomainSurface without = stages::surface_stage(plain, 8.0, plain_report);
+  const WallFigures on = walls_of(with.surface, 8.0), off = walls_of(without.surface, 8.0);
+  INFO("walls " << on.min_angle_deg << " deg with the limit, " << off.min_angle_deg << " without; shore edges up to "
+                << on.longest_shore_edge << " / " << off.longest_shore_edge);
+  CHECK(on.min_angle_deg >= 25.0);
+  CHECK(off.min_angle_deg < 25.0);
+  // The shore is a 2 m wall, 16 in the meshing space: its plan edges are at most 1.5 x 2 x 8 =
+  // 24 long, within the plan mesher's band of 1.5 x the spacing; without the limit they are
+  // the default 150.
+  REQUIRE(on.shore_edges > 0);
+  CHECK(on.longest_shore_edge <= 1.5 * 24.0);
+  CHECK(off.longest_shore_edge > 100.0);
+  // Over the 2.5 m shelf the spacing is at most 1.5 x 2.5 x 8 = 30 (graded from the shore):
+  // the plan's triangles there are small, the far deep water keeps the default.
+  std::size_t shelf_nodes = 0;
+  double longest_shelf_edge = 0.0;
+  for (Index t = 0; t < with.surface.size(); ++t) {
+    if (tag_name(with.surface.tag_names, with.surface.tags[t]) != "free_surface") continue;
+    const auto c = with.surface.corners(t);
+    for (int k = 0; k < 3; ++k)
+      if (c[k].x > 400.0 && c[k].x < 700.0 && c[(k + 1) % 3].x > 400.0 && c[(k + 1) % 3].x < 700.0) {
+        longest_shelf_edge = std::max(longest_shelf_edge, distance(c[k], c[(k + 1) % 3]));
+        ++shelf_nodes;
+      }
+  }
+  REQUIRE(shelf_nodes > 0);
+  CHECK(longest_shelf_edge <= 1.5 * 30.0);
+}
+
+TEST_CASE("coastal shelf: sizing.min above the depth limit wins, with a warning", "[pipeline][coastal]") {
+  // sizing.min 60 > 1.5 x 2 x 8 = 24: the user's floor holds, the walls stay thin.
+  const std::filesystem::path file = shelf_deck("floor", "");
+  {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml.replace(yaml.find("sizing: {default: 150.0}"), 24, "sizing: {default: 150.0, min: 60.0}");
+    std::ofstream(file) << yaml;
+  }
+  StageReport report;
+  std::ostringstream log;
+  const auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
+  const stages::DomainSurface floor = stages::surface_stage(deck::load_deck(file), 8.0, report);
+  spdlog::set_default_logger(previous);
+  INFO(log.str());
+  CHECK(log.str().find("[warning]") != std::string::npos);
+  for (const char* key : {"depth_spacing_ratio", "min_depth", "vertical_scale", "sizing.min", "deg"})
+    CHECK(log.str().find(key) != std::string::npos);
+  const WallFigures f = walls_of(floor.surface, 8.0);
+  CHECK(f.longest_shore_edge >= 60.0 / 1.5);
+  CHECK(f.min_angle_deg < 25.0);
 }
