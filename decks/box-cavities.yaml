@@ -10,7 +10,7 @@ domain:
     - {sphere: {center: [0.5, 0, 0], radius: 0.4}, tag: obstacle, spacing: 0.05}
 
 sizing:
-  default: 0.1           # on the box and in the volume; the spheres ask for 0.05 on their surfaces
+  default: 0.1           # on the box and in the volume; a shape's own spacing (0.05 on the spheres) bounds it on its surface
   growth: 1.3
 
 output:

@@ -1,4 +1,6 @@
-# A strongly graded mesh: spacing 0.2 on the sphere, 0.01 at a clustering node inside (20x).
+# A strongly graded mesh: spacing 0.2 by default, 0.01 at a clustering node inside (20x). The
+# sphere's surface is meshed at the same field, so it is finer on the side near the node (edges
+# down to ~0.07 there, ~0.16 on the far side: the node pulls the interpolated field down).
 tetfront: 1
 name: graded
 domain:

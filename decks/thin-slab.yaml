@@ -1,4 +1,6 @@
 # A thin domain: 5 x 1 x 0.08, thickness 1/62 of its length (a shelf sea is thinner still).
+# Its side faces are two spacings high: the surface remesher keeps the box edges exact and the
+# faces' triangles near-equilateral (min angle ~32 deg).
 tetfront: 1
 name: thin-slab
 domain:

@@ -123,10 +123,10 @@ SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& s
   report.add("shapes_rejected_operations", static_cast<double>(figures.rejected_operations));
   report.note(fmt::format("{} shape(s) meshed at the deck's spacing: {} facets (from {}), min angle {:.1f} deg, "
                           "{:.1f} % of edges within 1.5 x the spacing (mean length {:.2f} x), nodes within {:.2g} of the exact surface "
-                          "({:.2g} of the shape's size), {:.3f} s",
+                          "({:.2g} of the shape's size)",
                           figures.shapes, figures.facets, figures.facets_start, figures.min_angle_deg,
                           100.0 * figures.edges_within_1_5, figures.mean_edge_ratio, figures.max_distance_to_surface,
-                          figures.max_distance_to_surface_rel, figures.seconds));
+                          figures.max_distance_to_surface_rel));  // no timing: the report is byte-identical
   return all;
 }
 

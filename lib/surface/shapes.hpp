@@ -18,7 +18,9 @@
 //             (near-equilateral side triangles). Each cap is triangulated by concentric rings
 //             (ring i of q has max(6 i, ...) points, the outer one is the side's end ring itself)
 //             zipped together by the shorter diagonal, then improved by planar Delaunay flips.
-// Cost: O(number of facets). Limits: the spacing is uniform per shape (no sizing field).
+// Cost: O(number of facets). Limits: the spacing is uniform per shape (no sizing field); the
+// pipeline meshes shapes with mesh_shapes_sized (shapes_sized.hpp), which starts from these
+// meshes and remeshes them at the deck's sizing field on the exact surface.
 #pragma once
 
 #include <string>
