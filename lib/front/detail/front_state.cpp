@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <climits>
+#include <functional>
 #include <numeric>
 
 #include "front/detail/morton.hpp"
@@ -101,6 +102,7 @@ FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& inte
       if (a != b) facet_label[std::max(a, b)] = std::min(a, b);
     }
   std::vector<Index> label_of_root(n, kNoIndex);
+  init_blocks();
   faces.reserve(2 * n + 1024);
   // ~5.9 tets per node (measured: 5.8 on the corpus sphere and icospheres).
   tets.reserve(6 * points.size() + 64);
@@ -203,25 +205,54 @@ void FrontState::remove_face(Index face) {
   pending_free_.push_back(face);
 }
 
-void FrontState::queue(Index face) {
+void FrontState::init_blocks() {
+  for (int a = 0; a < 3; ++a) block_counts_[a] = ((grid.dims()[a] - 1) >> kBlockShift) + 1;
+  const std::size_t n = static_cast<std::size_t>(block_counts_[0]) * block_counts_[1] * block_counts_[2];
+  blocks_.resize(n);
+  block_waiting_.assign(n, 0);
+  block_key_.resize(n);
+  Box3 box;
+  box.add(Vec3{0, 0, 0});
+  box.add(Vec3{double(block_counts_[0]), double(block_counts_[1]), double(block_counts_[2])});
+  const MortonKeys morton(box);
+  for (int k = 0; k < block_counts_[2]; ++k)
+    for (int j = 0; j < block_counts_[1]; ++j)
+      for (int i = 0; i < block_counts_[0]; ++i)
+        block_key_[(static_cast<std::size_t>(k) * block_counts_[1] + j) * block_counts_[0] + i] =
+            morton.key({i + 0.5, j + 0.5, k + 0.5});
+}
+
+std::int32_t FrontState::size_class_of(Index face) const {
   const double area = face_area(face);
-  const std::int32_t size_class = area > 0.0 ? static_cast<std::int32_t>(std::floor(std::log2(area))) : INT32_MIN;
+  return area > 0.0 ? static_cast<std::int32_t>(std::floor(std::log2(area))) : INT32_MIN;
+}
+
+std::size_t FrontState::block_of(Index face) const {
+  const auto c = corners(face);
+  const Vec3 centroid = (c[0] + c[1] + c[2]) / 3.0;
+  std::size_t b = 0;
+  for (int a = 2; a >= 0; --a)
+    b = b * static_cast<std::size_t>(block_counts_[a]) +
+        static_cast<std::size_t>(grid.coordinate(centroid[a], a) >> kBlockShift);
+  return b;
+}
+
+void FrontState::queue(Index face) {
   const FrontFace& f = faces[face];
-  // A face queued when it is made (no deferral yet) has the newest serial of all: within its
-  // size class such faces come in serial order, so a FIFO bucket keeps them sorted.
   const bool fresh = f.deferrals == 0 && f.serial + 1 == next_serial_;
-  if (fresh && size_class != INT32_MIN) {
-    if (buckets_.empty()) {
-      bucket_base_ = size_class - kBuckets / 2;
-      buckets_.resize(kBuckets);
+  if (fresh) {
+    const std::size_t b = block_of(face);
+    std::vector<HeapEntry>& heap = blocks_[b].heap;
+    heap.push_back(HeapEntry{0, size_class_of(face), f.serial, face});
+    std::push_heap(heap.begin(), heap.end());
+    if (b != current_block_ && !block_waiting_[b]) {
+      block_waiting_[b] = 1;
+      waiting_blocks_.push_back({block_key_[b], b});
+      std::push_heap(waiting_blocks_.begin(), waiting_blocks_.end(), std::greater<>{});
     }
-    const std::int64_t b = std::int64_t{size_class} - bucket_base_;
-    if (b >= 0 && b < kBuckets) {
-      buckets_[static_cast<std::size_t>(b)].items.push_back({f.serial, face});
-      return;
-    }
+    return;
   }
-  heap_.push_back(HeapEntry{f.deferrals, size_class, f.serial, face});
+  heap_.push_back(HeapEntry{f.deferrals, size_class_of(face), f.serial, face});
   std::push_heap(heap_.begin(), heap_.end());
 }
 
@@ -229,40 +260,35 @@ bool FrontState::pop(Index& face) {
   free_faces_.insert(free_faces_.end(), pending_free_.begin(), pending_free_.end());
   pending_free_.clear();
   for (;;) {
-    // The earliest entry: the first of the lowest non-empty bucket, or the heap's top.
-    Bucket* bucket = nullptr;
-    std::int32_t bucket_class = 0;
-    for (std::size_t b = 0; b < buckets_.size(); ++b)
-      if (buckets_[b].head < buckets_[b].items.size()) {
-        bucket = &buckets_[b];
-        bucket_class = bucket_base_ + static_cast<std::int32_t>(b);
-        break;
-      }
-    HeapEntry e{};
-    if (bucket != nullptr) {
-      const auto [serial, id] = bucket->items[bucket->head];
-      e = HeapEntry{0, bucket_class, serial, id};
-    }
-    if (!heap_.empty() && (bucket == nullptr || e < heap_.front())) {
+    std::uint32_t serial = 0, deferrals = 0;
+    BlockQueue* block = current_block_ < blocks_.size() ? &blocks_[current_block_] : nullptr;
+    const bool block_has = block != nullptr && !block->heap.empty();
+    // Faces given back by closure (not deferred) go first; deferred ones after every fresh one.
+    if (!heap_.empty() && (heap_.front().deferrals == 0 || (!block_has && waiting_blocks_.empty()))) {
       std::pop_heap(heap_.begin(), heap_.end());
-      e = heap_.back();
+      const HeapEntry e = heap_.back();
       heap_.pop_back();
-    } else if (bucket != nullptr) {
-      if (++bucket->head == bucket->items.size()) {
-        bucket->items.clear();
-        bucket->head = 0;
-      } else if (bucket->head >= 4096 && 2 * bucket->head >= bucket->items.size()) {
-        bucket->items.erase(bucket->items.begin(), bucket->items.begin() + static_cast<std::ptrdiff_t>(bucket->head));
-        bucket->head = 0;
-      }
+      face = e.face;
+      serial = e.serial;
+      deferrals = e.deferrals;
+    } else if (block_has) {
+      std::pop_heap(block->heap.begin(), block->heap.end());
+      face = block->heap.back().face;
+      serial = block->heap.back().serial;
+      block->heap.pop_back();
+      // Worked through: give the memory back (a block is seldom visited again).
+      if (block->heap.empty()) std::vector<HeapEntry>().swap(block->heap);
+    } else if (!waiting_blocks_.empty()) {
+      std::pop_heap(waiting_blocks_.begin(), waiting_blocks_.end(), std::greater<>{});
+      current_block_ = waiting_blocks_.back().second;
+      waiting_blocks_.pop_back();
+      block_waiting_[current_block_] = 0;
+      continue;
     } else {
       return false;
     }
-    const FrontFace& f = faces[e.face];
-    if (f.alive && !f.parked && f.serial == e.serial && f.deferrals == e.deferrals) {
-      face = e.face;
-      return true;
-    }
+    const FrontFace& f = faces[face];
+    if (f.alive && !f.parked && f.serial == serial && f.deferrals == deferrals) return true;
   }
 }
 
@@ -300,9 +326,11 @@ void FrontState::remove_tet(Index t) {
   }
 }
 
-std::size_t FrontState::bucket_bytes() const {
-  std::size_t bytes = buckets_.capacity() * sizeof(Bucket);
-  for (const Bucket& b : buckets_) bytes += b.items.capacity() * sizeof(b.items[0]);
+std::size_t FrontState::queue_bytes() const {
+  std::size_t bytes = blocks_.capacity() * sizeof(BlockQueue) + block_key_.capacity() * sizeof(std::uint64_t) +
+                      waiting_blocks_.capacity() * sizeof(waiting_blocks_[0]) + block_waiting_.capacity() +
+                      heap_.capacity() * sizeof(HeapEntry);
+  for (const BlockQueue& b : blocks_) bytes += b.heap.capacity() * sizeof(HeapEntry);
   return bytes;
 }
 
@@ -324,7 +352,7 @@ std::size_t FrontState::memory_bytes() const {
   return points.capacity() * sizeof(Vec3) + (node_front_faces.capacity() + node_tets.capacity()) * sizeof(Index) +
          faces.capacity() * sizeof(FrontFace) + face_visit_.capacity() * sizeof(std::uint32_t) +
          tets.capacity() * sizeof(TetIds) + tet_label.capacity() * sizeof(Index) +
-         heap_.capacity() * sizeof(HeapEntry) + bucket_bytes() + (parked.capacity() + free_faces_.capacity() + pending_free_.capacity()) * sizeof(Index) + point_grid.memory_bytes() +
+         queue_bytes() + (parked.capacity() + free_faces_.capacity() + pending_free_.capacity()) * sizeof(Index) + point_grid.memory_bytes() +
          face_grid.memory_bytes() + table.memory_bytes();
 }
 

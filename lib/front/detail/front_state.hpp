@@ -3,10 +3,7 @@
 //
 //   points        all nodes: the surface points, then the interior nodes, then Steiner points;
 //                 within the first two groups in Morton order (external_id() gives the
-//                 caller's id), so that the nodes, grid cells and faces one step touches are
-//                 close in memory. With the input facets queued in Morton order too, the front
-//                 of 1.78M tets went from 12.8-13.3 s to 10.0-10.7 s (per tet: within a few
-//                 percent of a 222k-tet run, against +20 % before).
+//                 caller's id), so that the nodes one step touches are close in memory
 //   faces         the faces on the front, and free slots: a removed face's slot is reused by a
 //                 later face (so the array holds about the peak front, not every face ever
 //                 made: ~40 bytes per tet less). Each face carries its creation serial, which
@@ -49,11 +46,19 @@ struct FrontFace {
   std::uint8_t parked = 0;      // handed to closure (no candidate after all its deferrals)
 };
 
-// Queue order: fewer deferrals first, then the size class (area in octaves: smaller
-// first), then the face serial (older first). Within a size class the front so advances layer by
-// layer (first in, first out) instead of pushing a tentacle of slightly smaller faces into
-// the interior, which is what plain smallest-area-first does on a lattice of nodes and what
-// jams an advancing front.
+// Queue order (see FrontState's queue): every fresh face before any deferred one; fresh faces
+// block by block (8 x 8 x 8 grid cells, blocks in Morton order), and within a block by size
+// class (area in octaves: smaller first), then serial (older first). Deferred faces: fewer
+// deferrals first, then size class, then serial. Within a size class the front so advances
+// layer by layer (first in, first out) instead of pushing a tentacle of slightly smaller faces
+// into the interior, which is what plain smallest-area-first does on a lattice of nodes and
+// what jams an advancing front.
+// Why blocks: a global size-class FIFO sends consecutive steps all over the front, so at 10^6
+// tets and more every step missed the caches. Block by block (with the nodes in Morton
+// order), the front_bench sphere takes 8.7 s of CPU for 1.61M tets instead of 11.1 s, and
+// 5.43 us per tet against 5.34 us at 204k (flat; it was 6.9 against 6.7). The mesh is the
+// same (the chosen apex is the Delaunay one wherever it is valid), a plain FIFO per block
+// was faster still but left a jagged thin slab unclosed: size order inside the block stays.
 struct HeapEntry {
   std::uint32_t deferrals;
   std::int32_t size_class;
@@ -173,18 +178,26 @@ class FrontState {
 
   Index surface_points_ = 0;
   Index interior_end_ = 0;
-  // The queue: fresh faces (never deferred) in FIFO buckets by size class (O(1) push and pop,
-  // sequential memory: the binary heap's pops were a tenth of the front's cache misses), the
-  // others (deferred, unparked, or of a size class outside the buckets' window) in a heap. pop()
-  // takes the earlier of the two by HeapEntry order, so the order is the heap's alone.
-  struct Bucket {
-    std::vector<std::pair<std::uint32_t, Index>> items;  // (serial, face), serials increasing
-    std::size_t head = 0;                                // items before it are popped
+  // The queue. Fresh faces (never deferred) wait in small heaps, one per block of 8 x 8 x 8
+  // grid cells (the block of the face's centroid); the front works through one block until
+  // its heap is empty, then moves to the waiting block with the smallest Morton key. Faces
+  // given back by closure (deferrals 0, not fresh) go first, deferred ones after every fresh
+  // one, both from heap_.
+  struct BlockQueue {
+    std::vector<HeapEntry> heap;  // deferrals 0: by size class, then serial
   };
-  static constexpr int kBuckets = 64;
-  std::size_t bucket_bytes() const;
-  std::vector<Bucket> buckets_;
-  std::int32_t bucket_base_ = 0;  // size class of buckets_[0]
+  static constexpr int kBlockShift = 3;  // blocks of 2^3 cells per axis
+  void init_blocks();
+  std::size_t block_of(Index face) const;
+  std::int32_t size_class_of(Index face) const;  // floor(log2(area))
+  std::size_t queue_bytes() const;
+  std::array<int, 3> block_counts_{1, 1, 1};
+  std::vector<BlockQueue> blocks_;
+  std::vector<std::uint64_t> block_key_;  // Morton key of each block's coordinates
+  // Blocks with waiting faces, by (Morton key, block): a min-heap; a block is in it at most once.
+  std::vector<std::pair<std::uint64_t, std::size_t>> waiting_blocks_;
+  std::vector<std::uint8_t> block_waiting_;
+  std::size_t current_block_ = SIZE_MAX;  // the block being worked through (not in the heap)
   std::vector<HeapEntry> heap_;
   std::vector<Index> free_faces_;     // slots add_face may reuse
   std::vector<Index> pending_free_;   // slots freed since the last pop()

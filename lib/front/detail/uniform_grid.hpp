@@ -32,6 +32,7 @@ class UniformGrid {
   }
 
   std::size_t cell_count() const { return static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]; }
+  const std::array<int, 3>& dims() const { return n_; }
   double cell_side() const { return cell_; }
 
   int coordinate(double value, int axis) const {
