@@ -6,38 +6,14 @@
 #include "surface/check.hpp"
 #include "surface/orient.hpp"
 #include "surface/stats.hpp"
+#include "shape_specs.hpp"
 
 using namespace tetfront;
+using namespace tetfront::shape_test;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-ShapeSpec box(Vec3 lo, Vec3 hi, Tag tag = 1) {
-  ShapeSpec s;
-  s.kind = ShapeKind::Box;
-  s.min = lo;
-  s.max = hi;
-  s.tag = tag;
-  return s;
-}
-ShapeSpec sphere(Vec3 c, double r, Tag tag = 1) {
-  ShapeSpec s;
-  s.kind = ShapeKind::Sphere;
-  s.center = c;
-  s.radius = r;
-  s.tag = tag;
-  return s;
-}
-ShapeSpec cylinder(Vec3 base, Vec3 axis, double r, Tag tag = 1) {
-  ShapeSpec s;
-  s.kind = ShapeKind::Cylinder;
-  s.base = base;
-  s.axis = axis;
-  s.radius = r;
-  s.tag = tag;
-  return s;
-}
 
 // Closed, valid, one outward shell; returns its stats.
 SurfaceStats valid_single_shell(const SurfaceMesh& m, double h) {

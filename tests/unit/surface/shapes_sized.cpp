@@ -30,35 +30,14 @@
 
 #include "core/error.hpp"
 #include "remesh_support.hpp"
+#include "shape_specs.hpp"
 #include "surface/shapes_sized.hpp"
 
 using namespace tetfront;
 using namespace tetfront::remesh_test;
+using namespace tetfront::shape_test;
 
 namespace {
-
-ShapeSpec make_box(Vec3 lo, Vec3 hi) {
-  ShapeSpec s;
-  s.kind = ShapeKind::Box;
-  s.min = lo;
-  s.max = hi;
-  return s;
-}
-ShapeSpec make_sphere(Vec3 c, double r) {
-  ShapeSpec s;
-  s.kind = ShapeKind::Sphere;
-  s.center = c;
-  s.radius = r;
-  return s;
-}
-ShapeSpec make_cylinder(Vec3 base, Vec3 axis, double r) {
-  ShapeSpec s;
-  s.kind = ShapeKind::Cylinder;
-  s.base = base;
-  s.axis = axis;
-  s.radius = r;
-  return s;
-}
 
 double shape_size(const ShapeSpec& s) {
   switch (s.kind) {
@@ -228,9 +207,9 @@ double mean_edge_near(const SurfaceMesh& m, const Vec3& c, double within, bool n
   return sum / static_cast<double>(n);
 }
 
-const ShapeSpec kBox = make_box({-1.0, -0.5, 0.0}, {1.0, 0.5, 0.6});
-const ShapeSpec kSphere = make_sphere({0.2, -0.1, 0.3}, 0.8);
-const ShapeSpec kCylinder = make_cylinder({0.1, 0.0, -0.2}, {0.3, -0.2, 1.2}, 0.45);
+const ShapeSpec kBox = box({-1.0, -0.5, 0.0}, {1.0, 0.5, 0.6});
+const ShapeSpec kSphere = sphere({0.2, -0.1, 0.3}, 0.8);
+const ShapeSpec kCylinder = cylinder({0.1, 0.0, -0.2}, {0.3, -0.2, 1.2}, 0.45);
 
 }  // namespace
 
@@ -287,17 +266,14 @@ TEST_CASE("mesh_shape_sized: same input twice, same mesh", "[surface][shapes]") 
 }
 
 TEST_CASE("mesh_shapes_sized: a box with a sphere and a cylinder inside gives two cavities", "[surface][shapes]") {
-  ShapeSpec box = make_box({-1, -1, -1}, {1, 1, 1});
-  box.tag = 1;
-  box.name = "walls";
-  ShapeSpec ball = make_sphere({-0.45, 0, 0}, 0.35);
-  ball.tag = 2;
+  ShapeSpec walls = box({-1, -1, -1}, {1, 1, 1});
+  walls.name = "walls";
+  ShapeSpec ball = sphere({-0.45, 0, 0}, 0.35, 2);
   ball.spacing = 0.06;
-  ShapeSpec post = make_cylinder({0.45, 0, -0.5}, {0, 0, 1}, 0.3);
-  post.tag = 2;
+  ShapeSpec post = cylinder({0.45, 0, -0.5}, {0, 0, 1}, 0.3, 2);
   post.name = "obstacle";
   ShapeMeshReport report;
-  const SurfaceMesh all = mesh_shapes_sized({box, ball, post}, [](const Vec3&) { return 0.12; }, ShapeMeshOptions{}, report);
+  const SurfaceMesh all = mesh_shapes_sized({walls, ball, post}, [](const Vec3&) { return 0.12; }, ShapeMeshOptions{}, report);
   INFO("facets " << report.facets << " min angle " << report.min_angle_deg << " within " << report.edges_within_1_5
                  << " distance " << report.max_distance_to_surface);
   CHECK(report.shapes == 3);
