@@ -15,7 +15,7 @@ namespace {
 
 // Tag ids of the output: top, bottom, then every plan segment tag by name.
 struct SurfaceTags {
-  Tag top = 1, bottom = 2;
+  Tag top = kTopTag, bottom = kBottomTag;
   std::map<Tag, Tag> of_plan;  // plan tag -> surface tag
   TagNames names;
 

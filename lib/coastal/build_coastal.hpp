@@ -58,8 +58,15 @@ struct CoastalSurfaceOptions {
 // Target spacing at a point in the stretched space (x, y, z x vertical_scale).
 using SpacingAt = std::function<double(const Vec3&)>;
 
+// Tag ids of the top and bottom facets (SurfaceTags in build_coastal.cpp).
+inline constexpr Tag kTopTag = 1, kBottomTag = 2;
+
 // The surface in true coordinates. Tags: 1 = top, 2 = bottom, then the plan's segment tags in
 // increasing order of their plan ids (a segment tag named like top or bottom joins it).
+// Facet order (a contract: the seabed remeshing finds the seabed by it): the plan's triangles at
+// the top (plan.triangles.size() facets, in plan order), then the same at the bottom (as many,
+// same order), then the walls; points: the top nodes (plan order), the bottom nodes, the walls'
+// layer nodes.
 // Figures: seabed nodes without data (they take free_surface - min_depth), nodes raised to
 // min_depth, wall layers min/max, wall triangles, and the walls' shape in the stretched space
 // (where the volume is meshed): "wall min angle deg", "wall edges within 1.5 of spacing" (the

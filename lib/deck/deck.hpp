@@ -91,6 +91,10 @@ struct CoastalOptions {
   // sizing.growth away from shallow water), so that the shore's walls and the shallow water get
   // triangles and tets of sane shape; 0 = no depth limit. Dimensionless, [0, 100].
   double depth_spacing_ratio = 1.5;
+  // The seabed remeshed in the meshing space (z x vertical_scale) at the plan's spacing, its
+  // nodes exactly on the bed, so that a steep bed keeps well-shaped triangles; false = the plan
+  // triangles lifted onto the bed as they are (pipeline/seabed_remesh.hpp).
+  bool remesh_seabed = true;
   std::string top_tag = "free_surface";  // tag of the free-surface faces
   std::string bottom_tag = "seabed";     // tag of the seabed faces
   DeckMark where;

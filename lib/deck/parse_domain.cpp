@@ -100,6 +100,7 @@ CoastalOptions parse_coastal(const Reader& reader, const Section& coastal) {
   if (auto e = coastal.find("free_surface")) options.free_surface = reader.number(*e);
   options.min_depth = reader.number(coastal.require("min_depth"));
   if (auto e = coastal.find("depth_spacing_ratio")) options.depth_spacing_ratio = reader.number(*e);
+  if (auto e = coastal.find("remesh_seabed")) options.remesh_seabed = reader.boolean(*e);
   if (auto e = coastal.find("tags")) {
     const Section tags = reader.section(*e);
     if (auto top = tags.find("top")) options.top_tag = reader.tag(*top);

@@ -85,6 +85,8 @@ const KeyInfo kSchema[] = {
    "the seabed lies at least this far below the free surface, so the shore is a wall"},
   {"domain.coastal.depth_spacing_ratio", Number, "-", "1.5", closed(0, 100), "",
    "the spacing is at most this x the water depth x vertical_scale, graded by sizing.growth (walls and shallow water get well-shaped triangles); 0 = no depth limit"},
+  {"domain.coastal.remesh_seabed", Boolean, "-", "true", any(), "",
+   "remesh the seabed in the meshing space (z x vertical_scale) at the plan's spacing, nodes exactly on the bed, so that a steep bed keeps well-shaped triangles; false = the plan triangles lifted onto the bed"},
   {"domain.coastal.tags", Map, "-", "see top, bottom", any(), "",
    "tags of the horizontal faces; lateral faces take their outline segment's tag"},
   {"domain.coastal.tags.top", Tag, "-", "free_surface", any(), "", "tag of the free-surface faces"},

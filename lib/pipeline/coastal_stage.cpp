@@ -11,6 +11,7 @@
 #include "coastal/build_coastal.hpp"
 #include "coastal/read_outline.hpp"
 #include "coastal/shoreline.hpp"
+#include "pipeline/seabed_remesh.hpp"
 #include "pipeline/sizing_inputs.hpp"
 #include "plan/arrange.hpp"
 #include "plan/mesh_plan.hpp"
@@ -144,7 +145,16 @@ SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& b
   options.top_tag = coastal.top_tag;
   options.bottom_tag = coastal.bottom_tag;
   const coastal::SpacingAt spacing = [&sizing](const Vec3& p) { return sizing.at(p); };
-  return coastal::build_coastal_surface(plan, bathymetry, spacing, options, report);
+  SurfaceMesh surface = coastal::build_coastal_surface(plan, bathymetry, spacing, options, report);
+  if (!coastal.remesh_seabed) return surface;
+  // The seabed is the build's second block of plan triangles (build_coastal.hpp), remeshed in
+  // the meshing space at the plan's spacing, its nodes exactly on the bed.
+  SeabedRemeshOptions seabed;
+  seabed.free_surface = coastal.free_surface;
+  seabed.min_depth = coastal.min_depth;
+  seabed.vertical_scale = vertical_scale;
+  return remesh_seabed(surface, plan.triangles.size(), plan.triangles.size(), coastal::kBottomTag, bathymetry,
+                       spacing, seabed, report);
 }
 
 }  // namespace tetfront::stages

@@ -46,6 +46,8 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
        [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).free_surface); }},
       {"domain.coastal.depth_spacing_ratio",
        [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).depth_spacing_ratio); }},
+      {"domain.coastal.remesh_seabed",
+       [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).remesh_seabed); }},
       {"domain.vertical_scale", [](const Deck& d, const Deck&) { return text(d.domain.vertical_scale); }},
       {"domain.remesh.feature_angle", [](const Deck& d, const Deck&) { return text(d.domain.remesh.feature_angle_deg); }},
       {"domain.coastal.outline.tag",
@@ -220,6 +222,23 @@ TEST_CASE("parse_deck: domain.coastal.depth_spacing_ratio, its default, 0 = off 
   const InputError unknown = tetfront::test::parse_error(misspelt);
   CHECK(unknown.message().find("depth_spacing_raito") != std::string::npos);
   CHECK(unknown.hint().find("depth_spacing_ratio") != std::string::npos);
+}
+
+TEST_CASE("parse_deck: domain.coastal.remesh_seabed, its default, a boolean, misspellings", "[deck]") {
+  const auto with = [](const std::string& line) {
+    std::string yaml = kMinimalCoastal;
+    const std::string key = "    min_depth: 2\n";
+    return yaml.replace(yaml.find(key), key.size(), key + line);
+  };
+  CHECK(std::get<CoastalOptions>(parse_text(kMinimalCoastal).domain.source).remesh_seabed);
+  CHECK_FALSE(std::get<CoastalOptions>(parse_text(with("    remesh_seabed: false\n")).domain.source).remesh_seabed);
+  CHECK(std::get<CoastalOptions>(parse_text(with("    remesh_seabed: true\n")).domain.source).remesh_seabed);
+  const InputError not_boolean = tetfront::test::parse_error(with("    remesh_seabed: sometimes\n"));
+  CHECK(not_boolean.message().find("domain.coastal.remesh_seabed") != std::string::npos);
+  CHECK(not_boolean.where().line == 7);
+  const InputError unknown = tetfront::test::parse_error(with("    remesh_seabd: false\n"));
+  CHECK(unknown.message().find("remesh_seabd") != std::string::npos);
+  CHECK(unknown.hint().find("remesh_seabed") != std::string::npos);
 }
 
 TEST_CASE("parse_deck: ranges inside list items", "[deck]") {

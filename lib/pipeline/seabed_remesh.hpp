@@ -1,0 +1,98 @@
+// The seabed of a coastal surface remeshed in the meshing space (deck: domain.coastal.
+// remesh_seabed), so that its triangles are well shaped where the volume is meshed.
+//
+// Why: build_coastal_surface lifts the plan triangles onto the bed, and the volume is meshed
+// with z x S. A plan triangle of size s on a bed of slope m (in the stretched space) is
+// stretched by sqrt(1 + m^2) across the slope; islands that fall 17 m within a 20 m cell at
+// S = 4 (m ~ 3.4) left 10.9 deg triangles on the archipelago deck. No isotropic plan fixes that.
+//
+// Algorithm: the surface is stretched (z x S, exact: S is a power of two), the seabed facets
+// (build_coastal_surface's bottom facets, identified by their place in its output, not by tag:
+// a wall segment may share the bottom's tag) get a tag of their own, and surface::remesh_surface
+// remeshes only them (RemeshRegion by that tag), keeping every other facet bit for bit and the
+// border edges with the walls, at the plan's spacing evaluated at the stretched point. Nodes are
+// placed by an exact projector (RemeshOptions::exact): vertical, (x, y) kept and
+// z = S x (free_surface - water_depth(x, y)), the very function and min_depth rule the build
+// uses at its seabed nodes, so that every node lies exactly where the build would have put a
+// seabed node at its (x, y). Vertical rather than closest-point: the bed is a height field,
+// vertical projection is exact, O(1), deterministic and never leaves the bed's domain of
+// definition; the remesher's moves are tangential and short (within a spacing), so the vertical
+// step is small where the bed is not a cliff, and the remesher's normal guard refuses a node
+// that would fold a triangle. The feature angle is high (see SeabedRemeshOptions): with an
+// exact projector the bed needs no creases to keep its shape, and on a steep bed the
+// "creases" between sampled facets are artefacts of the sampling, which would pin the nodes to
+// the old plan edges. The result is mapped back to true coordinates (divided by S, exact) and
+// its seabed nodes get z = free_surface - water_depth(x, y) afresh (the same value).
+//
+// Cost: that of the remesher on the whole surface (analysis and locator over all facets, the
+// passes over the seabed only), O(F) per iteration; a few tenths of a second per 10k facets.
+// Limits: the walls' bottom edges are kept, so the seabed triangles along the shore keep the
+// border's edges (the wall slope limit keeps those near the spacing); the bed between nodes is
+// still the chord of the bilinear bathymetry.
+#pragma once
+
+#include <cstddef>
+
+#include "coastal/bathymetry.hpp"
+#include "core/stage_report.hpp"
+#include "mesh/surface_mesh.hpp"
+#include "surface/remesh.hpp"
+
+namespace tetfront::stages {
+
+struct SeabedRemeshOptions {
+  double free_surface = 0.0;   // z of the still water level (true units)
+  double min_depth = 1.0;      // > 0; the build's: the seabed lies at least this deep
+  // The meshing space's z factor; a power of two (exact_vertical_scale), so that stretching and
+  // mapping back are exact.
+  double vertical_scale = 1.0;
+  // Dihedral angle above which an edge between seabed facets is a crease the remesher keeps.
+  // The bed is a height field placed exactly by the projector: creases are sampling artefacts.
+  // 80 deg keeps only a real step (a fall steeper than ~80 deg against its neighbour); lower
+  // values pinned nodes to the old plan edges along the islands' shelves. (0, 180).
+  double feature_angle_deg = 80.0;
+  // The remesher's small-angle clean-up target (RemeshOptions::min_angle_target_deg), [0, 35].
+  double min_angle_target_deg = 30.0;
+  // The remesher's fold guard (RemeshOptions::max_normal_change_deg) of the second attempt,
+  // when the first (the remesher's default, 60) makes the surface cross itself. (0, 90].
+  double retry_normal_change_deg = 30.0;
+};
+
+struct SeabedRemeshFigures {
+  std::size_t facets_in = 0, facets_out = 0;
+  double min_angle_deg_before = 180.0, min_angle_deg_after = 180.0;  // seabed, meshing space
+  // The seabed's distinct edges within [1/1.5, 1.5] x the spacing at their midpoint (meshing
+  // space), before and after.
+  double edges_within_1_5_before = 0.0, edges_within_1_5 = 0.0;
+  // The whole surface's distinct edges within [1/1.5, 1.5] x the spacing at their midpoint
+  // (meshing space), before and after.
+  double surface_edges_within_1_5_before = 0.0, surface_edges_within_1_5 = 0.0;
+  std::size_t creases = 0;        // edges between two input seabed facets over feature_angle_deg
+  std::size_t rejected_operations = 0;  // refused by the remesher's guards (last attempt)
+  std::size_t attempts = 0;             // remesher runs: 1, or 2 when the first folded
+  // Seabed facets not clockwise in plan (last attempt): chords of a steep bed tipped past the
+  // vertical, their nodes on the bed; allowed while the surface does not cross itself.
+  std::size_t folds = 0;
+  std::size_t crossing_pairs = 0;       // facet pairs that cross (last attempt; 0 when accepted)
+  bool kept_plan = false;               // both attempts crossed: the input seabed is returned
+};
+
+// The seabed facets are surface.triangles[first_facet, first_facet + facet_count) (the
+// bottom block of build_coastal_surface); `surface` in true coordinates, welded, closed,
+// oriented. `spacing` is the target edge length at a point of the meshing space. Returns the
+// surface in true coordinates with the seabed remeshed (tagged `bottom_tag`) and every other
+// facet and node unchanged; the output order is the remesher's (kept facets in their order).
+// Figures go to `report` with the prefix "seabed_remesh_". When the remeshed surface crosses
+// itself with both fold guards (exact test), the input surface is returned unchanged, with a warning
+// (figure seabed_remesh_kept_plan). Throws std::invalid_argument when vertical_scale is not a
+// power of two or the facet range is out of the surface, InputError for bad remesher options.
+SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,
+                          Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,
+                          const SeabedRemeshOptions& options, StageReport& report,
+                          SeabedRemeshFigures* figures = nullptr);
+
+// The true z of the seabed at (x, y), as build_coastal_surface puts its seabed nodes before the
+// wall slope limit: free_surface - water_depth(x, y).
+double seabed_z(const coastal::Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
+
+}  // namespace tetfront::stages
