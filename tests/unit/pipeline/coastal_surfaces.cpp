@@ -28,8 +28,11 @@ struct Built {
   double min_depth = 0.0;  // the deck's
 };
 
-Built build(const std::string& deck_path) {
-  const deck::Deck deck = deck::load_deck(deck_path);
+// The deck's surface (remesh_seabed as given: the default, on), or with the seabed as the plan
+// lifted onto the bed (remesh_seabed false).
+Built build(const std::string& deck_path, bool lifted_seabed = false) {
+  deck::Deck deck = deck::load_deck(deck_path);
+  if (lifted_seabed) std::get<deck::CoastalOptions>(deck.domain.source).remesh_seabed = false;
   StageReport surface_report, order_report;
   const double scale = exact_vertical_scale(deck.domain.vertical_scale);
   Built built{stages::surface_stage(deck, scale, surface_report), {},
@@ -91,10 +94,14 @@ TEST_CASE("coastal deck bay: a shoreline with two islands, volume from the grid"
   CHECK(tag_names_used(bay.domain.surface) == std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
   const double expected = water_in_cells(*bay.domain.bathymetry, bay.min_depth);
   const double volume = enclosed_volume(bay.ordered);
-  INFO("surface " << volume << " grid " << expected);
+  const double lifted = enclosed_volume(build(TETFRONT_SOURCE_DIR "/decks/bay.yaml", true).ordered);
+  INFO("surface " << volume << " (seabed lifted: " << lifted << ") grid " << expected);
   // The plan follows the shoreline through the cells it cuts, and samples the seabed at nodes
   // 50-150 m apart over 25 m cells: a few per cent.
   CHECK(volume == Approx(expected).epsilon(0.03));
+  // The seabed remeshed in the meshing space samples the same bed: no worse than the lifted
+  // plan's by more than half a per cent.
+  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
 }
 
 TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sampling", "[pipeline][coastal]") {
@@ -115,11 +122,13 @@ TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sam
     for (double x = lo_x + 0.5 * step; x < hi_x; x += step)
       if (inside(ring, x, y)) expected += step * step * coastal::water_depth(*river.domain.bathymetry, x, y, 0.0, river.min_depth);
   const double volume = enclosed_volume(river.ordered);
-  INFO("surface " << volume << " sampled " << expected);
+  const double lifted = enclosed_volume(build(TETFRONT_SOURCE_DIR "/decks/river.yaml", true).ordered);
+  INFO("surface " << volume << " (seabed lifted: " << lifted << ") sampled " << expected);
   // The bed is parabolic across the channel and the seabed linear between nodes 30 m apart, so
   // the surface holds less than the sampled bed: 1.9 % when this test was written.
   CHECK(volume < expected);
   CHECK(volume == Approx(expected).epsilon(0.03));
+  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
 }
 
 TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA land", "[pipeline][coastal]") {
@@ -133,8 +142,10 @@ TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA la
         std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
   const double expected = water_in_cells(*archipelago.domain.bathymetry, archipelago.min_depth);
   const double volume = enclosed_volume(archipelago.ordered);
-  INFO("surface " << volume << " grid " << expected);
+  const double lifted = enclosed_volume(build(TETFRONT_SOURCE_DIR "/decks/archipelago.yaml", true).ordered);
+  INFO("surface " << volume << " (seabed lifted: " << lifted << ") grid " << expected);
   CHECK(volume == Approx(expected).epsilon(0.03));
+  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
 }
 
 namespace {
