@@ -14,6 +14,9 @@ domain:
       shoreline: {min_island_area: 2000}
     free_surface: 0.0
     min_depth: 1.5
+    # remesh_seabed (default true): the islands' shores fall ~17 m within a 20 m cell, a slope
+    # of ~3.4 at z x 4; the plan lifted onto the bed had 10.8 deg there, the seabed remeshed in
+    # the meshing space (nodes on the bed) 30.0, and the front closes without a regeneration.
   vertical_scale: 4          # 18 m deep, 4 km wide
 
 sizing:

@@ -16,6 +16,8 @@ domain:
     free_surface: 0.0
     min_depth: 2.0           # the shoreline is a 2 m wall, not a zero-thickness edge
     tags: {top: free_surface, bottom: seabed}
+    # remesh_seabed (default true): the seabed is remeshed in the meshing space (z x 8), nodes
+    # on the bed; the plan lifted onto the bed had 23.6 deg there, now 30.7 (docs/coastal.md).
   vertical_scale: 8          # 30 m deep, 4 km wide: mesh with z x 8, write true coordinates
 
 sizing:
