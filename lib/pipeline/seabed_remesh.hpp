@@ -4,7 +4,7 @@
 // Why: build_coastal_surface lifts the plan triangles onto the bed, and the volume is meshed
 // with z x S. A plan triangle of size s on a bed of slope m (in the stretched space) is
 // stretched by sqrt(1 + m^2) across the slope; islands that fall 17 m within a 20 m cell at
-// S = 4 (m ~ 3.4) left 10.9 deg triangles on the archipelago deck. No isotropic plan fixes that.
+// S = 4 (m ~ 3.4) left 10.8 deg triangles on the archipelago deck. No isotropic plan fixes that.
 //
 // Algorithm: the surface is stretched (z x S, exact: S is a power of two), the seabed facets
 // (build_coastal_surface's bottom facets, identified by their place in its output, not by tag:
@@ -24,8 +24,13 @@
 // the old plan edges. The result is mapped back to true coordinates (divided by S, exact) and
 // its seabed nodes get z = free_surface - water_depth(x, y) afresh (the same value).
 //
+// Check: on a cliff a facet can tip past the vertical within the remesher's normal guard (an
+// overhanging chord, its nodes still on the bed); the exact intersection test (check.hpp)
+// decides whether the surface crosses itself; if so the remeshing is run again with a stricter
+// guard, and if that crosses too the lifted plan is kept, with a warning.
 // Cost: that of the remesher on the whole surface (analysis and locator over all facets, the
-// passes over the seabed only), O(F) per iteration; a few tenths of a second per 10k facets.
+// passes over the seabed only), O(F) per iteration, plus one intersection test per attempt:
+// 0.4 s for the bay's 18.8k facets, 1.2 s for the archipelago's 52k (Release).
 // Limits: the walls' bottom edges are kept, so the seabed triangles along the shore keep the
 // border's edges (the wall slope limit keeps those near the spacing); the bed between nodes is
 // still the chord of the bilinear bathymetry.
