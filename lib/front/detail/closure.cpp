@@ -14,6 +14,8 @@ constexpr std::uint8_t kAbandoned = 2;
 // A pocket larger than this is not fanned (its kernel is then almost surely empty, and the
 // checks would cost O(pocket^2)).
 constexpr std::size_t kMaxPocket = 4096;
+// Partial fans tried per gap (each adds a Steiner point and at least one tet).
+constexpr int kMaxPartialFans = 64;
 }  // namespace
 
 Vec3 Closer::relax_into_kernel(Vec3 start, const std::vector<Index>& faces, double margin) const {
@@ -153,8 +155,19 @@ bool Closer::close_gap(Index seed) {
     if (radius >= max_radius) break;
     radius = std::min(max_radius, radius * growth);
   }
-  // Leave the gap re-advanced (no tets lost), then report it.
+  // 4. Partial fans: a Steiner point that sees part of the pocket fills what it sees, and the
+  // front re-advances the rest with the new point as a candidate, until the gap is closed or
+  // a point finds nothing to fill.
   advance_queue_();
+  for (int fan = 0; fan < kMaxPartialFans; ++fan) {
+    const Index near = nearest_parked(centre, max_radius + h);
+    if (near == kNoIndex) return true;
+    pocket_of(near, pocket);
+    if (!fill_partial_fan(pocket)) break;
+    unpark_near(centre, max_radius + h);
+    advance_queue_();
+  }
+  // Leave the gap re-advanced (no tets lost), then report it.
   return false;
 }
 
@@ -464,6 +477,62 @@ bool Closer::fill_with_steiner(const std::vector<Index>& pocket) {
       const TriangleIds v = s_.faces[f].v;
       s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
       ++s_.counters.steiner_fan_tets;
+    }
+    ++s_.counters.steiner_points;
+    return true;
+  }
+  return false;
+}
+
+bool Closer::fill_partial_fan(const std::vector<Index>& pocket) {
+  // Positions: the pocket's vertex centroid, its relaxations towards the kernel, and points
+  // just inside each face; the one that strictly sees the most pocket faces is tried first.
+  Vec3 sum{};
+  double size = 0.0;
+  for (Index f : pocket) {
+    for (Index v : s_.faces[f].v) sum += s_.points[v];
+    size = std::max(size, s_.face_mean_edge(f));
+  }
+  const Vec3 middle = sum / static_cast<double>(3 * pocket.size());
+  std::vector<Vec3> tries{middle};
+  for (double margin : {0.1, 0.01}) tries.push_back(relax_into_kernel(middle, pocket, margin * size));
+  for (std::size_t k = 0; k < pocket.size() && k < 64; ++k) {
+    const auto c = s_.corners(pocket[k]);
+    const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
+    const double nn = norm(n);
+    if (!(nn > 0.0)) continue;
+    const double edge = s_.face_mean_edge(pocket[k]);
+    for (double height : {0.5, 0.2}) tries.push_back(centroid(pocket[k]) - (height * edge / nn) * n);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> ranked;  // (-faces seen, try)
+  for (std::size_t t = 0; t < tries.size(); ++t) {
+    std::size_t seen = 0;
+    for (Index f : pocket) {
+      const auto c = s_.corners(f);
+      seen += orient3d(c[0], c[1], c[2], tries[t]) == Orientation::Negative;
+    }
+    if (seen > 0) ranked.push_back({pocket.size() - seen, t});
+  }
+  std::sort(ranked.begin(), ranked.end());
+  for (std::size_t r = 0; r < ranked.size() && r < 16; ++r) {
+    const Vec3 p = tries[ranked[r].second];
+    const Index id = s_.add_steiner_point(p);
+    std::size_t made = 0;
+    for (Index f : pocket) {
+      if (!s_.faces[f].alive) continue;
+      const auto c = s_.corners(f);
+      if (orient3d(c[0], c[1], c[2], p) != Orientation::Negative) continue;
+      // Each tet is checked against the front as it now stands (the fan's own faces included),
+      // so the tets of one fan never overlap each other either.
+      if (advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) != Verdict::Valid) continue;
+      const TriangleIds v = s_.faces[f].v;
+      s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
+      ++s_.counters.steiner_fan_tets;
+      ++made;
+    }
+    if (made == 0) {
+      s_.drop_last_steiner_point();
+      continue;
     }
     ++s_.counters.steiner_points;
     return true;

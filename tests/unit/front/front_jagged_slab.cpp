@@ -87,6 +87,26 @@ std::vector<Vec3> slab_nodes(const SurfaceMesh& s, int n, double cell, double h)
   return nodes;
 }
 
+// A closed slab mesh: valid, with bounded regeneration and its Steiner points strictly inside.
+void check_closed_slab(const FrontResult& r, const SurfaceMesh& s, const StageReport& report, double side) {
+  const CheckedMesh check = check_front_output(r, s);
+  INFO(check.problems);
+  REQUIRE(check.valid);
+  // Bounded closure: a few small regenerations, never more tets dug out than the mesh holds.
+  const double tets = static_cast<double>(r.mesh.tets.size());
+  CHECK(report.figure("gap_regenerations") <= 10.0);
+  CHECK(report.figure("regeneration_tets_removed") <= tets);
+  CHECK(report.figure("regeneration_tets_removed") <= report.figure("gap_regenerations") * tets);
+  // Steiner points (after the surface points and the nodes used) strictly inside the slab's
+  // box, under its top: never on the walls or the free surface.
+  for (std::size_t p = s.points.size() + static_cast<std::size_t>(report.figure("interior_nodes_used"));
+       p < r.mesh.points.size(); ++p) {
+    const Vec3& x = r.mesh.points[p];
+    CHECK((x.x > 0.0 && x.x < side && x.y > 0.0 && x.y < side && x.z < 0.0));
+  }
+  CHECK(report.figure("steiner_points") == static_cast<double>(r.steiner_points));
+}
+
 }  // namespace
 
 TEST_CASE("run_front: a thin slab with a jagged steep seabed closes with bounded regeneration", "[front]") {
@@ -103,29 +123,27 @@ TEST_CASE("run_front: a thin slab with a jagged steep seabed closes with bounded
   // The ordinary front does leave gaps here: this is the case closure is for.
   CHECK(report.figure("parked_faces") > 0.0);
   REQUIRE(r.status == FrontStatus::Closed);
-  const CheckedMesh check = check_front_output(r, s);
-  INFO(check.problems);
-  REQUIRE(check.valid);
-  // Bounded closure: a few small regenerations, never more tets dug out than the mesh holds.
-  const double tets = static_cast<double>(r.mesh.tets.size());
-  CHECK(report.figure("gap_regenerations") <= 10.0);
-  CHECK(report.figure("regeneration_tets_removed") <= tets);
-  CHECK(report.figure("regeneration_tets_removed") <= report.figure("gap_regenerations") * tets);
-  // Steiner points (after the surface points and the nodes used) strictly inside the slab's
-  // box, under its top: never on the walls or the free surface.
-  const double side = n * cell;
-  for (std::size_t p = s.points.size() + static_cast<std::size_t>(report.figure("interior_nodes_used"));
-       p < r.mesh.points.size(); ++p) {
-    const Vec3& x = r.mesh.points[p];
-    CHECK((x.x > 0.0 && x.x < side && x.y > 0.0 && x.y < side && x.z < 0.0));
+  check_closed_slab(r, s, report, n * cell);
+}
+
+TEST_CASE("run_front: partial Steiner fans close jagged slabs whose pockets no single point sees", "[front]") {
+  // Seeds whose last pockets are neither fillable by one Steiner fan nor by digging: before
+  // the partial fans they were left unclosed (so were 24 of 60 seeds, 13 now).
+  for (std::uint32_t seed : {36u, 38u, 47u}) {
+    INFO("seed " << seed);
+    const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
+    StageReport report;
+    const FrontResult r = run_simple(s, slab_nodes(s, 10, 15.0, 15.0), 15.0, &report);
+    REQUIRE(r.status == FrontStatus::Closed);
+    CHECK(report.figure("steiner_points") >= 2.0);
+    check_closed_slab(r, s, report, 10 * 15.0);
   }
-  CHECK(report.figure("steiner_points") == static_cast<double>(r.steiner_points));
 }
 
 TEST_CASE("run_front: closure of jagged slabs ends fast, closed or with the regions named", "[front]") {
   // Seeds where the pockets are not all fillable: whatever the outcome, the work is bounded by
   // the budget (max(4096, 0.25 x tets) dug out) and a failure names its regions.
-  for (std::uint32_t seed : {4u, 5u}) {
+  for (std::uint32_t seed : {8u, 13u}) {
     const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
     StageReport report;
     const FrontResult r = run_simple(s, slab_nodes(s, 10, 15.0, 15.0), 15.0, &report);
