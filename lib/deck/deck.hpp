@@ -58,7 +58,7 @@ struct CylinderShape {
 struct ShapeSpec {
   std::variant<BoxShape, SphereShape, CylinderShape> geometry;
   std::string tag;                // boundary tag of its faces; required
-  std::optional<double> spacing;  // length > 0; triangle size on its surface; default sizing.default
+  std::optional<double> spacing;  // length > 0; largest edge on its surface; default sizing.default
   DeckMark where;
 };
 

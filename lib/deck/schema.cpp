@@ -52,7 +52,7 @@ const KeyInfo kSchema[] = {
   {"domain.shapes[].tag", Tag, "-", "required", any(), "",
    "boundary tag of the shape's faces in the output"},
   {"domain.shapes[].spacing", Number, "length", "sizing.default", positive(), "",
-   "edge length of the triangles on this shape's surface"},
+   "largest edge length on this shape's surface (the deck's sizing field, which may be finer, applies under it)"},
   {"domain.surfaces", ListOfMaps, "-", "none", any(), "",
    "closed triangulated surfaces (STL, OBJ, OFF, PLY, .mesh, .msh); inner shells are cavities"},
   {"domain.surfaces[].file", File, "-", "required", any(), "",
