@@ -144,16 +144,14 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   RemeshOptions remesh;
   remesh.feature_angle_deg = options.feature_angle_deg;
   remesh.min_angle_target_deg = options.min_angle_target_deg;
+  remesh.keep_normal_z_sign = true;  // the bed stays a graph z(x, y): no facet tips past vertical
   remesh.exact.onto_surface = [&onto_bed](Index, const Vec3& q) { return onto_bed(q); };
   remesh.exact.onto_feature = [&onto_bed](Index, Index, const Vec3& q) { return onto_bed(q); };
   RemeshRegion region;
   region.tags = {seabed_only};
 
-  // The remesher's fold guard compares normals, and on a steep bed (normals near horizontal) a
-  // turn within the guard can tip a facet past the vertical: an overhanging chord of the bed
-  // (its nodes still on the bed), harmless unless it makes the surface cross itself. The exact
-  // intersection test decides (the order stage runs it again on the whole surface); on a
-  // crossing a stricter guard is tried, then the lifted plan is kept.
+  // The exact intersection test checks each attempt (the order stage runs it again on the
+  // whole surface); on a crossing a stricter guard is tried, then the lifted plan is kept.
   SurfaceMesh out;
   for (const double guard : {remesh.max_normal_change_deg, options.retry_normal_change_deg}) {
     ++f.attempts;

@@ -24,10 +24,11 @@
 // the old plan edges. The result is mapped back to true coordinates (divided by S, exact) and
 // its seabed nodes get z = free_surface - water_depth(x, y) afresh (the same value).
 //
-// Check: on a cliff a facet can tip past the vertical within the remesher's normal guard (an
-// overhanging chord, its nodes still on the bed); the exact intersection test (check.hpp)
-// decides whether the surface crosses itself; if so the remeshing is run again with a stricter
-// guard, and if that crosses too the lifted plan is kept, with a warning.
+// Height field: the remesher runs with keep_normal_z_sign, so no facet tips past the vertical
+// on a cliff (an overhanging chord: 1 on the river, 9 on the archipelago without it).
+// Check: the exact intersection test (check.hpp) decides whether the surface crosses itself;
+// if so the remeshing is run again with a stricter guard, and if that crosses too the lifted
+// plan is kept, with a warning.
 // Cost: that of the remesher on the whole surface (analysis and locator over all facets, the
 // passes over the seabed only), O(F) per iteration, plus one intersection test per attempt:
 // 0.4 s for the bay's 18.8k facets, 1.2 s for the archipelago's 52k (Release).
@@ -76,7 +77,8 @@ struct SeabedRemeshFigures {
   std::size_t rejected_operations = 0;  // refused by the remesher's guards (last attempt)
   std::size_t attempts = 0;             // remesher runs: 1, or 2 when the first folded
   // Seabed facets not clockwise in plan (last attempt): chords of a steep bed tipped past the
-  // vertical, their nodes on the bed; allowed while the surface does not cross itself.
+  // vertical. The remesher's keep_normal_z_sign guard refuses them, so this is 0 unless the
+  // input plan itself had one.
   std::size_t folds = 0;
   std::size_t crossing_pairs = 0;       // facet pairs that cross (last attempt; 0 when accepted)
   bool kept_plan = false;               // both attempts crossed: the input seabed is returned

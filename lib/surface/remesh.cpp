@@ -146,7 +146,7 @@ SurfaceMesh remesh_surface(const SurfaceMesh& surface, const SurfaceSpacing& spa
   detail::RemeshLocator locator(surface, features);
   RemeshMesh mesh = initial_mesh(surface, features, region);
   detail::RemeshContext ctx{mesh,   locator,  bezier, spacing, std::cos(options.max_normal_change_deg * kPi / 180.0),
-                            report, features, options.exact};
+                            report, features, options.exact,  options.keep_normal_z_sign};
 
   for (int it = 0; it < options.iterations; ++it) {
     detail::split_long_edges(ctx);

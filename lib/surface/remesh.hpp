@@ -102,6 +102,10 @@ struct RemeshOptions {
   double max_normal_change_deg = 60.0;
   // true: nodes lie on the PN-triangle surface; false: on the flat input facets (for comparison).
   bool smooth_geometry = true;
+  // Height fields (a seabed): a triangle created by an operation must have the sign of the z
+  // component of the normal of the triangle(s) it replaces, so that no facet tips past the
+  // vertical and the surface stays a graph over its plan. Default false.
+  bool keep_normal_z_sign = false;
   // Clean-up after the final rounds: a facet with a smaller angle (degrees) gets its corners moved
   // by a compass search on the smallest angle around them, else the edge collapse that raises it
   // most (if any does), then angle flips; up to 3 times. Default 0 = off, range [0, 35].

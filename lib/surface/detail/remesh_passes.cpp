@@ -24,11 +24,13 @@ double shape(const Vec3& a, const Vec3& b, const Vec3& c) {
   return edges2 > 0.0 ? 2.0 * std::sqrt(3.0) * norm(cross(b - a, c - a)) / edges2 : 0.0;
 }
 
-// A triangle replacing one of unit normal `old_normal` is acceptable: not degenerate and turned
-// by less than the guard angle.
+// A triangle replacing one of unit normal `old_normal` is acceptable: not degenerate, turned
+// by less than the guard angle and, for a height field, facing up or down as before.
 bool acceptable(const RemeshContext& ctx, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& old_normal) {
   if (shape(a, b, c) < kMinShape) return false;
-  return dot(normalized(cross(b - a, c - a)), old_normal) >= ctx.cos_max_normal_change;
+  const Vec3 normal = normalized(cross(b - a, c - a));
+  if (ctx.keep_normal_z_sign && !(normal.z * old_normal.z > 0.0)) return false;
+  return dot(normal, old_normal) >= ctx.cos_max_normal_change;
 }
 
 Vec3 unit_normal(const RemeshMesh& m, Index f) { return normalized(m.face_normal_unnormalized(f)); }

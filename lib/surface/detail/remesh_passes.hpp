@@ -20,6 +20,7 @@ struct RemeshContext {
   RemeshReport& report;
   const SurfaceFeatures& features;
   const ExactSurface& exact;  // the caller's exact geometry; empty callbacks: the Bezier surface
+  bool keep_normal_z_sign = false;  // RemeshOptions::keep_normal_z_sign
 
   // The spacing at a point; throws InputError when it is not finite and > 0.
   double spacing_at(const Vec3& p) const;

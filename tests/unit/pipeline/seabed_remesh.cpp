@@ -110,6 +110,16 @@ TEST_CASE("remesh_seabed: a cliff keeps >= 25 deg in the meshing space; the lift
   CHECK(on.report.figure("seabed_remesh_min_angle_deg_before") == Approx(without));
   CHECK(on.report.figure("seabed_remesh_kept_plan", 0.0) == 0.0);
   CHECK(on.report.figure("seabed_remesh_edges_within_1.5") >= 0.95);
+  // The bed stays a graph z(x, y): every seabed facet faces down (clockwise in plan), none
+  // tipped past the vertical on the cliff.
+  std::size_t facing_up = 0;
+  for (Index t = 0; t < on.domain.surface.size(); ++t) {
+    if (on.domain.surface.tags[t] != coastal::kBottomTag) continue;
+    const auto c = on.domain.surface.corners(t);
+    facing_up += !(cross(c[1] - c[0], c[2] - c[0]).z < 0.0);
+  }
+  CHECK(facing_up == 0);
+  CHECK(on.report.figure("seabed_remesh_overhanging_facets") == 0.0);
   // Off: no remeshing at all (the surface is build_coastal_surface's).
   CHECK(off.report.figure("seabed_remesh_facets_in", -1.0) == -1.0);
 }
