@@ -1,6 +1,7 @@
 #include "front/detail/closure.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "front/detail/shape.hpp"
@@ -16,6 +17,82 @@ constexpr std::uint8_t kAbandoned = 2;
 constexpr std::size_t kMaxPocket = 4096;
 // Partial fans tried per gap (each adds a Steiner point and at least one tet).
 constexpr int kMaxPartialFans = 64;
+
+// The Chebyshev centre of the half-spaces n_k . p <= d_k (n_k unit) within the box: the point
+// p maximizing t = min_k (d_k - n_k . p), by a dense simplex on the 4 unknowns (p - lo, t + M)
+// with Bland's rule (no cycling). Floating point: the result is only a candidate position,
+// every use is settled by the exact predicates. O(pivots x planes), pivots ~ a few dozen.
+struct Chebyshev {
+  Vec3 centre;
+  double depth = -HUGE_VAL;  // t: > 0 when the centre is strictly inside every half-space
+};
+Chebyshev chebyshev_centre(const std::vector<Vec3>& normals, const std::vector<double>& offsets, const Box3& box) {
+  const std::size_t planes = normals.size();
+  const std::size_t rows = planes + 3;  // the planes, then x_j <= hi_j - lo_j
+  const Vec3 lo = box.lo, span = box.hi - box.lo;
+  double shift = 0.0;  // M: t = s - M makes (x, s) = 0 feasible
+  for (std::size_t k = 0; k < planes; ++k) shift = std::max(shift, dot(normals[k], lo) - offsets[k]);
+  shift += 1.0;
+  // Dictionary: basic_r = b_r - sum_j a_rj nonbasic_j; z = z0 + sum_j c_j nonbasic_j.
+  std::vector<std::array<double, 4>> a(rows);
+  std::vector<double> b(rows);
+  std::vector<std::size_t> basic(rows);
+  std::array<std::size_t, 4> nonbasic{0, 1, 2, 3};  // variables 0-2: x, 3: s, 4 + r: slack r
+  for (std::size_t k = 0; k < planes; ++k) {
+    a[k] = {normals[k].x, normals[k].y, normals[k].z, 1.0};
+    b[k] = offsets[k] - dot(normals[k], lo) + shift;
+  }
+  const double spans[3] = {span.x, span.y, span.z};
+  for (int j = 0; j < 3; ++j) {
+    a[planes + j] = {0.0, 0.0, 0.0, 0.0};
+    a[planes + j][j] = 1.0;
+    b[planes + j] = spans[j];
+  }
+  for (std::size_t r = 0; r < rows; ++r) basic[r] = 4 + r;
+  std::array<double, 4> c{0.0, 0.0, 0.0, 1.0};
+  double z = 0.0;
+  constexpr double kEps = 1e-12;
+  for (int pivot = 0; pivot < 1000; ++pivot) {
+    int enter = -1;
+    for (int j = 0; j < 4; ++j)
+      if (c[j] > kEps && (enter < 0 || nonbasic[j] < nonbasic[enter])) enter = j;
+    if (enter < 0) break;  // optimal
+    std::size_t leave = rows;
+    double ratio = HUGE_VAL;
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (a[r][enter] <= kEps) continue;
+      const double q = b[r] / a[r][enter];
+      if (q < ratio || (q == ratio && leave < rows && basic[r] < basic[leave])) {
+        ratio = q;
+        leave = r;
+      }
+    }
+    if (leave == rows) return {};  // unbounded: cannot happen with the box, but be safe
+    // Pivot: nonbasic[enter] becomes basic in row `leave`.
+    const double piv = a[leave][enter];
+    std::array<double, 4> row = a[leave];
+    const double rb = b[leave] / piv;
+    for (int j = 0; j < 4; ++j) row[j] = j == enter ? 1.0 / piv : row[j] / piv;
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (r == leave) continue;
+      const double f = a[r][enter];
+      if (f == 0.0) continue;
+      for (int j = 0; j < 4; ++j) a[r][j] = j == enter ? -f * row[j] : a[r][j] - f * row[j];
+      b[r] -= f * rb;
+    }
+    const double fc = c[enter];
+    for (int j = 0; j < 4; ++j) c[j] = j == enter ? -fc * row[j] : c[j] - fc * row[j];
+    z += fc * rb;
+    a[leave] = row;
+    b[leave] = rb;
+    std::swap(basic[leave], nonbasic[enter]);
+  }
+  double x[4] = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t r = 0; r < rows; ++r)
+    if (basic[r] < 4) x[basic[r]] = b[r];
+  return {lo + Vec3{x[0], x[1], x[2]}, z - shift};
+}
+
 }  // namespace
 
 Vec3 Closer::relax_into_kernel(Vec3 start, const std::vector<Index>& faces, double margin) const {
@@ -163,7 +240,7 @@ bool Closer::close_gap(Index seed) {
     const Index near = nearest_parked(centre, max_radius + h);
     if (near == kNoIndex) return true;
     pocket_of(near, pocket);
-    if (!fill_partial_fan(pocket)) break;
+    if (!fill_partial_fan(pocket) && !fill_grown_cavity(pocket)) break;
     unpark_near(centre, max_radius + h);
     advance_queue_();
   }
@@ -285,13 +362,14 @@ bool Closer::pocket_of(Index seed, std::vector<Index>& pocket) {
   return closed;
 }
 
-Index Closer::tet_behind(const TriangleIds& face) {
+Index Closer::tet_behind(const TriangleIds& face, const std::vector<Index>* skip) {
   // The live tet with the face's three vertices: among the tets of its first vertex (the
   // incidence, then the tets made since it was built).
   if (incidence_offsets_.empty() || s_.tets.size() - incidence_tets_ > 1024 + incidence_tets_ / 4)
     build_incidence();
   const auto has_all = [&](Index t) {
     if (!s_.tet_alive(t)) return false;
+    if (skip && std::find(skip->begin(), skip->end(), t) != skip->end()) return false;
     const TetIds& x = s_.tets[t];
     for (Index v : face)
       if (x[0] != v && x[1] != v && x[2] != v && x[3] != v) return false;
@@ -304,6 +382,60 @@ Index Closer::tet_behind(const TriangleIds& face) {
   for (std::size_t t = incidence_tets_; t < s_.tets.size(); ++t)
     if (has_all(static_cast<Index>(t))) return static_cast<Index>(t);
   return kNoIndex;
+}
+
+bool Closer::grow_star_cavity(const Vec3& p, const std::vector<Index>& pocket, std::size_t max_tets, bool merge_fronts,
+                              std::vector<TriangleIds>& boundary, std::vector<Index>& removed) {
+  // Grow the cavity on a copy of the pocket's faces: a face P does not strictly see takes in
+  // the tet behind it (its faces toggle, as FrontState::remove_tet does). A surface facet P
+  // does not see, or too many tets: give up P. A tet touching another part of the front gives
+  // up P too, unless `merge_fronts`: then that part's closed pocket joins the cavity (the face
+  // between them vanishes with the tet).
+  boundary.clear();
+  for (Index f : pocket) boundary.push_back(s_.faces[f].v);
+  removed.clear();
+  std::vector<Index> members;  // the front faces in the cavity (pocket_of takes its own stamps)
+  if (merge_fronts) members = pocket;
+  std::vector<Index> other;
+  const auto find_in_boundary = [&](const TriangleIds& key) {
+    return std::find_if(boundary.begin(), boundary.end(),
+                        [&](const TriangleIds& b) { return sorted_triple(b[0], b[1], b[2]) == key; });
+  };
+  for (std::size_t k = 0; k < boundary.size();) {
+    const TriangleIds fv = boundary[k];
+    if (orient3d(s_.points[fv[0]], s_.points[fv[1]], s_.points[fv[2]], p) == Orientation::Negative) {
+      ++k;
+      continue;
+    }
+    // A face of a tet taken in has that tet too: the tet behind it is the other one.
+    const Index t = tet_behind(fv, merge_fronts ? &removed : nullptr);
+    if (t == kNoIndex || removed.size() >= max_tets || std::find(removed.begin(), removed.end(), t) != removed.end()) return false;
+    removed.push_back(t);
+    for (int i = 0; i < 4; ++i) {
+      const TriangleIds out = tet_face(s_.tets[t], i);
+      const TriangleIds key = sorted_triple(out[0], out[1], out[2]);
+      const auto it = find_in_boundary(key);
+      if (it != boundary.end()) {
+        boundary.erase(it);
+        continue;
+      }
+      const Index g = s_.find_face(out[0], out[1], out[2]);
+      if (g == kNoIndex) {
+        boundary.push_back(out);
+        continue;
+      }
+      // The tet joins another part of the front, g seen from the other side.
+      if (!merge_fronts || std::find(members.begin(), members.end(), g) != members.end()) return false;
+      const bool closed = pocket_of(g, other);
+      if (!closed || boundary.size() + other.size() > kMaxPocket) return false;
+      for (Index o : other) {
+        members.push_back(o);
+        if (o != g) boundary.push_back(s_.faces[o].v);
+      }
+    }
+    k = 0;  // the boundary changed: check it again from the start
+  }
+  return true;
 }
 
 bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
@@ -343,44 +475,10 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
   }
   constexpr std::size_t kMaxCavityTets = 128;
   std::vector<Index> removed;
+  std::vector<TriangleIds> boundary;
   for (const Vec3& p : tries) {
     const Index id = s_.add_steiner_point(p);
-    // Grow the cavity on a copy of the pocket's faces: a face P does not strictly see takes
-    // in the tet behind it (its faces toggle, as FrontState::remove_tet does). A surface facet
-    // P does not see, a tet touching another part of the front, or too many tets: give up P.
-    std::vector<TriangleIds> boundary;
-    for (Index f : pocket) boundary.push_back(s_.faces[f].v);
-    removed.clear();
-    bool ok = true;
-    for (std::size_t k = 0; ok && k < boundary.size();) {
-      const TriangleIds fv = boundary[k];
-      if (orient3d(s_.points[fv[0]], s_.points[fv[1]], s_.points[fv[2]], p) == Orientation::Negative) {
-        ++k;
-        continue;
-      }
-      const Index t = tet_behind(fv);
-      if (t == kNoIndex || removed.size() >= kMaxCavityTets ||
-          std::find(removed.begin(), removed.end(), t) != removed.end()) {
-        ok = false;
-        break;
-      }
-      removed.push_back(t);
-      for (int i = 0; i < 4 && ok; ++i) {
-        const TriangleIds out = tet_face(s_.tets[t], i);
-        const TriangleIds key = sorted_triple(out[0], out[1], out[2]);
-        const auto it = std::find_if(boundary.begin(), boundary.end(), [&](const TriangleIds& b) {
-          return sorted_triple(b[0], b[1], b[2]) == key;
-        });
-        if (it != boundary.end()) {
-          boundary.erase(it);
-        } else if (s_.find_face(out[0], out[1], out[2]) != kNoIndex) {
-          ok = false;  // the tet joins another part of the front
-        } else {
-          boundary.push_back(out);
-        }
-      }
-      k = 0;  // the boundary changed: check it again from the start
-    }
+    const bool ok = grow_star_cavity(p, pocket, kMaxCavityTets, /*merge_fronts=*/false, boundary, removed);
     if (!ok || removed.size() > dig_budget_) {
       s_.drop_last_steiner_point();
       continue;
@@ -416,6 +514,97 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
       }
     s_.drop_last_steiner_point();
     return false;
+  }
+  return false;
+}
+
+bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
+  // P: the Chebyshev centre of the pocket's face planes (the point deepest in the kernel, or
+  // the one least outside it when the kernel is empty), of its input facets (which no dig
+  // removes), and points just inside the faces nearest the centre. Each P grows a cavity (up to
+  // kMaxGrownTets tets, merging the other pockets it meets) until it sees every face; the
+  // first P whose fan passes the exact checks fills it.
+  constexpr std::size_t kMaxGrownTets = 512;
+  std::vector<Vec3> normals, fixed_normals;
+  std::vector<double> offsets, fixed_offsets;
+  Box3 box;
+  for (Index f : pocket) {
+    const auto c = s_.corners(f);
+    const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
+    for (const Vec3& q : c) box.add(q);
+    if (!(norm(n) > 0.0)) continue;
+    const Vec3 u = normalized(n);
+    normals.push_back(u);
+    offsets.push_back(dot(u, c[0]));
+    if (tet_behind(s_.faces[f].v) == kNoIndex) {
+      fixed_normals.push_back(u);
+      fixed_offsets.push_back(dot(u, c[0]));
+    }
+  }
+  if (normals.empty()) return false;
+  std::vector<Vec3> tries;
+  const Chebyshev all = chebyshev_centre(normals, offsets, box);
+  tries.push_back(all.centre);
+  std::vector<Index> fixed_faces;
+  for (Index f : pocket)
+    if (tet_behind(s_.faces[f].v) == kNoIndex) fixed_faces.push_back(f);
+  double size = 0.0;
+  for (Index f : pocket) size = std::max(size, s_.face_mean_edge(f));
+  if (!fixed_faces.empty()) {
+    // The input facets bound every cavity: P must see them, whatever else it misses.
+    for (double margin : {0.1, 0.02}) tries.push_back(relax_into_kernel(all.centre, fixed_faces, margin * size));
+    tries.push_back(chebyshev_centre(fixed_normals, fixed_offsets, box).centre);
+  }
+  std::vector<std::pair<double, Index>> faces;  // nearest the centre first
+  for (Index f : pocket) faces.push_back({distance(centroid(f), all.centre), f});
+  std::sort(faces.begin(), faces.end(), [this](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : s_.faces[a.second].serial < s_.faces[b.second].serial;
+  });
+  for (std::size_t k = 0; k < faces.size() && k < 4; ++k) {
+    const auto c = s_.corners(faces[k].second);
+    const Vec3 n = cross(c[1] - c[0], c[2] - c[0]);
+    const double nn = norm(n);
+    if (nn > 0.0) tries.push_back(centroid(faces[k].second) - (0.3 * s_.face_mean_edge(faces[k].second) / nn) * n);
+  }
+  std::vector<Index> removed;
+  std::vector<TriangleIds> boundary;
+  for (const Vec3& p : tries) {
+    const Index id = s_.add_steiner_point(p);
+    const bool ok = grow_star_cavity(p, pocket, std::min(kMaxGrownTets, dig_budget_), /*merge_fronts=*/true, boundary, removed);
+    if (!ok) {
+      s_.drop_last_steiner_point();
+      continue;
+    }
+    dig_budget_ -= removed.size();
+    for (Index t : removed) s_.remove_tet(t);
+    std::vector<Index> cavity;
+    for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
+    bool valid = true;
+    for (Index f : cavity)
+      valid = valid && f != kNoIndex && advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) == Verdict::Valid;
+    if (!removed.empty()) {
+      ++s_.counters.regenerations;
+      s_.counters.regeneration_tets_removed += removed.size();
+      s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed.size());
+    }
+    if (!valid) {
+      // Left open for the ordinary front to re-advance (a different pocket comes back).
+      for (Index f : cavity)
+        if (f != kNoIndex) {
+          s_.faces[f].parked = 0;
+          s_.faces[f].deferrals = 0;
+          s_.queue(f);
+        }
+      s_.drop_last_steiner_point();
+      return true;
+    }
+    for (Index f : cavity) {
+      const TriangleIds v = s_.faces[f].v;
+      s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
+      ++s_.counters.steiner_fan_tets;
+    }
+    ++s_.counters.steiner_points;
+    return true;
   }
   return false;
 }

@@ -30,7 +30,23 @@
 //      the ordinary front re-advances the rest with P as a candidate. Up to 64 fans a gap.
 //      On 60 jagged slabs (the unit test's, seeds 1-60) this took closure from 36 to 47
 //      closed, each in under 2 s.
-//   4. Otherwise the gap is left and reported as an UnclosedRegion (the pipeline names it in
+//   4. Grown cavities, when a partial fan finds no valid tet. Measured on the 13 slabs left:
+//      the last pockets had 10-54 faces, only 0-4 of them input facets, and an empty kernel
+//      (the Chebyshev LP's depth -1 to -24; one pocket of 10 faces had a kernel 0.05 deep that
+//      the relaxation missed); the tries' fan tets were rejected ~45% wrong side, ~45%
+//      intersection, ~10% node inside. They are not locked by input facets, so P is put at
+//      the Chebyshev centre of the pocket's planes (a 4-unknown simplex: the point deepest in
+//      the kernel, or least outside it), moved into the kernel of its input facets, and a few
+//      points inside the faces nearest it; the tets behind the faces P does not strictly see
+//      are taken in (a face of a tet already taken in looks past that tet: without this the
+//      growth stopped at its second layer), up to 512 tets within the budget, and a tet that
+//      touches another closed pocket takes that pocket in. Once P sees every face the cavity
+//      is star-shaped around P (so P is strictly inside the domain) and is fanned after the
+//      exact checks; a fan that fails them leaves the cavity to the ordinary front. The
+//      partial fans then go on. Jagged slabs: 47 -> 53 of 60 closed, every closed mesh valid,
+//      each run under 3 s. The 7 left (8 11 20 35 48 53 57) fail with the growth reaching an
+//      input facet P does not see.
+//   5. Otherwise the gap is left and reported as an UnclosedRegion (the pipeline names it in
 //      a MeshingError).
 // Bounds: every dig's radius is at most max_cavity_radius_factor x h, and all digs together
 // remove at most max(4096, regeneration_budget x the ordinary front's tets) tets; past the
@@ -88,12 +104,24 @@ class Closer {
   // faces P does not strictly see are taken into the pocket (at most 128, within the budget)
   // until P sees every face, and the pocket is fanned from P. False when no tried P works.
   bool fill_star_cavity(const std::vector<Index>& pocket);
+  // Grows `boundary` (the pocket's faces, as front faces) by the tets behind the faces P does
+  // not strictly see, until P sees all; the tets taken in are `removed` (not yet removed from
+  // the state). With `merge_fronts`, a tet that touches another closed pocket takes that pocket
+  // in; without, it fails. False when P cannot see a face no tet is behind (an input facet),
+  // or past `max_tets`.
+  bool grow_star_cavity(const Vec3& p, const std::vector<Index>& pocket, std::size_t max_tets, bool merge_fronts,
+                        std::vector<TriangleIds>& boundary, std::vector<Index>& removed);
+  // When partial fans stall: P at the Chebyshev centre of the pocket's planes (and a few more)
+  // grows a cavity that may take in up to 512 tets and other pockets, and fans it. True when it
+  // changed the front (fanned, or a cavity left open to re-advance).
+  bool fill_grown_cavity(const std::vector<Index>& pocket);
   // A Steiner point inside a pocket no single point sees whole: it takes the pocket faces it
   // strictly sees, each fan tet given the ordinary exact checks, and the ordinary front goes on
   // with the point as a candidate. False when no tried point makes a valid tet.
   bool fill_partial_fan(const std::vector<Index>& pocket);
   // The live tet with these three vertices, or kNoIndex (an input facet's outer side).
-  Index tet_behind(const TriangleIds& face);
+  // Tets in `skip` are passed over (a cavity's tets, still alive until it is applied).
+  Index tet_behind(const TriangleIds& face, const std::vector<Index>* skip = nullptr);
   bool sees_all(const Vec3& p, const std::vector<Index>& pocket) const;
   void build_incidence();
   std::vector<Index> live_parked();
