@@ -409,6 +409,10 @@ bool Closer::grow_star_cavity(const Vec3& p, const std::vector<Index>& pocket, s
     }
     // A face of a tet taken in has that tet too: the tet behind it is the other one.
     const Index t = tet_behind(fv, merge_fronts ? &removed : nullptr);
+    if (t == kNoIndex && keep_unseen_facets_) {
+      ++k;  // an input facet P does not see stays in the cavity's boundary, unfanned
+      continue;
+    }
     if (t == kNoIndex || removed.size() >= max_tets || std::find(removed.begin(), removed.end(), t) != removed.end()) return false;
     removed.push_back(t);
     for (int i = 0; i < 4; ++i) {
@@ -518,6 +522,44 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
   return false;
 }
 
+void Closer::fan_part_of_cavity(Index id, const std::vector<TriangleIds>& boundary, const std::vector<Index>& removed) {
+  // The cavity's tets are removed; the faces P strictly sees get their fan tet when it passes
+  // the exact checks against the front as it now stands, the others are given back to the
+  // ordinary front (P is then one of its candidates).
+  dig_budget_ -= removed.size();
+  for (Index t : removed) s_.remove_tet(t);
+  if (!removed.empty()) {
+    ++s_.counters.regenerations;
+    s_.counters.regeneration_tets_removed += removed.size();
+    s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed.size());
+  }
+  std::vector<Index> cavity;
+  for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
+  std::size_t made = 0;
+  const Vec3 p = s_.points[id];
+  for (Index f : cavity) {
+    if (f == kNoIndex || !s_.faces[f].alive) continue;
+    const auto c = s_.corners(f);
+    if (orient3d(c[0], c[1], c[2], p) != Orientation::Negative) continue;
+    if (advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) != Verdict::Valid) continue;
+    const TriangleIds v = s_.faces[f].v;
+    s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
+    ++s_.counters.steiner_fan_tets;
+    ++made;
+  }
+  for (Index f : cavity)
+    if (f != kNoIndex && s_.faces[f].alive) {
+      s_.faces[f].parked = 0;
+      s_.faces[f].deferrals = 0;
+      s_.queue(f);
+    }
+  if (made == 0) {
+    s_.drop_last_steiner_point();
+  } else {
+    ++s_.counters.steiner_points;
+  }
+}
+
 bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
   // P: the Chebyshev centre of the pocket's face planes (the point deepest in the kernel, or
   // the one least outside it when the kernel is empty), of its input facets (which no dig
@@ -568,12 +610,24 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
   }
   std::vector<Index> removed;
   std::vector<TriangleIds> boundary;
-  for (const Vec3& p : tries) {
+  // First pass: a P whose cavity it sees whole. Second pass, on the first three tries: the
+  // input facets P does not see are kept in the cavity's boundary and the cavity is fanned in
+  // part (each tet checked against the front as it grows), the ordinary front doing the rest.
+  const std::size_t first_pass = tries.size();
+  for (std::size_t k = 0; k < first_pass && k < 3; ++k) tries.push_back(tries[k]);
+  for (std::size_t k = 0; k < tries.size(); ++k) {
+    const Vec3 p = tries[k];
     const Index id = s_.add_steiner_point(p);
+    keep_unseen_facets_ = k >= first_pass;
     const bool ok = grow_star_cavity(p, pocket, std::min(kMaxGrownTets, dig_budget_), /*merge_fronts=*/true, boundary, removed);
     if (!ok) {
       s_.drop_last_steiner_point();
       continue;
+    }
+    if (keep_unseen_facets_) {
+      keep_unseen_facets_ = false;
+      fan_part_of_cavity(id, boundary, removed);
+      return true;
     }
     dig_budget_ -= removed.size();
     for (Index t : removed) s_.remove_tet(t);

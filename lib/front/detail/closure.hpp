@@ -42,10 +42,17 @@
 //      growth stopped at its second layer), up to 512 tets within the budget, and a tet that
 //      touches another closed pocket takes that pocket in. Once P sees every face the cavity
 //      is star-shaped around P (so P is strictly inside the domain) and is fanned after the
-//      exact checks; a fan that fails them leaves the cavity to the ordinary front. The
-//      partial fans then go on. Jagged slabs: 47 -> 53 of 60 closed, every closed mesh valid,
-//      each run under 3 s. The 7 left (8 11 20 35 48 53 57) fail with the growth reaching an
-//      input facet P does not see.
+//      exact checks; a fan that fails them leaves the cavity to the ordinary front. When
+//      every P's growth meets an input facet P does not see (the jagged seabed's facets near
+//      a pocket often have no common kernel, so no single point can do), the first three
+//      tries grow again keeping such facets in the cavity's boundary, and the cavity is fanned
+//      in part: the faces P strictly sees get their tets if they pass the exact checks one
+//      after another, the rest goes back to the ordinary front with P as a candidate. The
+//      partial fans then go on (each round adds tets or takes a Steiner point back, within
+//      the 64 rounds and the dig budget). Jagged slabs: 47 -> 58 of 60 closed, every closed
+//      mesh valid (check_front_output), slowest run 2.3 s; up to ~4000 tets dug out in all
+//      (the budget's 4096). Seeds 8 and 48 are still left: their digs use up the budget
+//      (~4000 of 4096 tets) before the last gap closes.
 //   5. Otherwise the gap is left and reported as an UnclosedRegion (the pipeline names it in
 //      a MeshingError).
 // Bounds: every dig's radius is at most max_cavity_radius_factor x h, and all digs together
@@ -115,6 +122,9 @@ class Closer {
   // grows a cavity that may take in up to 512 tets and other pockets, and fans it. True when it
   // changed the front (fanned, or a cavity left open to re-advance).
   bool fill_grown_cavity(const std::vector<Index>& pocket);
+  // Removes the cavity's tets and fans the faces of `boundary` the Steiner point `id` strictly
+  // sees and whose tets pass the exact checks; the rest goes back to the ordinary front.
+  void fan_part_of_cavity(Index id, const std::vector<TriangleIds>& boundary, const std::vector<Index>& removed);
   // A Steiner point inside a pocket no single point sees whole: it takes the pocket faces it
   // strictly sees, each fan tet given the ordinary exact checks, and the ordinary front goes on
   // with the point as a candidate. False when no tried point makes a valid tet.
@@ -148,6 +158,7 @@ class Closer {
   std::vector<Index> scratch_nodes_;
   std::vector<Index> scratch_tets_;
   std::vector<Index> scratch_faces_;
+  bool keep_unseen_facets_ = false;  // grow_star_cavity leaves input facets P does not see
 };
 
 }  // namespace tetfront::front_detail

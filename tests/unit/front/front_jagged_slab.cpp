@@ -128,7 +128,7 @@ TEST_CASE("run_front: a thin slab with a jagged steep seabed closes with bounded
 
 TEST_CASE("run_front: partial Steiner fans close jagged slabs whose pockets no single point sees", "[front]") {
   // Seeds whose last pockets are neither fillable by one Steiner fan nor by digging: before
-  // the partial fans they were left unclosed (so were 24 of 60 seeds; 13 after, 7 with the
+  // the partial fans they were left unclosed (so were 24 of 60 seeds; 13 after, 2 with the
   // grown cavities).
   for (std::uint32_t seed : {36u, 38u, 47u}) {
     INFO("seed " << seed);
@@ -142,12 +142,13 @@ TEST_CASE("run_front: partial Steiner fans close jagged slabs whose pockets no s
 }
 
 TEST_CASE("run_front: grown Steiner cavities close jagged slabs where partial fans stall", "[front]") {
-  // Seeds (of 3 13 17 28 29 54 newly closed; the others dig out more tets than the mesh
-  // holds, within the budget, which check_closed_slab does not allow) whose last pockets
-  // (28-54 faces, 0-4 input facets, empty kernel) the partial fans
-  // left: a Steiner point at the pocket's Chebyshev centre takes in the tets (and the other
-  // pockets) behind the faces it does not see, and fans the star-shaped cavity.
-  for (std::uint32_t seed : {3u, 17u}) {
+  // Seeds whose last pockets (24-54 faces, 0-4 input facets, empty kernel) the partial fans
+  // left unclosed: a Steiner point at the pocket's Chebyshev centre takes in the tets (and the
+  // other pockets) behind the faces it does not see and fans the cavity (3, 17: whole; 35: in
+  // part, an input facet it cannot see left to the front). Of the 11 seeds this closes, these
+  // are the ones that dig out fewer tets than the mesh holds (check_closed_slab's bound; the
+  // others stay within the budget, up to ~4000).
+  for (std::uint32_t seed : {3u, 17u, 35u}) {
     INFO("seed " << seed);
     const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
     StageReport report;
@@ -160,7 +161,7 @@ TEST_CASE("run_front: grown Steiner cavities close jagged slabs where partial fa
 TEST_CASE("run_front: closure of jagged slabs ends fast, closed or with the regions named", "[front]") {
   // Seeds where the pockets are not all fillable: whatever the outcome, the work is bounded by
   // the budget (max(4096, 0.25 x tets) dug out) and a failure names its regions.
-  for (std::uint32_t seed : {8u, 11u}) {
+  for (std::uint32_t seed : {8u, 48u}) {
     const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
     StageReport report;
     const FrontResult r = run_simple(s, slab_nodes(s, 10, 15.0, 15.0), 15.0, &report);
