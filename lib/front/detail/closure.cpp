@@ -15,8 +15,10 @@ constexpr std::uint8_t kAbandoned = 2;
 // A pocket larger than this is not fanned (its kernel is then almost surely empty, and the
 // checks would cost O(pocket^2)).
 constexpr std::size_t kMaxPocket = 4096;
-// Partial fans tried per gap (each adds a Steiner point and at least one tet).
-constexpr int kMaxPartialFans = 64;
+// Rounds of partial fans and grown cavities per gap (each adds a Steiner point and at least
+// one tet, or takes tets out within the dig budget). 64 left jagged slabs 8 and 48 unclosed
+// with budget to spare; at 160 they close, in 1.2 and 2.2 s.
+constexpr int kMaxPartialFans = 160;
 
 // The Chebyshev centre of the half-spaces n_k . p <= d_k (n_k unit) within the box: the point
 // p maximizing t = min_k (d_k - n_k . p), by a dense simplex on the 4 unknowns (p - lo, t + M)

@@ -27,7 +27,8 @@
 //      faces as possible (tried at the vertex centroid, its relaxations towards the kernel and
 //      points 0.5 and 0.2 of an edge inside each face); the tets (face, P) that pass the
 //      ordinary exact checks, one after another against the front as it grows, are made, and
-//      the ordinary front re-advances the rest with P as a candidate. Up to 64 fans a gap.
+//      the ordinary front re-advances the rest with P as a candidate. Up to 160 rounds a gap
+//      (with step 4's; it was 64).
 //      On 60 jagged slabs (the unit test's, seeds 1-60) this took closure from 36 to 47
 //      closed, each in under 2 s.
 //   4. Grown cavities, when a partial fan finds no valid tet. Measured on the 13 slabs left:
@@ -49,10 +50,10 @@
 //      in part: the faces P strictly sees get their tets if they pass the exact checks one
 //      after another, the rest goes back to the ordinary front with P as a candidate. The
 //      partial fans then go on (each round adds tets or takes a Steiner point back, within
-//      the 64 rounds and the dig budget). Jagged slabs: 47 -> 58 of 60 closed, every closed
-//      mesh valid (check_front_output), slowest run 2.3 s; up to ~4000 tets dug out in all
-//      (the budget's 4096). Seeds 8 and 48 are still left: their digs use up the budget
-//      (~4000 of 4096 tets) before the last gap closes.
+//      the 160 rounds and the dig budget). Jagged slabs: 47 -> 58 of 60 closed with 64 rounds
+//      (8 and 48 hit the round cap with budget left), 60 of 60 with 160; every mesh valid
+//      (check_front_output), Steiner points strictly inside, slowest run 2.1 s (Release),
+//      up to ~3900 tets dug out in all (the budget: 4096).
 //   5. Otherwise the gap is left and reported as an UnclosedRegion (the pipeline names it in
 //      a MeshingError).
 // Bounds: every dig's radius is at most max_cavity_radius_factor x h, and all digs together

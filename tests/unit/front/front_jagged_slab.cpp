@@ -128,7 +128,7 @@ TEST_CASE("run_front: a thin slab with a jagged steep seabed closes with bounded
 
 TEST_CASE("run_front: partial Steiner fans close jagged slabs whose pockets no single point sees", "[front]") {
   // Seeds whose last pockets are neither fillable by one Steiner fan nor by digging: before
-  // the partial fans they were left unclosed (so were 24 of 60 seeds; 13 after, 2 with the
+  // the partial fans they were left unclosed (so were 24 of 60 seeds; 13 after, none with the
   // grown cavities).
   for (std::uint32_t seed : {36u, 38u, 47u}) {
     INFO("seed " << seed);
@@ -159,8 +159,9 @@ TEST_CASE("run_front: grown Steiner cavities close jagged slabs where partial fa
 }
 
 TEST_CASE("run_front: closure of jagged slabs ends fast, closed or with the regions named", "[front]") {
-  // Seeds where the pockets are not all fillable: whatever the outcome, the work is bounded by
-  // the budget (max(4096, 0.25 x tets) dug out) and a failure names its regions.
+  // The two seeds that closed last (they needed more than 64 rounds of closure): whatever the
+  // outcome, the work is bounded by the budget (max(4096, 0.25 x tets) dug out) and a failure
+  // names its regions.
   for (std::uint32_t seed : {8u, 48u}) {
     const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
     StageReport report;
