@@ -158,22 +158,19 @@ TEST_CASE("run_front: grown Steiner cavities close jagged slabs where partial fa
   }
 }
 
-TEST_CASE("run_front: closure of jagged slabs ends fast, closed or with the regions named", "[front]") {
-  // The two seeds that closed last (they needed more than 64 rounds of closure): whatever the
-  // outcome, the work is bounded by the budget (max(4096, 0.25 x tets) dug out) and a failure
-  // names its regions.
+TEST_CASE("run_front: the hardest jagged slabs close within the dig budget", "[front]") {
+  // The two seeds that closed last (they needed more than 64 rounds of closure): closed and
+  // valid, with at most the budget (max(4096, 0.25 x tets)) dug out. (A failure, which names its
+  // regions, is tested on the Schönhardt prism without Steiner points, front_closure.cpp.)
   for (std::uint32_t seed : {8u, 48u}) {
+    INFO("seed " << seed);
     const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, seed);
     StageReport report;
     const FrontResult r = run_simple(s, slab_nodes(s, 10, 15.0, 15.0), 15.0, &report);
     CHECK(report.figure("regeneration_tets_removed") <= 4096.0);
-    if (r.status == FrontStatus::Unclosed) {
-      REQUIRE_FALSE(r.unclosed.empty());
-      for (const UnclosedRegion& u : r.unclosed) CHECK(u.faces_left > 0);
-    } else {
-      const CheckedMesh check = check_front_output(r, s);
-      INFO(check.problems);
-      CHECK(check.valid);
-    }
+    REQUIRE(r.status == FrontStatus::Closed);
+    const CheckedMesh check = check_front_output(r, s);
+    INFO(check.problems);
+    CHECK(check.valid);
   }
 }
