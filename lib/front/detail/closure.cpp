@@ -43,6 +43,12 @@ Vec3 Closer::relax_into_kernel(Vec3 start, const std::vector<Index>& faces, doub
   return p;
 }
 
+void Closer::fan_tet(Index face, Index apex) {
+  const TriangleIds v = s_.faces[face].v;
+  s_.insert_tet({v[0], v[2], v[1], apex}, s_.faces[face].label);
+  ++s_.counters.steiner_fan_tets;
+}
+
 Vec3 Closer::centroid(Index face) const {
   const auto c = s_.corners(face);
   return (c[0] + c[1] + c[2]) / 3.0;
@@ -424,11 +430,7 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
     for (Index f : cavity)
       valid = valid && f != kNoIndex && advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) == Verdict::Valid;
     if (valid) {
-      for (Index f : cavity) {
-        const TriangleIds v = s_.faces[f].v;
-        s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
-        ++s_.counters.steiner_fan_tets;
-      }
+      for (Index f : cavity) fan_tet(f, id);
       ++s_.counters.steiner_points;
       if (!removed.empty()) {
         ++s_.counters.regenerations;
@@ -470,9 +472,7 @@ void Closer::fan_part_of_cavity(Index id, const std::vector<TriangleIds>& bounda
     const auto c = s_.corners(f);
     if (orient3d(c[0], c[1], c[2], p) != Orientation::Negative) continue;
     if (advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) != Verdict::Valid) continue;
-    const TriangleIds v = s_.faces[f].v;
-    s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
-    ++s_.counters.steiner_fan_tets;
+    fan_tet(f, id);
     ++made;
   }
   for (Index f : cavity)
@@ -580,11 +580,7 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
       s_.drop_last_steiner_point();
       return true;
     }
-    for (Index f : cavity) {
-      const TriangleIds v = s_.faces[f].v;
-      s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
-      ++s_.counters.steiner_fan_tets;
-    }
+    for (Index f : cavity) fan_tet(f, id);
     ++s_.counters.steiner_points;
     return true;
   }
@@ -645,9 +641,7 @@ bool Closer::fill_with_steiner(const std::vector<Index>& pocket) {
     }
     for (Index f : pocket) {
       if (!s_.faces[f].alive) continue;
-      const TriangleIds v = s_.faces[f].v;
-      s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
-      ++s_.counters.steiner_fan_tets;
+      fan_tet(f, id);
     }
     ++s_.counters.steiner_points;
     return true;
@@ -696,9 +690,7 @@ bool Closer::fill_partial_fan(const std::vector<Index>& pocket) {
       // Each tet is checked against the front as it now stands (the fan's own faces included),
       // so the tets of one fan never overlap each other either.
       if (advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) != Verdict::Valid) continue;
-      const TriangleIds v = s_.faces[f].v;
-      s_.insert_tet({v[0], v[2], v[1], id}, s_.faces[f].label);
-      ++s_.counters.steiner_fan_tets;
+      fan_tet(f, id);
       ++made;
     }
     if (made == 0) {

@@ -134,6 +134,8 @@ class Closer {
   // Tets in `skip` are passed over (a cavity's tets, still alive until it is applied).
   Index tet_behind(const TriangleIds& face, const std::vector<Index>* skip = nullptr);
   bool sees_all(const Vec3& p, const std::vector<Index>& pocket) const;
+  // The tet of front face `face` and the Steiner point `apex`, counted as a fan tet.
+  void fan_tet(Index face, Index apex);
   void build_incidence();
   std::vector<Index> live_parked();
   Vec3 centroid(Index face) const;
