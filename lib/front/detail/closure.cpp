@@ -43,6 +43,32 @@ Vec3 Closer::relax_into_kernel(Vec3 start, const std::vector<Index>& faces, doub
   return p;
 }
 
+void Closer::give_back(Index face) {
+  s_.faces[face].parked = 0;
+  s_.faces[face].deferrals = 0;
+  s_.queue(face);
+}
+
+void Closer::count_regeneration(std::size_t tets_removed) {
+  ++s_.counters.regenerations;
+  s_.counters.regeneration_tets_removed += tets_removed;
+  s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, tets_removed);
+}
+
+std::vector<Index> Closer::open_cavity(const std::vector<TriangleIds>& boundary, const std::vector<Index>& removed) {
+  dig_budget_ -= removed.size();
+  for (Index t : removed) s_.remove_tet(t);
+  std::vector<Index> cavity;
+  for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
+  return cavity;
+}
+
+bool Closer::fan_is_valid(const std::vector<Index>& cavity, Index apex) {
+  for (Index f : cavity)
+    if (f == kNoIndex || advancer_.check_tet(f, apex, /*ignore_unused_interior=*/true) != Verdict::Valid) return false;
+  return true;
+}
+
 void Closer::fan_tet(Index face, Index apex) {
   const TriangleIds v = s_.faces[face].v;
   s_.insert_tet({v[0], v[2], v[1], apex}, s_.faces[face].label);
@@ -227,18 +253,12 @@ bool Closer::dig(const Vec3& centre, double radius) {
   dig_budget_ -= live;
   for (Index t : scratch_tets_)
     if (s_.tet_alive(t)) s_.remove_tet(t);
-  ++s_.counters.regenerations;
-  s_.counters.regeneration_tets_removed += live;
-  s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, live);
+  count_regeneration(live);
   return true;
 }
 
 void Closer::unpark_near(const Vec3& centre, double radius) {
-  for_each_parked_near(centre, radius, [&](Index f) {
-    s_.faces[f].parked = 0;
-    s_.faces[f].deferrals = 0;
-    s_.queue(f);
-  });
+  for_each_parked_near(centre, radius, [&](Index f) { give_back(f); });
 }
 
 std::size_t Closer::parked_near(const Vec3& centre, double radius) {
@@ -422,21 +442,12 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
       continue;
     }
     // Apply: remove the tets (the front becomes `boundary`), check every fan tet, fan.
-    dig_budget_ -= removed.size();
-    for (Index t : removed) s_.remove_tet(t);
-    std::vector<Index> cavity;
-    for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
-    bool valid = true;
-    for (Index f : cavity)
-      valid = valid && f != kNoIndex && advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) == Verdict::Valid;
+    const std::vector<Index> cavity = open_cavity(boundary, removed);
+    const bool valid = fan_is_valid(cavity, id);
     if (valid) {
       for (Index f : cavity) fan_tet(f, id);
       ++s_.counters.steiner_points;
-      if (!removed.empty()) {
-        ++s_.counters.regenerations;
-        s_.counters.regeneration_tets_removed += removed.size();
-        s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed.size());
-      }
+      if (!removed.empty()) count_regeneration(removed.size());
       return true;
     }
     // Not valid after all (a node or face the visibility test cannot see): the cavity is left
@@ -456,15 +467,8 @@ void Closer::fan_part_of_cavity(Index id, const std::vector<TriangleIds>& bounda
   // The cavity's tets are removed; the faces P strictly sees get their fan tet when it passes
   // the exact checks against the front as it now stands, the others are given back to the
   // ordinary front (P is then one of its candidates).
-  dig_budget_ -= removed.size();
-  for (Index t : removed) s_.remove_tet(t);
-  if (!removed.empty()) {
-    ++s_.counters.regenerations;
-    s_.counters.regeneration_tets_removed += removed.size();
-    s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed.size());
-  }
-  std::vector<Index> cavity;
-  for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
+  const std::vector<Index> cavity = open_cavity(boundary, removed);
+  if (!removed.empty()) count_regeneration(removed.size());
   std::size_t made = 0;
   const Vec3 p = s_.points[id];
   for (Index f : cavity) {
@@ -476,11 +480,7 @@ void Closer::fan_part_of_cavity(Index id, const std::vector<TriangleIds>& bounda
     ++made;
   }
   for (Index f : cavity)
-    if (f != kNoIndex && s_.faces[f].alive) {
-      s_.faces[f].parked = 0;
-      s_.faces[f].deferrals = 0;
-      s_.queue(f);
-    }
+    if (f != kNoIndex && s_.faces[f].alive) give_back(f);
   if (made == 0) {
     s_.drop_last_steiner_point();
   } else {
@@ -557,26 +557,13 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
       fan_part_of_cavity(id, boundary, removed);
       return true;
     }
-    dig_budget_ -= removed.size();
-    for (Index t : removed) s_.remove_tet(t);
-    std::vector<Index> cavity;
-    for (const TriangleIds& b : boundary) cavity.push_back(s_.find_face(b[0], b[1], b[2]));
-    bool valid = true;
-    for (Index f : cavity)
-      valid = valid && f != kNoIndex && advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) == Verdict::Valid;
-    if (!removed.empty()) {
-      ++s_.counters.regenerations;
-      s_.counters.regeneration_tets_removed += removed.size();
-      s_.counters.largest_regeneration = std::max(s_.counters.largest_regeneration, removed.size());
-    }
+    const std::vector<Index> cavity = open_cavity(boundary, removed);
+    const bool valid = fan_is_valid(cavity, id);
+    if (!removed.empty()) count_regeneration(removed.size());
     if (!valid) {
       // Left open for the ordinary front to re-advance (a different pocket comes back).
       for (Index f : cavity)
-        if (f != kNoIndex) {
-          s_.faces[f].parked = 0;
-          s_.faces[f].deferrals = 0;
-          s_.queue(f);
-        }
+        if (f != kNoIndex) give_back(f);
       s_.drop_last_steiner_point();
       return true;
     }

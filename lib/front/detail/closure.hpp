@@ -136,6 +136,14 @@ class Closer {
   bool sees_all(const Vec3& p, const std::vector<Index>& pocket) const;
   // The tet of front face `face` and the Steiner point `apex`, counted as a fan tet.
   void fan_tet(Index face, Index apex);
+  // A parked or dug face back in the ordinary front's queue, its deferrals forgotten.
+  void give_back(Index face);
+  void count_regeneration(std::size_t tets_removed);
+  // Charges the dig budget for `removed`, takes those tets out and returns the front faces of
+  // `boundary` (kNoIndex for one that is not on the front).
+  std::vector<Index> open_cavity(const std::vector<TriangleIds>& boundary, const std::vector<Index>& removed);
+  // Every face of the cavity is on the front and its tet with `apex` passes the exact checks.
+  bool fan_is_valid(const std::vector<Index>& cavity, Index apex);
   void build_incidence();
   std::vector<Index> live_parked();
   Vec3 centroid(Index face) const;
