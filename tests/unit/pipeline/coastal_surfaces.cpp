@@ -84,6 +84,18 @@ std::vector<std::pair<double, double>> read_csv_ring(const std::string& file) {
   return ring;
 }
 
+// The deck's enclosed volume against an independent value: within 3 %, and with the seabed
+// remeshed in the meshing space no worse than the lifted plan's by more than half a per cent
+// (both sample the same bed). Returns the volume.
+double check_volume(const std::string& deck_path, const Built& built, double expected) {
+  const double volume = enclosed_volume(built.ordered);
+  const double lifted = enclosed_volume(build(deck_path, true).ordered);
+  INFO("surface " << volume << " (seabed lifted: " << lifted << ") independent " << expected);
+  CHECK(volume == Approx(expected).epsilon(0.03));
+  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
+  return volume;
+}
+
 }  // namespace
 
 TEST_CASE("coastal deck bay: a shoreline with two islands, volume from the grid", "[pipeline][coastal]") {
@@ -93,15 +105,9 @@ TEST_CASE("coastal deck bay: a shoreline with two islands, volume from the grid"
   CHECK(bay.ordered.facets_flipped == 0);   // built outward
   CHECK(tag_names_used(bay.domain.surface) == std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
   const double expected = water_in_cells(*bay.domain.bathymetry, bay.min_depth);
-  const double volume = enclosed_volume(bay.ordered);
-  const double lifted = enclosed_volume(build(TETFRONT_SOURCE_DIR "/decks/bay.yaml", true).ordered);
-  INFO("surface " << volume << " (seabed lifted: " << lifted << ") grid " << expected);
   // The plan follows the shoreline through the cells it cuts, and samples the seabed at nodes
   // 50-150 m apart over 25 m cells: a few per cent.
-  CHECK(volume == Approx(expected).epsilon(0.03));
-  // The seabed remeshed in the meshing space samples the same bed: no worse than the lifted
-  // plan's by more than half a per cent.
-  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
+  check_volume(TETFRONT_SOURCE_DIR "/decks/bay.yaml", bay, expected);
 }
 
 TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sampling", "[pipeline][coastal]") {
@@ -121,14 +127,10 @@ TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sam
   for (double y = lo_y + 0.5 * step; y < hi_y; y += step)
     for (double x = lo_x + 0.5 * step; x < hi_x; x += step)
       if (inside(ring, x, y)) expected += step * step * coastal::water_depth(*river.domain.bathymetry, x, y, 0.0, river.min_depth);
-  const double volume = enclosed_volume(river.ordered);
-  const double lifted = enclosed_volume(build(TETFRONT_SOURCE_DIR "/decks/river.yaml", true).ordered);
-  INFO("surface " << volume << " (seabed lifted: " << lifted << ") sampled " << expected);
   // The bed is parabolic across the channel and the seabed linear between nodes 30 m apart, so
   // the surface holds less than the sampled bed: 1.9 % when this test was written.
+  const double volume = check_volume(TETFRONT_SOURCE_DIR "/decks/river.yaml", river, expected);
   CHECK(volume < expected);
-  CHECK(volume == Approx(expected).epsilon(0.03));
-  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
 }
 
 TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA land", "[pipeline][coastal]") {
@@ -141,11 +143,7 @@ TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA la
   CHECK(tag_names_used(archipelago.domain.surface) ==
         std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
   const double expected = water_in_cells(*archipelago.domain.bathymetry, archipelago.min_depth);
-  const double volume = enclosed_volume(archipelago.ordered);
-  const double lifted = enclosed_volume(build(TETFRONT_SOURCE_DIR "/decks/archipelago.yaml", true).ordered);
-  INFO("surface " << volume << " (seabed lifted: " << lifted << ") grid " << expected);
-  CHECK(volume == Approx(expected).epsilon(0.03));
-  CHECK(std::abs(volume - expected) <= std::abs(lifted - expected) + 0.005 * expected);
+  check_volume(TETFRONT_SOURCE_DIR "/decks/archipelago.yaml", archipelago, expected);
 }
 
 namespace {
