@@ -17,6 +17,7 @@
 #include "deck/deck.hpp"
 #include "pipeline/stages.hpp"
 #include "pipeline/vertical_scale.hpp"
+#include "depth_profile_grid.hpp"
 
 using namespace tetfront;
 
@@ -155,16 +156,9 @@ namespace {
 std::filesystem::path shelf_deck(const std::string& name, const std::string& ratio_line) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("tetfront_walls_" + name);
   std::filesystem::create_directories(dir);
-  std::ofstream grid(dir / "shelf.asc");
-  grid << "ncols 80\nnrows 60\nxllcorner 0\nyllcorner 0\ncellsize 25\nNODATA_value -9999\n";
-  for (int row = 0; row < 60; ++row) {
-    for (int i = 0; i < 80; ++i) {
-      const double x = 12.5 + 25.0 * i;
-      const double depth = x < 300.0 ? -9999.0 : x < 800.0 ? 2.5 : x < 1000.0 ? 2.5 + 17.5 * (x - 800.0) / 200.0 : 20.0;
-      grid << depth << (i + 1 < 80 ? " " : "\n");
-    }
-  }
-  grid.close();
+  pipeline_test::write_depth_profile_grid(dir / "shelf.asc", 80, 60, 25.0, [](double x) {
+    return x < 300.0 ? -9999.0 : x < 800.0 ? 2.5 : x < 1000.0 ? 2.5 + 17.5 * (x - 800.0) / 200.0 : 20.0;
+  });
   std::ofstream(dir / "shelf.yaml") << "tetfront: 1\n"
                                        "domain:\n"
                                        "  coastal:\n"

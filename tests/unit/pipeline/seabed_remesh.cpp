@@ -15,6 +15,7 @@
 #include "deck/deck.hpp"
 #include "pipeline/seabed_remesh.hpp"
 #include "pipeline/stages.hpp"
+#include "depth_profile_grid.hpp"
 
 using namespace tetfront;
 
@@ -29,15 +30,8 @@ constexpr double kScale = 8.0;
 std::filesystem::path cliff_deck(const std::string& name, const std::string& option_line) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("tetfront_seabed_" + name);
   std::filesystem::create_directories(dir);
-  std::ofstream grid(dir / "cliff.asc");
-  grid << "ncols 40\nnrows 30\nxllcorner 0\nyllcorner 0\ncellsize 25\nNODATA_value -9999\n";
-  for (int row = 0; row < 30; ++row)
-    for (int i = 0; i < 40; ++i) {
-      const double x = 12.5 + 25.0 * i;
-      const double depth = x < 150.0 ? -9999.0 : x < 500.0 ? 3.0 : 20.0;
-      grid << depth << (i + 1 < 40 ? " " : "\n");
-    }
-  grid.close();
+  pipeline_test::write_depth_profile_grid(dir / "cliff.asc", 40, 30, 25.0,
+                                          [](double x) { return x < 150.0 ? -9999.0 : x < 500.0 ? 3.0 : 20.0; });
   std::ofstream(dir / "cliff.yaml") << "tetfront: 1\n"
                                        "domain:\n"
                                        "  coastal:\n"
