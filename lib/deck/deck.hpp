@@ -196,13 +196,28 @@ struct FrontOptions {
   bool allow_steiner = true;           // last resort: new nodes to close a gap (reported)
 };
 
+// The repair and smooth stages' options (lib/repair, lib/smooth read these structs as they are:
+// the defaults here are the only ones). "Quality" is q = min(rho, sin(min dihedral) / sin 70.53
+// deg) (repair/tet_quality.hpp): 1 for the regular tet, 0 for a flat one.
 struct RepairOptions {
   bool enabled = true;
-  double min_dihedral_deg = 10.0;  // [0, 60]; sliver: a dihedral < this or > 180 - this
+  double min_dihedral_deg = 10.0;  // [0, 60]; sliver: a dihedral < this or > 180 - this (reported)
+  // Tets below this quality are worked on; 0.45 is a smallest dihedral of about 25 deg. (0, 1].
+  double target_quality = 0.45;
+  int max_rounds = 6;              // [1, 100]; rounds of flips, moves and insertions
+  bool insert_vertices = true;     // insert new interior vertices where flips and moves fail
+};
+
+enum class SmoothMethod {
+  Optimize,   // each free vertex to the ODT point or the centroid, then ascent on its star's worst
+  Laplacian,  // the paper's: each free vertex to the centre of its surrounding polyhedron
 };
 
 struct SmoothOptions {
-  int iterations = 10;  // [0, 1000]; 0 = off
+  SmoothMethod method = SmoothMethod::Optimize;
+  int iterations = 6;        // [0, 1000]; at most this many passes; 0 = off
+  // Passes stop when the geometric mean of rho rises by less than this fraction. [0, 1].
+  double tolerance = 1e-3;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -86,8 +86,9 @@ std::string describe_deck(const Deck& deck) {
       "Steiner points {}\n",
       front.max_candidates, front.max_deferrals, front.defer_below_quality,
       front.regeneration_attempts, front.allow_steiner ? "allowed" : "forbidden");
-  text += fmt::format("  repair: {}, min dihedral {:g} deg; smooth: {} iteration(s)\n",
-                      deck.repair.enabled ? "on" : "off", deck.repair.min_dihedral_deg,
+  text += fmt::format("  repair: {}, target quality {:g}, slivers below {:g} deg; smooth: {}, {} pass(es)\n",
+                      deck.repair.enabled ? "on" : "off", deck.repair.target_quality, deck.repair.min_dihedral_deg,
+                      deck.smooth.method == deck::SmoothMethod::Laplacian ? "laplacian" : "optimize",
                       deck.smooth.iterations);
   text += fmt::format("  output: {}; report: {}", outputs,
                       deck.report ? deck.report->string() : std::string("none"));

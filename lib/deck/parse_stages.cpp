@@ -34,12 +34,18 @@ RepairOptions parse_repair(const Reader& reader, const Section& repair) {
   RepairOptions options;
   if (auto e = repair.find("enabled")) options.enabled = reader.boolean(*e);
   if (auto e = repair.find("min_dihedral_deg")) options.min_dihedral_deg = reader.number(*e);
+  if (auto e = repair.find("target_quality")) options.target_quality = reader.number(*e);
+  if (auto e = repair.find("max_rounds")) options.max_rounds = reader.integer(*e);
+  if (auto e = repair.find("insert_vertices")) options.insert_vertices = reader.boolean(*e);
   return options;
 }
 
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth) {
   SmoothOptions options;
+  if (auto e = smooth.find("method"))
+    options.method = reader.choice(*e) == "laplacian" ? SmoothMethod::Laplacian : SmoothMethod::Optimize;
   if (auto e = smooth.find("iterations")) options.iterations = reader.integer(*e);
+  if (auto e = smooth.find("tolerance")) options.tolerance = reader.number(*e);
   return options;
 }
 

@@ -119,6 +119,28 @@ std::optional<fs::path> Outputs::write_report(const RunResult& result, const Sta
     json.key("quality_stretched");
     write_quality_json(json, *result.quality_stretched);
   }
+  if (result.quality_front) {
+    json.key("quality_front");
+    write_quality_json(json, *result.quality_front);
+  }
+  json.key("slivers_left").begin_array();
+  for (const repair::Sliver& s : result.slivers_left) {
+    json.begin_object();
+    json.field("tet", static_cast<std::uint64_t>(s.tet));
+    json.key("centroid").begin_array();
+    json.value(s.centroid.x).value(s.centroid.y).value(s.centroid.z);
+    json.end_array();
+    json.field("min_dihedral_deg", s.min_dihedral_deg);
+    json.field("max_dihedral_deg", s.max_dihedral_deg);
+    json.field("forced_by_surface", s.forced_by_surface);
+    if (s.forced_by_surface) {
+      json.key("boundary_faces").begin_array();
+      json.value(static_cast<std::uint64_t>(s.facets[0])).value(static_cast<std::uint64_t>(s.facets[1]));
+      json.end_array();
+    }
+    json.end_object();
+  }
+  json.end_array();
   json.key("outputs").begin_array();
   for (const deck::OutputSpec& spec : deck_.output) {
     const fs::path mesh_file = spec.file.is_absolute() ? spec.file : dir_ / spec.file;

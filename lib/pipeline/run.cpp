@@ -69,6 +69,23 @@ void check_mesh(Stage stage, const TetMesh& mesh, const SurfaceMesh& surface, bo
   }
 }
 
+// One line for the slivers the improvers left, and one per sliver at debug level (the report
+// lists them all).
+void log_slivers_left(const std::vector<repair::Sliver>& slivers) {
+  if (slivers.empty()) return;
+  std::size_t forced = 0;
+  for (const repair::Sliver& s : slivers) forced += s.forced_by_surface ? 1 : 0;
+  const repair::Sliver& first = slivers.front();
+  spdlog::info("{} sliver(s) left after repair and smoothing, {} of them forced by the input surface (two boundary "
+               "faces at the bad edge); first: tet {} at ({:.6g}, {:.6g}, {:.6g}), dihedral {:.2f} to {:.2f} deg",
+               slivers.size(), forced, first.tet, first.centroid.x, first.centroid.y, first.centroid.z,
+               first.min_dihedral_deg, first.max_dihedral_deg);
+  for (const repair::Sliver& s : slivers)
+    spdlog::debug("sliver: tet {} at ({:.6g}, {:.6g}, {:.6g}), dihedral {:.2f} to {:.2f} deg{}", s.tet, s.centroid.x,
+                  s.centroid.y, s.centroid.z, s.min_dihedral_deg, s.max_dihedral_deg,
+                  s.forced_by_surface ? fmt::format(", forced by boundary faces {} and {}", s.facets[0], s.facets[1]) : "");
+}
+
 }  // namespace
 
 RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
@@ -113,24 +130,43 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
     return stages::front_stage(deck, ordered.mesh, nodes, sizing, r);
   });
   check_mesh(Stage::Front, mesh, ordered.mesh, options.check);
-  if (stretched) {
-    result.quality_stretched = compute_quality(mesh);
-    spdlog::info("front quality in the stretched space (z x {}), where the front shaped the tets:\n{}", scale,
-                 format_quality_table(*result.quality_stretched));
-    mesh = in_true_z(std::move(mesh));
-    check_mesh(Stage::Front, mesh, in_true_z(ordered.mesh), false);  // exact by construction; cheap
-  }
-  result.quality = compute_quality(mesh);
-  spdlog::info("front quality, before repair and smoothing{}:\n{}", stretched ? ", in true coordinates" : "",
-               format_quality_table(*result.quality));
-  if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Front, mesh));
+  // The quality of each mesh stage's result, logged in the space the stages work in (where
+  // they shape the tets) and, for a stretched domain, in true coordinates too.
+  auto log_quality = [&](Stage stage, const TetMesh& stage_mesh) {
+    const QualityStats in_meshing_space = compute_quality(stage_mesh);
+    spdlog::info("{} quality{}:\n{}", stage_name(stage), stretched ? fmt::format(" in the stretched space (z x {})", scale) : "",
+                 format_quality_table(in_meshing_space));
+    if (!stretched) return in_meshing_space;
+    const QualityStats in_true_space = compute_quality(in_true_z(stage_mesh));
+    spdlog::info("{} quality in true coordinates:\n{}", stage_name(stage), format_quality_table(in_true_space));
+    return in_true_space;
+  };
+  result.quality_front = log_quality(Stage::Front, mesh);
+  if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Front, in_true_z(mesh)));
   if (stages.stop_after(Stage::Front)) return result;
 
-  // Repair and smoothing are their own issues; until they land the front's mesh is final.
-  for (Stage missing : {Stage::Repair, Stage::Smooth}) {
-    spdlog::info("{:<7} not implemented yet: the front's mesh goes on unchanged", stage_name(missing));
-    if (stages.stop_after(missing)) return result;
+  mesh = stages.run(Stage::Repair, [&](StageReport& r) { return stages::repair_stage(deck.repair, std::move(mesh), r); });
+  check_mesh(Stage::Repair, mesh, ordered.mesh, options.check);
+  if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Repair, in_true_z(mesh)));
+  if (stages.stop_after(Stage::Repair)) return result;
+
+  mesh = stages.run(Stage::Smooth, [&](StageReport& r) {
+    return stages::smooth_stage(deck.smooth, deck.repair, std::move(mesh), r);
+  });
+  check_mesh(Stage::Smooth, mesh, ordered.mesh, options.check);
+  // The sliver rule applies where the tets were shaped, the meshing space; positions are given
+  // in true coordinates.
+  result.slivers_left = repair::find_slivers(mesh, deck.repair.min_dihedral_deg);
+  for (repair::Sliver& s : result.slivers_left) s.centroid.z /= scale;
+  if (stretched) {
+    result.quality_stretched = compute_quality(mesh);
+    mesh = in_true_z(std::move(mesh));
+    check_mesh(Stage::Smooth, mesh, in_true_z(ordered.mesh), false);  // exact by construction; cheap
   }
+  result.quality = compute_quality(mesh);
+  spdlog::info("final quality{}:\n{}", stretched ? ", in true coordinates" : "", format_quality_table(*result.quality));
+  log_slivers_left(result.slivers_left);
+  if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Smooth, mesh));
 
   stages.run(Stage::Write, [&](StageReport& r) {
     const std::vector<WrittenFile> meshes = outputs.write_meshes(mesh, r);

@@ -14,6 +14,7 @@
 #include "deck/deck.hpp"
 #include "pipeline/stage.hpp"
 #include "quality/quality_stats.hpp"
+#include "repair/repair.hpp"
 
 namespace tetfront {
 
@@ -32,6 +33,9 @@ struct RunResult {
   std::optional<QualityStats> quality;         // of the final mesh, when one was made
   std::optional<QualityStats> quality_stretched;  // of it in the stretched space, when
                                                   //   domain.vertical_scale is not 1
+  std::optional<QualityStats> quality_front;     // of the front's mesh (true coordinates),
+                                                  //   before repair and smoothing
+  std::vector<repair::Sliver> slivers_left;      // after repair and smoothing (meshing space)
   std::vector<std::filesystem::path> written;  // every file written, in order
   Stage last_stage = Stage::Surface;           // the last stage that ran
 };

@@ -50,3 +50,15 @@ TetMesh front_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const st
                       const SizingField& sizing, StageReport& report);
 
 }  // namespace tetfront::stages
+
+namespace tetfront::stages {
+
+// repair: slivers and bad tets removed by flips, vertex moves and insertion (repair/repair.hpp),
+// in the meshing space; the boundary is kept bit for bit.
+TetMesh repair_stage(const deck::RepairOptions& options, TetMesh mesh, StageReport& report);
+
+// smooth: vertex smoothing passes alternating with repair rounds (smooth/smooth.hpp).
+TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptions& repair_options, TetMesh mesh,
+                     StageReport& report);
+
+}  // namespace tetfront::stages

@@ -71,7 +71,15 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
       {"front.allow_steiner", [](const Deck& d, const Deck&) { return text(d.front.allow_steiner); }},
       {"repair.enabled", [](const Deck& d, const Deck&) { return text(d.repair.enabled); }},
       {"repair.min_dihedral_deg", [](const Deck& d, const Deck&) { return text(d.repair.min_dihedral_deg); }},
+      {"repair.target_quality", [](const Deck& d, const Deck&) { return text(d.repair.target_quality); }},
+      {"repair.max_rounds", [](const Deck& d, const Deck&) { return text(d.repair.max_rounds); }},
+      {"repair.insert_vertices", [](const Deck& d, const Deck&) { return text(d.repair.insert_vertices); }},
+      {"smooth.method",
+       [](const Deck& d, const Deck&) {
+         return std::string(d.smooth.method == deck::SmoothMethod::Laplacian ? "laplacian" : "optimize");
+       }},
       {"smooth.iterations", [](const Deck& d, const Deck&) { return text(d.smooth.iterations); }},
+      {"smooth.tolerance", [](const Deck& d, const Deck&) { return text(d.smooth.tolerance); }},
   };
 }
 

@@ -1,0 +1,309 @@
+#include "repair/improver.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "geom/predicates.hpp"
+#include "repair/tet_quality.hpp"
+
+namespace tetfront::repair {
+namespace {
+
+constexpr double kGain = 1e-9;       // a change must raise the worst quality by more than this
+constexpr std::size_t kMaxRing = 12;  // edges with more tets around them are left alone
+constexpr std::size_t kMaxCavity = 64;
+// Stars whose worst tet is below this get the ascent after ODT / centroid (the ascent costs
+// ~20 star evaluations; the stars above it are good enough for the closed-form targets alone).
+constexpr double kAscentBelow = 0.5;
+
+bool all_positive(const std::vector<TetIds>& tets, const TetComplex& complex) {
+  for (const TetIds& t : tets)
+    if (orient3d(complex.point(t[0]), complex.point(t[1]), complex.point(t[2]), complex.point(t[3])) !=
+        Orientation::Positive)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+Improver::Improver(TetMesh mesh) : complex_(std::move(mesh)) {
+  quality_.resize(complex_.slot_count());
+  for (Index t = 0; t < complex_.slot_count(); ++t) {
+    const auto c = complex_.corners(t);
+    quality_[t] = tet_quality(c[0], c[1], c[2], c[3]);
+  }
+}
+
+TetMesh Improver::finish() && { return std::move(complex_).to_mesh(); }
+
+std::pair<double, Index> Improver::worst() const {
+  std::pair<double, Index> result{2.0, kNoTet};
+  for (Index t = 0; t < complex_.slot_count(); ++t)
+    if (complex_.alive(t) && quality_[t] < result.first) result = {quality_[t], t};
+  return result;
+}
+
+std::vector<Index> Improver::tets_below(double threshold) const {
+  std::vector<Index> bad;
+  for (Index t = 0; t < complex_.slot_count(); ++t)
+    if (complex_.alive(t) && quality_[t] < threshold) bad.push_back(t);
+  std::sort(bad.begin(), bad.end(), [&](Index a, Index b) {
+    return quality_[a] != quality_[b] ? quality_[a] < quality_[b] : a < b;
+  });
+  return bad;
+}
+
+void Improver::commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region) {
+  last_flips_ = complex_.replace(removed, added, region);
+  quality_.resize(complex_.slot_count(), kInvertedQuality);
+  for (Index s : last_flips_) {
+    const auto c = complex_.corners(s);
+    quality_[s] = tet_quality(c[0], c[1], c[2], c[3]);
+  }
+}
+
+bool Improver::remove_edge(Index a, Index b, Index tet) {
+  if (!complex_.edge_ring(a, b, tet, ring_tets_, ring_)) return false;
+  const std::size_t n = ring_.size();
+  if (n < 3 || n > kMaxRing) return false;
+  double old_min = 2.0;
+  for (Index t : ring_tets_) old_min = std::min(old_min, quality_[t]);
+
+  // Shewchuk's dynamic program over the ring polygon r_0 .. r_{n-1} (counter-clockwise seen
+  // from b): best[i][j] is the best worst-quality of the triangulated sub-polygon r_i .. r_j,
+  // split[i][j] the apex k of its triangle on chord (i, j). Triangle (i, k, j) gives the tets
+  // (r_i, r_k, r_j, b) and (r_i, r_j, r_k, a).
+  std::array<std::array<double, kMaxRing>, kMaxRing> best{};
+  std::array<std::array<unsigned char, kMaxRing>, kMaxRing> split{};
+  const Vec3 pa = complex_.point(a), pb = complex_.point(b);
+  for (std::size_t i = 0; i + 1 < n; ++i) best[i][i + 1] = 2.0;
+  for (std::size_t length = 2; length < n; ++length) {
+    for (std::size_t i = 0; i + length < n; ++i) {
+      const std::size_t j = i + length;
+      double best_here = kInvertedQuality - 1.0;
+      unsigned char best_k = 0;
+      for (std::size_t k = i + 1; k < j; ++k) {
+        double q = std::min(best[i][k], best[k][j]);
+        if (q <= best_here) continue;
+        const Vec3 ri = complex_.point(ring_[i]), rk = complex_.point(ring_[k]), rj = complex_.point(ring_[j]);
+        q = std::min({q, tet_quality(ri, rk, rj, pb), tet_quality(ri, rj, rk, pa)});
+        if (q > best_here) best_here = q, best_k = static_cast<unsigned char>(k);
+      }
+      best[i][j] = best_here;
+      split[i][j] = best_k;
+    }
+  }
+  if (!(best[0][n - 1] > old_min + kGain)) return false;
+
+  std::vector<TetIds> added;
+  added.reserve(2 * (n - 2));
+  std::vector<std::pair<std::size_t, std::size_t>> chords{{0, n - 1}};
+  while (!chords.empty()) {
+    const auto [i, j] = chords.back();
+    chords.pop_back();
+    if (j - i < 2) continue;
+    const std::size_t k = split[i][j];
+    added.push_back({ring_[i], ring_[k], ring_[j], b});
+    added.push_back({ring_[i], ring_[j], ring_[k], a});
+    chords.emplace_back(i, k);
+    chords.emplace_back(k, j);
+  }
+  if (!all_positive(added, complex_)) return false;
+  const std::vector<Index> removed = ring_tets_;
+  commit(removed, added, complex_.region(removed.front()));
+  ++counts_.edge_removals;
+  return true;
+}
+
+bool Improver::remove_face(Index tet, int face) {
+  if (complex_.constrained(tet, face)) return false;
+  const Index across = complex_.neighbor(4 * tet + face);
+  const Index other = across / 4;
+  const Index d = complex_.tet(tet)[face];
+  const Index e = complex_.tet(other)[across % 4];
+  const TriangleIds f = tet_face(complex_.tet(tet), face);
+  // f's normal points out of `tet`, from d towards e: the ring f0 f1 f2 runs counter-clockwise
+  // seen from e, so (d, e, f_k, f_k+1) is positive when the segment de crosses the face.
+  const std::vector<TetIds> added = {{d, e, f[0], f[1]}, {d, e, f[1], f[2]}, {d, e, f[2], f[0]}};
+  const double old_min = std::min(quality_[tet], quality_[other]);
+  for (const TetIds& t : added) {
+    const double q = tet_quality(complex_.point(t[0]), complex_.point(t[1]), complex_.point(t[2]), complex_.point(t[3]));
+    if (!(q > old_min + kGain)) return false;
+  }
+  if (!all_positive(added, complex_)) return false;
+  commit({tet, other}, added, complex_.region(tet));
+  ++counts_.face_removals;
+  return true;
+}
+
+bool Improver::improve_tet_by_flips(Index t) {
+  static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  const TetIds vertices = complex_.tet(t);
+  for (const auto& e : kEdge)
+    if (remove_edge(vertices[e[0]], vertices[e[1]], t)) return true;
+  for (int face = 0; face < 4; ++face)
+    if (remove_face(t, face)) return true;
+  return false;
+}
+
+OperationCounts Improver::flip_pass(double threshold) {
+  const OperationCounts before = counts_;
+  std::vector<Index> work = tets_below(threshold);
+  const std::size_t budget = 8 * work.size() + 1024;  // new bad tets are revisited, up to this
+  for (std::size_t k = 0; k < work.size() && k < budget; ++k) {
+    const Index t = work[k];
+    if (!complex_.alive(t) || !(quality_[t] < threshold)) continue;
+    if (!improve_tet_by_flips(t)) continue;
+    for (Index s : last_flips_)
+      if (quality_[s] < threshold) work.push_back(s);
+  }
+  OperationCounts gained = counts_;
+  gained.edge_removals -= before.edge_removals, gained.face_removals -= before.face_removals;
+  gained.vertex_moves = 0, gained.insertions = 0;
+  return gained;
+}
+
+void Improver::gather_link(Index v) {
+  complex_.star(v, star_);
+  link_.clear();
+  for (Index t : star_) {
+    const TriangleIds f = tet_face(complex_.tet(t), complex_.local_index(t, v));
+    link_.push_back({complex_.point(f[0]), complex_.point(f[1]), complex_.point(f[2])});
+  }
+}
+
+bool Improver::move_vertex(Index v, MoveRule rule) {
+  if (complex_.fixed(v)) return false;
+  gather_link(v);
+  if (link_.empty()) return false;
+  const Vec3 here = complex_.point(v);
+  const LinkQuality now = link_quality(link_, here);
+  Vec3 chosen = here;
+  LinkQuality chosen_quality = now;
+  auto consider = [&](const Vec3& candidate) {
+    const LinkQuality q = link_quality(link_, candidate);
+    // Never let the worst drop; among those, the larger sum (mean) wins.
+    if (q.min >= chosen_quality.min && q.sum > chosen_quality.sum + kGain) chosen = candidate, chosen_quality = q;
+  };
+  consider(link_centroid(link_));
+  if (rule == MoveRule::Optimize) {
+    consider(link_odt_target(link_, here));
+    if (chosen_quality.min < kAscentBelow) {
+      const PointResult ascent = optimize_point(link_, chosen);
+      if (ascent.min_quality > chosen_quality.min + kGain) {
+        chosen = ascent.position;
+        chosen_quality = link_quality(link_, chosen);
+      }
+    }
+  }
+  if (chosen == here || !link_valid_exact(link_, chosen)) return false;
+  complex_.move_point(v, chosen);
+  for (Index t : star_) {
+    const auto c = complex_.corners(t);
+    quality_[t] = tet_quality(c[0], c[1], c[2], c[3]);
+  }
+  ++counts_.vertex_moves;
+  return true;
+}
+
+OperationCounts Improver::smooth_pass(MoveRule rule, double threshold) {
+  const std::size_t before = counts_.vertex_moves;
+  std::vector<Index> vertices;
+  if (threshold > 1.0) {
+    vertices.reserve(complex_.point_count());
+    for (Index v = 0; v < complex_.point_count(); ++v) vertices.push_back(v);
+  } else {
+    for (Index t : tets_below(threshold))
+      for (Index v : complex_.tet(t)) vertices.push_back(v);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  }
+  for (Index v : vertices) move_vertex(v, rule);
+  OperationCounts gained;
+  gained.vertex_moves = counts_.vertex_moves - before;
+  return gained;
+}
+
+bool Improver::insert_vertex(Index tet) {
+  const auto c = complex_.corners(tet);
+  const Vec3 start = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+  const Tag region = complex_.region(tet);
+
+  // The cavity: the tets whose circumsphere holds the new point, grown from `tet` through
+  // unconstrained faces, then grown until every outer face sees the point.
+  std::vector<Index>& cavity = star_;
+  cavity.assign(1, tet);
+  auto in_cavity = [&](Index t) { return std::find(cavity.begin(), cavity.end(), t) != cavity.end(); };
+  for (std::size_t k = 0; k < cavity.size() && cavity.size() < kMaxCavity; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      if (complex_.constrained(cavity[k], i)) continue;
+      const Index u = complex_.neighbor(4 * cavity[k] + i) / 4;
+      if (in_cavity(u)) continue;
+      const auto uc = complex_.corners(u);
+      if (insphere(uc[0], uc[1], uc[2], uc[3], start) == Orientation::Positive) cavity.push_back(u);
+    }
+  }
+  std::vector<std::pair<Index, int>> outer;  // (tet, face) on the cavity's boundary
+  for (int round = 0;; ++round) {
+    outer.clear();
+    bool grown = false;
+    for (std::size_t k = 0; k < cavity.size(); ++k) {
+      const Index t = cavity[k];
+      for (int i = 0; i < 4; ++i) {
+        const Index across = complex_.neighbor(4 * t + i);
+        if (across != kNoIndex && in_cavity(across / 4)) continue;
+        const TriangleIds f = tet_face(complex_.tet(t), i);
+        const bool sees = orient3d(complex_.point(f[0]), complex_.point(f[1]), complex_.point(f[2]), start) ==
+                          Orientation::Negative;
+        if (sees) {
+          outer.emplace_back(t, i);
+        } else if (!complex_.constrained(t, i) && cavity.size() < kMaxCavity) {
+          cavity.push_back(across / 4);
+          grown = true;
+        } else {
+          return false;  // a constrained face or the size bound stands in the way
+        }
+      }
+    }
+    if (!grown) break;
+    if (round > 8) return false;
+  }
+
+  double old_min = 2.0;
+  for (Index t : cavity) old_min = std::min(old_min, quality_[t]);
+  link_.clear();
+  for (const auto& [t, i] : outer) {
+    const TriangleIds f = tet_face(complex_.tet(t), i);
+    link_.push_back({complex_.point(f[0]), complex_.point(f[1]), complex_.point(f[2])});
+  }
+  PointResult placed = optimize_point(link_, start);
+  const Vec3 centroid = link_centroid(link_);
+  if (link_min_quality(link_, centroid) > placed.min_quality) {
+    const PointResult from_centroid = optimize_point(link_, centroid);
+    if (from_centroid.min_quality > placed.min_quality) placed = from_centroid;
+  }
+  if (!(placed.min_quality > old_min + kGain) || !link_valid_exact(link_, placed.position)) return false;
+
+  std::vector<TetIds> added;
+  added.reserve(outer.size());
+  const Index v = complex_.add_point(placed.position);
+  for (const auto& [t, i] : outer) {
+    const TriangleIds f = tet_face(complex_.tet(t), i);
+    added.push_back({v, f[0], f[1], f[2]});
+  }
+  const std::vector<Index> removed = cavity;
+  commit(removed, added, region);
+  ++counts_.insertions;
+  return true;
+}
+
+OperationCounts Improver::insert_pass(double threshold) {
+  const std::size_t before = counts_.insertions;
+  for (Index t : tets_below(threshold))
+    if (complex_.alive(t) && quality_[t] < threshold) insert_vertex(t);
+  OperationCounts gained;
+  gained.insertions = counts_.insertions - before;
+  return gained;
+}
+
+}  // namespace tetfront::repair

@@ -1,0 +1,94 @@
+// Improver: the local operations that raise a tet mesh's worst qualities, on a TetComplex with
+// each tet's quality (tet_quality.hpp) cached. Both the repair and the smooth stage drive it.
+//
+// Every operation takes a small cavity of tets out and puts better ones in; it is kept only when
+//   - every new tet is positive by exact orient3d (so the cavity is tiled again, exactly), and
+//   - the worst quality in the cavity rises (strictly, by more than 1e-9),
+// and it never removes a constrained face (boundary, region interface) nor moves a fixed vertex.
+// So the boundary faces, their tags and the input surface points come out bit for bit.
+//
+// The operations (Klingner & Shewchuk 2007, "Aggressive tetrahedral mesh improvement"):
+//   - edge removal: the n tets around an interior edge replaced by the best triangulation of
+//     their ring, 2n - 4 tets (Shewchuk's dynamic program, O(n^3)); n = 3 is the 3-2 flip and
+//     n = 4 the 4-4 flip; the paper's type (a) repair is the 2-3 flip read backwards;
+//   - face removal: the 2-3 flip of an interior face;
+//   - vertex move: one free vertex to the position that maximises its star's worst quality
+//     (vertex_move.hpp) - the paper's repairs of types (b) and (c);
+//   - vertex insertion: a new vertex in a bad tet, its cavity the tets whose circumspheres hold
+//     it (grown until star-shaped, never across a constrained face), the vertex then placed by
+//     the same optimisation before the change is weighed.
+// Cost: each operation is O(cavity), and the passes visit only the tets below the threshold
+// they are given, so a good mesh costs one scan of its qualities.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "mesh/tet_mesh.hpp"
+#include "repair/tet_complex.hpp"
+#include "repair/vertex_move.hpp"
+
+namespace tetfront::repair {
+
+// How many operations of each kind were kept.
+struct OperationCounts {
+  std::size_t edge_removals = 0;
+  std::size_t face_removals = 0;
+  std::size_t vertex_moves = 0;
+  std::size_t insertions = 0;
+
+  std::size_t total() const { return edge_removals + face_removals + vertex_moves + insertions; }
+  OperationCounts& operator+=(const OperationCounts& o) {
+    edge_removals += o.edge_removals, face_removals += o.face_removals;
+    vertex_moves += o.vertex_moves, insertions += o.insertions;
+    return *this;
+  }
+};
+
+// How a smoothing step picks the new position of a vertex.
+enum class MoveRule {
+  Laplacian,  // the centroid of its neighbours (the paper), kept when the star's worst does not drop
+  Optimize,   // ODT and centroid tried first, then ascent on the star's worst quality
+};
+
+class Improver {
+ public:
+  explicit Improver(TetMesh mesh);
+  TetMesh finish() &&;
+
+  const TetComplex& complex() const { return complex_; }
+  double quality(Index t) const { return quality_[t]; }
+  // The smallest cached quality over the live tets, and the slot that has it.
+  std::pair<double, Index> worst() const;
+  // The live tets below `threshold`, worst first (ties by slot).
+  std::vector<Index> tets_below(double threshold) const;
+
+  // Flips (edge and face removal) at every tet below `threshold`, new bad tets included.
+  OperationCounts flip_pass(double threshold);
+  // One move per free vertex of the tets below `threshold` (threshold > 1: every free vertex),
+  // in vertex order.
+  OperationCounts smooth_pass(MoveRule rule, double threshold);
+  // Insertion at the tets below `threshold` that flips and moves left.
+  OperationCounts insert_pass(double threshold);
+
+  // Operations that act where the caller points (the passes use them; tests call them too).
+  bool remove_edge(Index a, Index b, Index tet);
+  bool remove_face(Index tet, int face);
+  bool move_vertex(Index v, MoveRule rule);
+  bool insert_vertex(Index tet);
+
+ private:
+  bool improve_tet_by_flips(Index t);
+  void gather_link(Index v);
+  void commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region);
+
+  TetComplex complex_;
+  std::vector<double> quality_;  // per slot; meaningless for dead slots
+  OperationCounts counts_;
+  // Scratch, reused between operations.
+  std::vector<Index> star_, ring_tets_, ring_;
+  std::vector<LinkFace> link_;
+  std::vector<Index> last_flips_;  // slots the last flip made
+};
+
+}  // namespace tetfront::repair

@@ -1,0 +1,56 @@
+// The repair stage: removes the slivers and other bad tets the front leaves, by local
+// operations that each raise the worst quality of the cavity they change (improver.hpp): flips
+// (edge and face removal), vertex moves, and vertex insertion where those fail. Boundary faces,
+// their tags and the input surface points are never changed.
+//
+// Rounds of: flips at every tet below the target, moves of the free vertices of the tets still
+// below it, insertion in the ones left, until a round changes nothing or the worst quality
+// stops rising. Only tets below the target are visited, so the cost is one scan of the
+// qualities plus work proportional to the bad tets.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "deck/deck.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "repair/improver.hpp"
+
+namespace tetfront::repair {
+
+// A tet that is still a sliver after the improvers, and why it may be forced.
+struct Sliver {
+  Index tet = kNoTet;
+  Vec3 centroid;
+  double min_dihedral_deg = 0.0;
+  double max_dihedral_deg = 0.0;
+  // Its bad dihedral sits on an edge where two of its faces are boundary faces: the angle is
+  // the input surface's own, and no interior operation can change it.
+  bool forced_by_surface = false;
+  std::array<Index, 2> facets{kNoIndex, kNoIndex};  // those boundary faces (TetMesh::boundary ids)
+};
+
+// The slivers of `mesh`: tets with a dihedral below `min_dihedral_deg` or above 180 minus it.
+std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg);
+
+struct RepairReport {
+  std::size_t slivers_before = 0;
+  std::size_t slivers_after = 0;
+  std::size_t below_target_before = 0;  // tets under the quality target
+  std::size_t below_target_after = 0;
+  double worst_quality_before = 0.0;
+  double worst_quality_after = 0.0;
+  OperationCounts operations;
+  std::size_t points_removed = 0;  // free vertices whose whole star an insertion cavity took
+  int rounds = 0;
+};
+
+// Improves `mesh` in place of returning a copy. Preconditions: a valid mesh (every tet positive,
+// conforming, boundary faces listed).
+TetMesh repair_mesh(TetMesh mesh, const deck::RepairOptions& options, RepairReport& report);
+
+// The rounds on an existing improver (the smooth stage alternates them with its passes):
+// returns what they did.
+OperationCounts repair_rounds(Improver& improver, const deck::RepairOptions& options, int& rounds);
+
+}  // namespace tetfront::repair

@@ -1,0 +1,64 @@
+#include "smooth/smooth.hpp"
+
+#include <cmath>
+
+#include "geom/tet_measures.hpp"
+#include "repair/repair.hpp"
+
+namespace tetfront::smooth {
+namespace {
+
+double geometric_mean_rho(const repair::TetComplex& complex) {
+  double log_sum = 0.0;
+  std::size_t n = 0;
+  for (Index t = 0; t < complex.slot_count(); ++t) {
+    if (!complex.alive(t)) continue;
+    const auto c = complex.corners(t);
+    const double rho = tet_radius_ratio(c[0], c[1], c[2], c[3]);
+    if (!(rho > 0.0)) return 0.0;
+    log_sum += std::log(rho);
+    ++n;
+  }
+  return n == 0 ? 0.0 : std::exp(log_sum / static_cast<double>(n));
+}
+
+}  // namespace
+
+double geometric_mean_radius_ratio(const TetMesh& mesh) {
+  double log_sum = 0.0;
+  for (Index t = 0; t < mesh.tets.size(); ++t) {
+    const auto c = mesh.corners(t);
+    const double rho = tet_radius_ratio(c[0], c[1], c[2], c[3]);
+    if (!(rho > 0.0)) return 0.0;
+    log_sum += std::log(rho);
+  }
+  return mesh.tets.empty() ? 0.0 : std::exp(log_sum / static_cast<double>(mesh.tets.size()));
+}
+
+TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
+                    SmoothReport& report) {
+  repair::Improver improver(std::move(mesh));
+  double measure = geometric_mean_rho(improver.complex());
+  report.geometric_mean_rho_before = measure;
+  const repair::MoveRule rule =
+      options.method == deck::SmoothMethod::Laplacian ? repair::MoveRule::Laplacian : repair::MoveRule::Optimize;
+  deck::RepairOptions one_round = repair_options;
+  one_round.max_rounds = 1;
+  for (int pass = 0; pass < options.iterations; ++pass) {
+    SmoothPass record;
+    record.vertices_moved = improver.smooth_pass(rule, 2.0).vertex_moves;
+    if (repair_options.enabled) {
+      int rounds = 0;
+      record.repair = repair::repair_rounds(improver, one_round, rounds);
+    }
+    record.geometric_mean_rho = geometric_mean_rho(improver.complex());
+    record.worst_quality = improver.worst().first;
+    const double gain = record.geometric_mean_rho - measure;
+    measure = record.geometric_mean_rho;
+    report.passes.push_back(record);
+    if (record.vertices_moved == 0 || gain < options.tolerance * measure) break;
+  }
+  return std::move(improver).finish();
+}
+
+}  // namespace tetfront::smooth

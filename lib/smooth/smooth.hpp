@@ -1,0 +1,40 @@
+// The smooth stage: passes over every free vertex (not on a boundary or region-interface face),
+// each vertex moved by the deck's method and the move kept only when no tet of its star inverts
+// (exact orient3d) and the star's worst quality does not drop (repair/improver.hpp). After each
+// pass a repair round (flips, moves and insertion at the tets below the repair target) cleans up
+// what the pass exposed, so smoothing and repair alternate. Passes stop when the paper's measure,
+// the geometric mean of the radius ratios prod rho_i^(1/n), rises by less than the tolerance,
+// or when a pass moves nothing.
+//
+// Cost per pass: one star evaluation per free vertex (about 24 tets, 2-3 candidate positions),
+// plus the ascent on the stars whose worst tet is poor; linear in the mesh.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "deck/deck.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "repair/improver.hpp"
+
+namespace tetfront::smooth {
+
+struct SmoothPass {
+  std::size_t vertices_moved = 0;
+  repair::OperationCounts repair;  // what the repair round after the pass did
+  double geometric_mean_rho = 0.0;  // after the pass and its repair round
+  double worst_quality = 0.0;
+};
+
+struct SmoothReport {
+  double geometric_mean_rho_before = 0.0;
+  std::vector<SmoothPass> passes;
+};
+
+// The paper's measure prod rho_i^(1/n) over the tets (0 when a tet is flat).
+double geometric_mean_radius_ratio(const TetMesh& mesh);
+
+TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
+                    SmoothReport& report);
+
+}  // namespace tetfront::smooth

@@ -1,0 +1,121 @@
+#include <catch2/catch.hpp>
+
+#include "perturbed_box.hpp"
+#include "quality/quality_stats.hpp"
+#include "quality/validate.hpp"
+#include "repair/repair.hpp"
+#include "repair/tet_quality.hpp"
+
+using namespace tetfront;
+
+namespace {
+
+// The validator against the mesh's own input surface (boundary faces and their points).
+void require_valid(const TetMesh& mesh, const SurfaceMesh& surface) {
+  const ValidationReport report = validate_mesh(mesh, &surface);
+  INFO(report.summary());
+  REQUIRE(report.valid());
+}
+
+double worst_quality(const TetMesh& mesh) {
+  double worst = 2.0;
+  for (Index t = 0; t < mesh.tets.size(); ++t) {
+    const auto c = mesh.corners(t);
+    worst = std::min(worst, repair::tet_quality(c[0], c[1], c[2], c[3]));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("tet_quality: 1 for the regular tet, small for a sliver and a needle", "[repair]") {
+  const Vec3 a{1, 1, 1}, b{1, -1, -1}, c{-1, -1, 1}, d{-1, 1, -1};
+  CHECK(repair::tet_quality(a, b, c, d) == Approx(1.0).epsilon(1e-12));
+  // A sliver: four points near a square, lifted alternately.
+  CHECK(repair::tet_quality({0, 0, 0}, {1, 0, 0.01}, {0, 1, 0.01}, {1, 1, 0}) < 0.05);
+  CHECK(repair::tet_quality({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}) == repair::kInvertedQuality);
+  const repair::TetShape needle = repair::tet_shape({0, 0, 0}, {1, 0, 0}, {0.5, 0.8, 0}, {0.5, 0.3, 20});
+  CHECK(needle.quality < 0.3);
+}
+
+TEST_CASE("repair_mesh: a perturbed box comes out valid, boundary kept, worst quality raised", "[repair]") {
+  const TetMesh input = test::perturbed_box_mesh(6, 0.45, 7);
+  const SurfaceMesh surface = boundary_surface(input);
+  require_valid(input, surface);
+  const double worst_before = worst_quality(input);
+  REQUIRE(worst_before < 0.2);  // the field makes bad tets, or the test means nothing
+
+  deck::RepairOptions options;
+  repair::RepairReport report;
+  const TetMesh output = repair::repair_mesh(input, options, report);
+  require_valid(output, surface);
+  CHECK(output.boundary == input.boundary);
+  CHECK(output.boundary_tags == input.boundary_tags);
+  for (const TriangleIds& f : input.boundary)
+    for (Index v : f) REQUIRE(output.points[v] == input.points[v]);
+  const double worst_after = worst_quality(output);
+  INFO("worst quality " << worst_before << " -> " << worst_after << ", slivers " << report.slivers_before << " -> "
+                        << report.slivers_after << ", ops " << report.operations.total());
+  CHECK(worst_after > worst_before);
+  CHECK(report.worst_quality_after == Approx(worst_after));
+  CHECK(report.slivers_after < report.slivers_before + 1);
+  CHECK(report.below_target_after < report.below_target_before);
+  CHECK(report.operations.total() > 0);
+}
+
+TEST_CASE("repair_mesh: each operation alone keeps the mesh valid and never lowers the worst", "[repair]") {
+  const TetMesh input = test::perturbed_box_mesh(5, 0.45, 11);
+  const SurfaceMesh surface = boundary_surface(input);
+  const double worst_before = worst_quality(input);
+  for (int kind = 0; kind < 4; ++kind) {
+    repair::Improver improver(input);
+    repair::OperationCounts done;
+    switch (kind) {
+      case 0: done = improver.flip_pass(0.45); break;
+      case 1: done = improver.smooth_pass(repair::MoveRule::Optimize, 0.45); break;
+      case 2: done = improver.smooth_pass(repair::MoveRule::Laplacian, 2.0); break;
+      default: done = improver.insert_pass(0.45); break;
+    }
+    const TetMesh output = std::move(improver).finish();
+    INFO("operation kind " << kind << ": " << done.total() << " changes");
+    CHECK(done.total() > 0);
+    require_valid(output, surface);
+    CHECK(worst_quality(output) >= worst_before);
+  }
+}
+
+TEST_CASE("repair_mesh: a good mesh comes back unchanged, bit for bit", "[repair]") {
+  const TetMesh box = test::box_mesh(4);  // Kuhn tets: quality 0.72, above the target
+  deck::RepairOptions options;
+  repair::RepairReport report;
+  const TetMesh output = repair::repair_mesh(box, options, report);
+  CHECK(report.operations.total() == 0);
+  CHECK(output.tets == box.tets);
+  CHECK(output.points == box.points);
+}
+
+TEST_CASE("repair_mesh: the same input gives the same output", "[repair]") {
+  const TetMesh input = test::perturbed_box_mesh(5, 0.45, 3);
+  deck::RepairOptions options;
+  repair::RepairReport first_report, second_report;
+  const TetMesh first = repair::repair_mesh(input, options, first_report);
+  const TetMesh second = repair::repair_mesh(input, options, second_report);
+  CHECK(first.tets == second.tets);
+  CHECK(first.points == second.points);
+}
+
+TEST_CASE("find_slivers: a sliver at a boundary edge whose faces are both boundary is forced", "[repair]") {
+  // One flat tet alone: all four faces are boundary, every edge has two boundary faces.
+  TetMesh mesh;
+  mesh.points = {{0, 0, 0}, {1, 0, 0.02}, {0, 1, 0.02}, {1, 1, 0}};
+  mesh.tets = {{0, 1, 2, 3}};
+  if (orient3d(mesh.points[0], mesh.points[1], mesh.points[2], mesh.points[3]) != Orientation::Positive)
+    std::swap(mesh.tets[0][2], mesh.tets[0][3]);
+  mesh.tet_regions = {1};
+  for (int f = 0; f < 4; ++f) mesh.boundary.push_back(tet_face(mesh.tets[0], f));
+  mesh.boundary_tags.assign(4, 1);
+  const std::vector<repair::Sliver> slivers = repair::find_slivers(mesh, 10.0);
+  REQUIRE(slivers.size() == 1);
+  CHECK(slivers[0].forced_by_surface);
+  CHECK(slivers[0].min_dihedral_deg < 10.0);
+}
