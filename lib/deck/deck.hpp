@@ -217,7 +217,9 @@ struct SmoothOptions {
   SmoothMethod method = SmoothMethod::Optimize;
   int iterations = 6;        // [0, 1000]; at most this many passes; 0 = off
   // Passes stop when the geometric mean of rho rises by less than this fraction. [0, 1].
-  double tolerance = 1e-3;
+  double tolerance = 2e-3;
+  // After each pass, edge and face removal at every tet below this quality (0 = none). [0, 1].
+  double flip_below_quality = 0.6;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -46,6 +46,7 @@ SmoothOptions parse_smooth(const Reader& reader, const Section& smooth) {
     options.method = reader.choice(*e) == "laplacian" ? SmoothMethod::Laplacian : SmoothMethod::Optimize;
   if (auto e = smooth.find("iterations")) options.iterations = reader.integer(*e);
   if (auto e = smooth.find("tolerance")) options.tolerance = reader.number(*e);
+  if (auto e = smooth.find("flip_below_quality")) options.flip_below_quality = reader.number(*e);
   return options;
 }
 

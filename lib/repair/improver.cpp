@@ -28,6 +28,9 @@ bool all_positive(const std::vector<TetIds>& tets, const TetComplex& complex) {
 
 Improver::Improver(TetMesh mesh) : complex_(std::move(mesh)) {
   quality_.resize(complex_.slot_count());
+  flips_failed_.assign(complex_.slot_count(), 0);
+  insertion_failed_.assign(complex_.slot_count(), 0);
+  move_settled_.assign(complex_.point_count(), 0);
   for (Index t = 0; t < complex_.slot_count(); ++t) {
     const auto c = complex_.corners(t);
     quality_[t] = tet_quality(c[0], c[1], c[2], c[3]);
@@ -53,12 +56,38 @@ std::vector<Index> Improver::tets_below(double threshold) const {
   return bad;
 }
 
+void Improver::touch_tet(Index t) {
+  flips_failed_[t] = 0;
+  insertion_failed_[t] = 0;
+  for (Index v : complex_.tet(t)) move_settled_[v] = 0;
+}
+
+// v's star changed shape: its tets and their neighbours may now flip, its link vertices move.
+void Improver::touch_star_of(Index v) {
+  for (Index t : star_) {
+    touch_tet(t);
+    for (int i = 0; i < 4; ++i) {
+      const Index across = complex_.neighbor(4 * t + i);
+      if (across != kNoIndex) flips_failed_[across / 4] = 0, insertion_failed_[across / 4] = 0;
+    }
+  }
+  move_settled_[v] = 1;
+}
+
 void Improver::commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region) {
   last_flips_ = complex_.replace(removed, added, region);
   quality_.resize(complex_.slot_count(), kInvertedQuality);
+  flips_failed_.resize(complex_.slot_count(), 0);
+  insertion_failed_.resize(complex_.slot_count(), 0);
+  move_settled_.resize(complex_.point_count(), 0);
   for (Index s : last_flips_) {
     const auto c = complex_.corners(s);
     quality_[s] = tet_quality(c[0], c[1], c[2], c[3]);
+    touch_tet(s);
+    for (int i = 0; i < 4; ++i) {
+      const Index across = complex_.neighbor(4 * s + i);
+      if (across != kNoIndex) flips_failed_[across / 4] = 0, insertion_failed_[across / 4] = 0;
+    }
   }
 }
 
@@ -152,8 +181,11 @@ OperationCounts Improver::flip_pass(double threshold) {
   const std::size_t budget = 8 * work.size() + 1024;  // new bad tets are revisited, up to this
   for (std::size_t k = 0; k < work.size() && k < budget; ++k) {
     const Index t = work[k];
-    if (!complex_.alive(t) || !(quality_[t] < threshold)) continue;
-    if (!improve_tet_by_flips(t)) continue;
+    if (!complex_.alive(t) || !(quality_[t] < threshold) || flips_failed_[t]) continue;
+    if (!improve_tet_by_flips(t)) {
+      flips_failed_[t] = 1;
+      continue;
+    }
     for (Index s : last_flips_)
       if (quality_[s] < threshold) work.push_back(s);
   }
@@ -166,26 +198,37 @@ OperationCounts Improver::flip_pass(double threshold) {
 void Improver::gather_link(Index v) {
   complex_.star(v, star_);
   link_.clear();
+  link_ids_.clear();
   for (Index t : star_) {
     const TriangleIds f = tet_face(complex_.tet(t), complex_.local_index(t, v));
     link_.push_back({complex_.point(f[0]), complex_.point(f[1]), complex_.point(f[2])});
+    link_ids_.insert(link_ids_.end(), f.begin(), f.end());
   }
 }
 
+Vec3 Improver::link_centroid() {
+  std::sort(link_ids_.begin(), link_ids_.end());
+  link_ids_.erase(std::unique(link_ids_.begin(), link_ids_.end()), link_ids_.end());
+  Vec3 sum{};
+  for (Index u : link_ids_) sum += complex_.point(u);
+  return link_ids_.empty() ? sum : sum / static_cast<double>(link_ids_.size());
+}
+
 bool Improver::move_vertex(Index v, MoveRule rule) {
-  if (complex_.fixed(v)) return false;
+  if (complex_.fixed(v) || move_settled_[v]) return false;
   gather_link(v);
+  move_settled_[v] = 1;  // whatever comes of this try, it is not worth repeating until the star changes
   if (link_.empty()) return false;
   const Vec3 here = complex_.point(v);
   const LinkQuality now = link_quality(link_, here);
   Vec3 chosen = here;
   LinkQuality chosen_quality = now;
   auto consider = [&](const Vec3& candidate) {
-    const LinkQuality q = link_quality(link_, candidate);
+    const LinkQuality q = link_quality(link_, candidate, chosen_quality.min);
     // Never let the worst drop; among those, the larger sum (mean) wins.
     if (q.min >= chosen_quality.min && q.sum > chosen_quality.sum + kGain) chosen = candidate, chosen_quality = q;
   };
-  consider(link_centroid(link_));
+  consider(link_centroid());
   if (rule == MoveRule::Optimize) {
     consider(link_odt_target(link_, here));
     if (chosen_quality.min < kAscentBelow) {
@@ -202,6 +245,7 @@ bool Improver::move_vertex(Index v, MoveRule rule) {
     const auto c = complex_.corners(t);
     quality_[t] = tet_quality(c[0], c[1], c[2], c[3]);
   }
+  touch_star_of(v);
   ++counts_.vertex_moves;
   return true;
 }
@@ -272,12 +316,14 @@ bool Improver::insert_vertex(Index tet) {
   double old_min = 2.0;
   for (Index t : cavity) old_min = std::min(old_min, quality_[t]);
   link_.clear();
+  link_ids_.clear();
   for (const auto& [t, i] : outer) {
     const TriangleIds f = tet_face(complex_.tet(t), i);
     link_.push_back({complex_.point(f[0]), complex_.point(f[1]), complex_.point(f[2])});
+    link_ids_.insert(link_ids_.end(), f.begin(), f.end());
   }
   PointResult placed = optimize_point(link_, start);
-  const Vec3 centroid = link_centroid(link_);
+  const Vec3 centroid = link_centroid();
   if (link_min_quality(link_, centroid) > placed.min_quality) {
     const PointResult from_centroid = optimize_point(link_, centroid);
     if (from_centroid.min_quality > placed.min_quality) placed = from_centroid;
@@ -300,7 +346,8 @@ bool Improver::insert_vertex(Index tet) {
 OperationCounts Improver::insert_pass(double threshold) {
   const std::size_t before = counts_.insertions;
   for (Index t : tets_below(threshold))
-    if (complex_.alive(t) && quality_[t] < threshold) insert_vertex(t);
+    if (complex_.alive(t) && quality_[t] < threshold && !insertion_failed_[t] && !insert_vertex(t))
+      insertion_failed_[t] = 1;
   OperationCounts gained;
   gained.insertions = counts_.insertions - before;
   return gained;

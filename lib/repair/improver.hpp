@@ -66,7 +66,8 @@ class Improver {
   // Flips (edge and face removal) at every tet below `threshold`, new bad tets included.
   OperationCounts flip_pass(double threshold);
   // One move per free vertex of the tets below `threshold` (threshold > 1: every free vertex),
-  // in vertex order.
+  // in vertex order; a vertex whose star has not changed since its last move or failed try is
+  // skipped.
   OperationCounts smooth_pass(MoveRule rule, double threshold);
   // Insertion at the tets below `threshold` that flips and moves left.
   OperationCounts insert_pass(double threshold);
@@ -80,14 +81,25 @@ class Improver {
  private:
   bool improve_tet_by_flips(Index t);
   void gather_link(Index v);
+  // Centroid of the distinct vertices in link_ids_ (the paper's "centre of the surrounding
+  // polyhedron"); sorts link_ids_.
+  Vec3 link_centroid();
   void commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region);
+
+  void touch_tet(Index t);
+  void touch_star_of(Index v);
 
   TetComplex complex_;
   std::vector<double> quality_;  // per slot; meaningless for dead slots
+  // What failed and has not changed since, so the passes do not try it again: per slot, flips
+  // and insertion; per vertex, a move. A change clears the flags of the tets it made and of
+  // their neighbours, and of their vertices (their stars changed).
+  std::vector<unsigned char> flips_failed_, insertion_failed_, move_settled_;
   OperationCounts counts_;
   // Scratch, reused between operations.
   std::vector<Index> star_, ring_tets_, ring_;
   std::vector<LinkFace> link_;
+  std::vector<Index> link_ids_;  // the link faces' vertex ids, with repeats until link_centroid()
   std::vector<Index> last_flips_;  // slots the last flip made
 };
 

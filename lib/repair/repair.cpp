@@ -5,6 +5,7 @@
 
 #include "geom/tet_measures.hpp"
 #include "mesh/adjacency.hpp"
+#include "repair/tet_quality.hpp"
 
 namespace tetfront::repair {
 namespace {
@@ -25,8 +26,13 @@ std::array<int, 2> faces_of_edge(int edge) {
 std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg) {
   std::vector<Sliver> slivers;
   std::map<FaceKey, Index> boundary_ids;  // filled only when there is a sliver to explain
+  // A dihedral below the bound or above 180 minus it has a sine below the bound's: screen by
+  // the cheap sine (no atan2), measure the angles of the few that fail.
+  const double screen = sine_of_degrees(min_dihedral_deg) * (1.0 + 1e-9);
   for (Index t = 0; t < mesh.tets.size(); ++t) {
     const auto c = mesh.corners(t);
+    const TetShape shape = tet_shape(c[0], c[1], c[2], c[3]);
+    if (shape.quality != kInvertedQuality && shape.min_sine > screen) continue;
     const TetMeasures m = measure_tet(c[0], c[1], c[2], c[3]);
     int bad_edge = -1;
     double low = 180.0, high = 0.0;

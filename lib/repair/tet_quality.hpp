@@ -10,7 +10,7 @@
 //
 // Floating point: a measure, not a predicate. A tet whose float volume is not positive gets a
 // quality below -1 so that every improver rejects it; acceptance of a change is still decided by
-// exact orient3d (repair/operations.hpp). Cost: 4 cross products, 11 square roots.
+// exact orient3d (repair/improver.hpp). Cost: 5 cross products, 6 square roots.
 #pragma once
 
 #include <algorithm>
@@ -32,25 +32,19 @@ inline TetShape tet_shape(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b, cd = d - c;
   const double v6 = dot(ab, cross(ac, ad));  // 6 x volume
   if (!(v6 > 0.0)) return {};
-  // Face normals (twice the area): face i is opposite vertex i.
-  const double n0 = norm(cross(bc, bd));  // bcd
-  const double n1 = norm(cross(ac, ad));  // acd
-  const double n2 = norm(cross(ab, ad));  // abd
-  const double n3 = norm(cross(ab, ac));  // abc
+  // Face normals (twice the area): face i is opposite vertex i; acd's is the volume's own cross.
+  const Vec3 m0 = cross(bc, bd), m1 = cross(ac, ad), m2 = cross(ab, ad), m3 = cross(ab, ac);
+  const double q0 = dot(m0, m0), q1 = dot(m1, m1), q2 = dot(m2, m2), q3 = dot(m3, m3);
   const double lab2 = dot(ab, ab), lac2 = dot(ac, ac), lad2 = dot(ad, ad);
-  // sin(dihedral at edge e) = 6V l_e / (|n_i| |n_j|), faces i, j the two that share e: the faces
-  // that contain edge uv are the ones opposite the other two vertices.
-  const double s_ab = v6 * std::sqrt(lab2) / (n2 * n3);
-  const double s_ac = v6 * std::sqrt(lac2) / (n1 * n3);
-  const double s_ad = v6 * std::sqrt(lad2) / (n1 * n2);
-  const double s_bc = v6 * norm(bc) / (n0 * n3);
-  const double s_bd = v6 * norm(bd) / (n0 * n2);
-  const double s_cd = v6 * norm(cd) / (n0 * n1);
-  const double min_sine = std::min({s_ab, s_ac, s_ad, s_bc, s_bd, s_cd});
+  // sin(dihedral at edge e) = 6V l_e / (|n_i| |n_j|), faces i, j the two that share e (the faces
+  // opposite the other two vertices). Compared squared, so that only the smallest needs a root.
+  const double s2 = std::min({lab2 / (q2 * q3), lac2 / (q1 * q3), lad2 / (q1 * q2), dot(bc, bc) / (q0 * q3),
+                              dot(bd, bd) / (q0 * q2), dot(cd, cd) / (q0 * q1)});
+  const double min_sine = v6 * std::sqrt(s2);
   // Inradius 3V / area sum = v6 / (n0 + n1 + n2 + n3); circumcentre offset from a.
-  const Vec3 o = (lab2 * cross(ac, ad) + lac2 * cross(ad, ab) + lad2 * cross(ab, ac)) / (2.0 * v6);
-  const double inradius = v6 / (n0 + n1 + n2 + n3);
-  const double rho = 3.0 * inradius / norm(o);
+  const Vec3 o = (lab2 * m1 + lac2 * cross(ad, ab) + lad2 * m3) / (2.0 * v6);
+  const double inradius = v6 / (std::sqrt(q0) + std::sqrt(q1) + std::sqrt(q2) + std::sqrt(q3));
+  const double rho = 3.0 * inradius / std::sqrt(dot(o, o));
   constexpr double kRegularSine = 0.94280904158206336587;  // 2 sqrt(2) / 3
   TetShape shape;
   shape.radius_ratio = rho;

@@ -20,13 +20,13 @@ double link_min_quality(const std::vector<LinkFace>& link, const Vec3& p) {
   return worst;
 }
 
-LinkQuality link_quality(const std::vector<LinkFace>& link, const Vec3& p) {
+LinkQuality link_quality(const std::vector<LinkFace>& link, const Vec3& p, double floor) {
   LinkQuality result{1.0, 0.0};
   for (const LinkFace& f : link) {
     const double q = tet_quality(p, f[0], f[1], f[2]);
     result.min = std::min(result.min, q);
     result.sum += q;
-    if (q == kInvertedQuality) break;
+    if (q < floor || q == kInvertedQuality) break;
   }
   return result;
 }
@@ -35,22 +35,6 @@ bool link_valid_exact(const std::vector<LinkFace>& link, const Vec3& p) {
   for (const LinkFace& f : link)
     if (orient3d(p, f[0], f[1], f[2]) != Orientation::Positive) return false;
   return true;
-}
-
-Vec3 link_centroid(const std::vector<LinkFace>& link) {
-  // Distinct vertices by exact position; the link of an interior vertex has ~14, so a linear
-  // scan is cheaper than any set.
-  std::vector<Vec3> seen;
-  seen.reserve(link.size());
-  Vec3 sum{};
-  for (const LinkFace& f : link) {
-    for (const Vec3& v : f) {
-      if (std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
-      seen.push_back(v);
-      sum += v;
-    }
-  }
-  return seen.empty() ? Vec3{} : sum / static_cast<double>(seen.size());
 }
 
 Vec3 link_odt_target(const std::vector<LinkFace>& link, const Vec3& p) {

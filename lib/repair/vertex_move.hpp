@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "geom/vec3.hpp"
+#include "repair/tet_quality.hpp"
 
 namespace tetfront::repair {
 
@@ -25,13 +26,13 @@ using LinkFace = std::array<Vec3, 3>;
 
 // The smallest quality of (p, f0, f1, f2) over the link (kInvertedQuality if any is inverted).
 double link_min_quality(const std::vector<LinkFace>& link, const Vec3& p);
-// The same and the sum of the qualities (for "mean rises" rules); sum is meaningless when the
-// minimum is kInvertedQuality.
+// The same and the sum of the qualities (for "mean rises" rules). Stops early, with min below
+// `floor`, at the first tet under `floor`: the caller rejects such a position anyway.
 struct LinkQuality {
   double min = 0.0;
   double sum = 0.0;
 };
-LinkQuality link_quality(const std::vector<LinkFace>& link, const Vec3& p);
+LinkQuality link_quality(const std::vector<LinkFace>& link, const Vec3& p, double floor = kInvertedQuality);
 
 // Every (p, f0, f1, f2) positive by exact orient3d.
 bool link_valid_exact(const std::vector<LinkFace>& link, const Vec3& p);
@@ -50,8 +51,6 @@ struct PointResult {
 // when no step raises the worst quality). The result is float-valid; the caller checks it exactly.
 PointResult optimize_point(const std::vector<LinkFace>& link, const Vec3& start, const PointSearch& search = {});
 
-// Centroid of the link's distinct vertices (the paper's "centre of the surrounding polyhedron").
-Vec3 link_centroid(const std::vector<LinkFace>& link);
 
 // Optimal-Delaunay-triangulation target (Chen & Holst 2004): the volume-weighted mean of the
 // circumcentres of the star's tets with v at p. Moves v to where the star's interpolation

@@ -47,9 +47,10 @@ TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck
   for (int pass = 0; pass < options.iterations; ++pass) {
     SmoothPass record;
     record.vertices_moved = improver.smooth_pass(rule, 2.0).vertex_moves;
+    if (options.flip_below_quality > 0.0) record.repair += improver.flip_pass(options.flip_below_quality);
     if (repair_options.enabled) {
       int rounds = 0;
-      record.repair = repair::repair_rounds(improver, one_round, rounds);
+      record.repair += repair::repair_rounds(improver, one_round, rounds);
     }
     record.geometric_mean_rho = geometric_mean_rho(improver.complex());
     record.worst_quality = improver.worst().first;

@@ -1,8 +1,9 @@
 // The smooth stage: passes over every free vertex (not on a boundary or region-interface face),
 // each vertex moved by the deck's method and the move kept only when no tet of its star inverts
 // (exact orient3d) and the star's worst quality does not drop (repair/improver.hpp). After each
-// pass a repair round (flips, moves and insertion at the tets below the repair target) cleans up
-// what the pass exposed, so smoothing and repair alternate. Passes stop when the paper's measure,
+// pass, flips at every tet below smooth.flip_below_quality (a higher bar than the repair target:
+// the moves open new flips that raise the mean) and a repair round (flips, moves and insertion at
+// the tets below the repair target), so smoothing and repair alternate. Passes stop when the paper's measure,
 // the geometric mean of the radius ratios prod rho_i^(1/n), rises by less than the tolerance,
 // or when a pass moves nothing.
 //

@@ -80,6 +80,7 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
        }},
       {"smooth.iterations", [](const Deck& d, const Deck&) { return text(d.smooth.iterations); }},
       {"smooth.tolerance", [](const Deck& d, const Deck&) { return text(d.smooth.tolerance); }},
+      {"smooth.flip_below_quality", [](const Deck& d, const Deck&) { return text(d.smooth.flip_below_quality); }},
   };
 }
 

@@ -60,5 +60,5 @@ TEST_CASE("parse_deck: with no near key, the hint lists the valid ones", "[deck]
   const auto error = parse_error(std::string(tetfront::test::kSphereDomain) +
                                  "sizing: {default: 1}\nsmooth: {passes: 3}\n");
   CHECK(error.message() == "unknown key 'passes' in smooth");
-  CHECK(error.hint() == "valid keys here: method, iterations, tolerance");
+  CHECK(error.hint() == "valid keys here: method, iterations, tolerance, flip_below_quality");
 }
