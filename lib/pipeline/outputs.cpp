@@ -133,6 +133,7 @@ std::optional<fs::path> Outputs::write_report(const RunResult& result, const Sta
     json.field("min_dihedral_deg", s.min_dihedral_deg);
     json.field("max_dihedral_deg", s.max_dihedral_deg);
     json.field("forced_by_surface", s.forced_by_surface);
+    if (s.boundary_edge_angle_deg > 0.0) json.field("boundary_edge_angle_deg", s.boundary_edge_angle_deg);
     if (s.forced_by_surface) {
       json.key("boundary_faces").begin_array();
       json.value(static_cast<std::uint64_t>(s.facets[0])).value(static_cast<std::uint64_t>(s.facets[1]));

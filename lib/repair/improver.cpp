@@ -269,29 +269,39 @@ OperationCounts Improver::smooth_pass(MoveRule rule, double threshold) {
 }
 
 bool Improver::insert_vertex(Index tet) {
+  return insert_vertex_in_cavity(tet, true) || insert_vertex_in_cavity(tet, false);
+}
+
+bool Improver::insert_vertex_in_cavity(Index tet, bool delaunay) {
   const auto c = complex_.corners(tet);
   const Vec3 start = 0.25 * (c[0] + c[1] + c[2] + c[3]);
   const Tag region = complex_.region(tet);
 
-  // The cavity: the tets whose circumsphere holds the new point, grown from `tet` through
-  // unconstrained faces, then grown until every outer face sees the point.
+  // The cavity, grown from `tet` through unconstrained faces: the tets whose circumsphere holds
+  // the new point (delaunay), or just the tets across the bad tet's faces (a small cavity, for
+  // thin layers where the Delaunay one runs into the boundary); then grown until every outer
+  // face sees the point.
   std::vector<Index>& cavity = star_;
   cavity.assign(1, tet);
   auto in_cavity = [&](Index t) { return std::find(cavity.begin(), cavity.end(), t) != cavity.end(); };
-  for (std::size_t k = 0; k < cavity.size() && cavity.size() < kMaxCavity; ++k) {
+  for (std::size_t k = 0; k < cavity.size() && cavity.size() < kMaxCavity && (delaunay || k == 0); ++k) {
     for (int i = 0; i < 4; ++i) {
       if (complex_.constrained(cavity[k], i)) continue;
       const Index u = complex_.neighbor(4 * cavity[k] + i) / 4;
       if (in_cavity(u)) continue;
       const auto uc = complex_.corners(u);
-      if (insphere(uc[0], uc[1], uc[2], uc[3], start) == Orientation::Positive) cavity.push_back(u);
+      if (!delaunay || insphere(uc[0], uc[1], uc[2], uc[3], start) == Orientation::Positive) cavity.push_back(u);
     }
   }
   std::vector<std::pair<Index, int>> outer;  // (tet, face) on the cavity's boundary
+  // A face that hides the point: beyond an unconstrained one the cavity grows; a constrained one
+  // (the boundary) cannot go, so the tet behind it leaves the cavity instead, unless it is the
+  // bad tet itself.
   for (int round = 0;; ++round) {
+    if (round > 16) return false;
     outer.clear();
-    bool grown = false;
-    for (std::size_t k = 0; k < cavity.size(); ++k) {
+    bool changed = false;
+    for (std::size_t k = 0; k < cavity.size() && !changed; ++k) {
       const Index t = cavity[k];
       for (int i = 0; i < 4; ++i) {
         const Index across = complex_.neighbor(4 * t + i);
@@ -303,14 +313,18 @@ bool Improver::insert_vertex(Index tet) {
           outer.emplace_back(t, i);
         } else if (!complex_.constrained(t, i) && cavity.size() < kMaxCavity) {
           cavity.push_back(across / 4);
-          grown = true;
+          changed = true;
+          break;
+        } else if (k > 0) {
+          cavity.erase(cavity.begin() + static_cast<std::ptrdiff_t>(k));
+          changed = true;
+          break;
         } else {
-          return false;  // a constrained face or the size bound stands in the way
+          return false;  // the bad tet's own constrained face hides the point
         }
       }
     }
-    if (!grown) break;
-    if (round > 8) return false;
+    if (!changed) break;
   }
 
   double old_min = 2.0;

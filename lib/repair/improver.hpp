@@ -15,8 +15,9 @@
 //   - vertex move: one free vertex to the position that maximises its star's worst quality
 //     (vertex_move.hpp) - the paper's repairs of types (b) and (c);
 //   - vertex insertion: a new vertex in a bad tet, its cavity the tets whose circumspheres hold
-//     it (grown until star-shaped, never across a constrained face), the vertex then placed by
-//     the same optimisation before the change is weighed.
+//     it or else the bad tet and its face neighbours (grown until star-shaped, never across a
+//     constrained face), the vertex then placed by the same optimisation before the change is
+//     weighed.
 // Cost: each operation is O(cavity), and the passes visit only the tets below the threshold
 // they are given, so a good mesh costs one scan of its qualities.
 #pragma once
@@ -80,6 +81,7 @@ class Improver {
 
  private:
   bool improve_tet_by_flips(Index t);
+  bool insert_vertex_in_cavity(Index tet, bool delaunay);
   void gather_link(Index v);
   // Centroid of the distinct vertices in link_ids_ (the paper's "centre of the surrounding
   // polyhedron"); sorts link_ids_.

@@ -10,22 +10,14 @@
 namespace tetfront::repair {
 namespace {
 
-// Local edge k of a tet (tet_measures.hpp numbering) and the two local faces that share it.
+// Local edge k of a tet (tet_measures.hpp numbering).
 constexpr int kEdgeVertices[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
 
-std::array<int, 2> faces_of_edge(int edge) {
-  std::array<int, 2> faces{};
-  int n = 0;
-  for (int f = 0; f < 4; ++f)
-    if (f != kEdgeVertices[edge][0] && f != kEdgeVertices[edge][1]) faces[n++] = f;
-  return faces;
-}
 
 }  // namespace
 
 std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg) {
   std::vector<Sliver> slivers;
-  std::map<FaceKey, Index> boundary_ids;  // filled only when there is a sliver to explain
   // A dihedral below the bound or above 180 minus it has a sine below the bound's: screen by
   // the cheap sine (no atan2), measure the angles of the few that fail.
   const double screen = sine_of_degrees(min_dihedral_deg) * (1.0 + 1e-9);
@@ -34,35 +26,60 @@ std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg) {
     const TetShape shape = tet_shape(c[0], c[1], c[2], c[3]);
     if (shape.quality != kInvertedQuality && shape.min_sine > screen) continue;
     const TetMeasures m = measure_tet(c[0], c[1], c[2], c[3]);
-    int bad_edge = -1;
-    double low = 180.0, high = 0.0;
-    for (int e = 0; e < 6; ++e) {
-      low = std::min(low, m.dihedral_deg[e]);
-      high = std::max(high, m.dihedral_deg[e]);
-      const bool bad = m.dihedral_deg[e] < min_dihedral_deg || m.dihedral_deg[e] > 180.0 - min_dihedral_deg;
-      if (bad && bad_edge < 0) bad_edge = e;
-    }
-    if (bad_edge < 0) continue;
-    if (boundary_ids.empty())
-      for (Index b = 0; b < mesh.boundary.size(); ++b) boundary_ids.emplace(face_key(mesh.boundary[b]), b);
     Sliver s;
     s.tet = t;
     s.centroid = 0.25 * (c[0] + c[1] + c[2] + c[3]);
-    s.min_dihedral_deg = low;
-    s.max_dihedral_deg = high;
-    // Forced: some bad edge's two faces are both boundary faces.
+    s.min_dihedral_deg = *std::min_element(m.dihedral_deg.begin(), m.dihedral_deg.end());
+    s.max_dihedral_deg = *std::max_element(m.dihedral_deg.begin(), m.dihedral_deg.end());
+    if (s.min_dihedral_deg < min_dihedral_deg || s.max_dihedral_deg > 180.0 - min_dihedral_deg) slivers.push_back(s);
+  }
+  if (slivers.empty()) return slivers;
+
+  // Forced by the surface: the small angle sits on a boundary edge where the domain itself is
+  // that sharp, i.e. the dihedral angles of all the tets around the edge add up to less than
+  // the bound. Those tets come from a point -> tets index, built only when there are slivers.
+  std::vector<Index> offsets(mesh.points.size() + 1, 0), incident;
+  for (const TetIds& tet : mesh.tets)
+    for (Index v : tet) ++offsets[v + 1];
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) offsets[v + 1] += offsets[v];
+  incident.resize(offsets.back());
+  std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+  for (Index t = 0; t < mesh.tets.size(); ++t)
+    for (Index v : mesh.tets[t]) incident[fill[v]++] = t;
+  std::map<EdgeKey, std::array<Index, 2>> boundary_edges;  // the boundary faces at each boundary edge
+  for (Index b = 0; b < mesh.boundary.size(); ++b)
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = boundary_edges.try_emplace(edge_key(mesh.boundary[b][k], mesh.boundary[b][(k + 1) % 3]),
+                                                    std::array<Index, 2>{b, kNoIndex});
+      if (!fresh) it->second[1] = b;
+    }
+  for (Sliver& s : slivers) {
+    const TetIds& tet = mesh.tets[s.tet];
+    const auto c = mesh.corners(s.tet);
+    const TetMeasures m = measure_tet(c[0], c[1], c[2], c[3]);
     for (int e = 0; e < 6 && !s.forced_by_surface; ++e) {
-      const bool bad = m.dihedral_deg[e] < min_dihedral_deg || m.dihedral_deg[e] > 180.0 - min_dihedral_deg;
-      if (!bad) continue;
-      const auto faces = faces_of_edge(e);
-      const auto f0 = boundary_ids.find(face_key(tet_face(mesh.tets[t], faces[0])));
-      const auto f1 = boundary_ids.find(face_key(tet_face(mesh.tets[t], faces[1])));
-      if (f0 != boundary_ids.end() && f1 != boundary_ids.end()) {
+      if (m.dihedral_deg[e] >= min_dihedral_deg) continue;
+      const Index u = tet[kEdgeVertices[e][0]], v = tet[kEdgeVertices[e][1]];
+      const auto boundary = boundary_edges.find(edge_key(u, v));
+      if (boundary == boundary_edges.end()) continue;
+      double around = 0.0;
+      for (Index k = offsets[u]; k < offsets[u + 1]; ++k) {
+        const TetIds& other = mesh.tets[incident[k]];
+        const auto at = [&](Index w) { return static_cast<int>(std::find(other.begin(), other.end(), w) - other.begin()); };
+        const int iu = at(u), iv = at(v);
+        if (iv == 4) continue;
+        for (int f = 0; f < 6; ++f)
+          if ((kEdgeVertices[f][0] == std::min(iu, iv)) && (kEdgeVertices[f][1] == std::max(iu, iv))) {
+            const auto oc = mesh.corners(incident[k]);
+            around += measure_tet(oc[0], oc[1], oc[2], oc[3]).dihedral_deg[f];
+          }
+      }
+      s.boundary_edge_angle_deg = around;
+      if (around < min_dihedral_deg) {
         s.forced_by_surface = true;
-        s.facets = {f0->second, f1->second};
+        s.facets = boundary->second;
       }
     }
-    slivers.push_back(s);
   }
   return slivers;
 }

@@ -24,10 +24,14 @@ struct Sliver {
   Vec3 centroid;
   double min_dihedral_deg = 0.0;
   double max_dihedral_deg = 0.0;
-  // Its bad dihedral sits on an edge where two of its faces are boundary faces: the angle is
-  // the input surface's own, and no interior operation can change it.
+  // Its small dihedral sits on a boundary edge where the domain itself is sharper than the
+  // bound (the tets around the edge add up to less): the input surface forces it, and no
+  // interior operation can change it.
   bool forced_by_surface = false;
-  std::array<Index, 2> facets{kNoIndex, kNoIndex};  // those boundary faces (TetMesh::boundary ids)
+  std::array<Index, 2> facets{kNoIndex, kNoIndex};  // the boundary faces at that edge (TetMesh::boundary ids)
+  // When a small dihedral sits on a boundary edge: the domain's angle there (the sum over the
+  // tets around the edge); 0 otherwise.
+  double boundary_edge_angle_deg = 0.0;
 };
 
 // The slivers of `mesh`: tets with a dihedral below `min_dihedral_deg` or above 180 minus it.
