@@ -162,6 +162,8 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   for (repair::Sliver& s : result.slivers_left) s.centroid.z /= scale;
   if (stretched) {
     result.quality_stretched = compute_quality(mesh);
+    spdlog::info("final quality in the stretched space (z x {}), where repair and smoothing shaped the tets:\n{}", scale,
+                 format_quality_table(*result.quality_stretched));
     mesh = in_true_z(std::move(mesh));
     check_mesh(Stage::Smooth, mesh, in_true_z(ordered.mesh), false);  // exact by construction; cheap
   }
