@@ -219,7 +219,7 @@ struct SmoothOptions {
   // Passes stop when the geometric mean of rho rises by less than this fraction. [0, 1].
   double tolerance = 2e-3;
   // After each pass, edge and face removal at every tet below this quality (0 = none). [0, 1].
-  double flip_below_quality = 0.6;
+  double flip_below_quality = 0.7;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -187,7 +187,7 @@ const KeyInfo kSchema[] = {
    "at most this many passes, each followed by a repair round (0 = off)"},
   {"smooth.tolerance", Number, "-", "0.002", closed(0, 1), "",
    "passes stop when the geometric mean radius ratio rises by less than this fraction"},
-  {"smooth.flip_below_quality", Number, "-", "0.6", closed(0, 1), "",
+  {"smooth.flip_below_quality", Number, "-", "0.7", closed(0, 1), "",
    "after each pass, edge and face removal at every tet below this quality (0 = none): the moves open flips that raise the mean"},
 
   {"output", OutputList, "-", "<name>.msh and <name>.vtu", any(), "",

@@ -10,7 +10,9 @@ namespace tetfront::repair {
 namespace {
 
 constexpr double kGain = 1e-9;       // a change must raise the worst quality by more than this
-constexpr std::size_t kMaxRing = 12;  // edges with more tets around them are left alone
+// Edges with more tets around them are left alone: on the corpus sphere, of 500k tries, rings of
+// 3 and 4 tets succeeded (12k and 9k), 5 tets 21 times, 6 to 11 tets never.
+constexpr std::size_t kMaxRing = 5;
 constexpr std::size_t kMaxCavity = 64;
 // Stars whose worst tet is below this get the ascent after ODT / centroid (the ascent costs
 // ~20 star evaluations; the stars above it are good enough for the closed-form targets alone).
@@ -228,9 +230,15 @@ bool Improver::move_vertex(Index v, MoveRule rule) {
     // Never let the worst drop; among those, the larger sum (mean) wins.
     if (q.min >= chosen_quality.min && q.sum > chosen_quality.sum + kGain) chosen = candidate, chosen_quality = q;
   };
-  consider(link_centroid());
+  const Vec3 centroid = link_centroid();
+  consider(centroid);
   if (rule == MoveRule::Optimize) {
-    consider(link_odt_target(link_, here));
+    const Vec3 odt = link_odt_target(link_, here);
+    consider(odt);
+    if (chosen == here) {  // both full steps would lower the worst: try half of each
+      consider(0.5 * (here + odt));
+      consider(0.5 * (here + centroid));
+    }
     if (chosen_quality.min < kAscentBelow) {
       const PointResult ascent = optimize_point(link_, chosen);
       if (ascent.min_quality > chosen_quality.min + kGain) {

@@ -8,9 +8,10 @@
 // So the boundary faces, their tags and the input surface points come out bit for bit.
 //
 // The operations (Klingner & Shewchuk 2007, "Aggressive tetrahedral mesh improvement"):
-//   - edge removal: the n tets around an interior edge replaced by the best triangulation of
-//     their ring, 2n - 4 tets (Shewchuk's dynamic program, O(n^3)); n = 3 is the 3-2 flip and
-//     n = 4 the 4-4 flip; the paper's type (a) repair is the 2-3 flip read backwards;
+//   - edge removal: the n tets around an interior edge (n <= 5) replaced by the best
+//     triangulation of their ring, 2n - 4 tets (Shewchuk's dynamic program, O(n^3)); n = 3 is
+//     the 3-2 flip and n = 4 the 4-4 flip; the paper's type (a) repair is the 2-3 flip read
+//     backwards;
 //   - face removal: the 2-3 flip of an interior face;
 //   - vertex move: one free vertex to the position that maximises its star's worst quality
 //     (vertex_move.hpp) - the paper's repairs of types (b) and (c);
@@ -49,7 +50,7 @@ struct OperationCounts {
 // How a smoothing step picks the new position of a vertex.
 enum class MoveRule {
   Laplacian,  // the centroid of its neighbours (the paper), kept when the star's worst does not drop
-  Optimize,   // ODT and centroid tried first, then ascent on the star's worst quality
+  Optimize,   // ODT point and centroid (or half-way to either), then ascent on the star's worst
 };
 
 class Improver {
