@@ -55,6 +55,9 @@ TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptio
     report.add(prefix + "vertices_moved", static_cast<double>(pass.vertices_moved));
     report.add(prefix + "geometric_mean_rho", pass.geometric_mean_rho);
     report.add(prefix + "worst_quality", pass.worst_quality);
+    report.add(prefix + "move_seconds", pass.move_seconds);
+    report.add(prefix + "flip_seconds", pass.flip_seconds);
+    report.add(prefix + "repair_seconds", pass.repair_seconds);
     repaired += pass.repair;
     moved += pass.vertices_moved;
   }

@@ -14,9 +14,6 @@ constexpr double kGain = 1e-9;       // a change must raise the worst quality by
 // 3 and 4 tets succeeded (12k and 9k), 5 tets 21 times, 6 to 11 tets never.
 constexpr std::size_t kMaxRing = 5;
 constexpr std::size_t kMaxCavity = 64;
-// Stars whose worst tet is below this get the ascent after ODT / centroid (the ascent costs
-// ~20 star evaluations; the stars above it are good enough for the closed-form targets alone).
-constexpr double kAscentBelow = 0.5;
 
 bool all_positive(const std::vector<TetIds>& tets, const TetComplex& complex) {
   for (const TetIds& t : tets)
@@ -28,7 +25,7 @@ bool all_positive(const std::vector<TetIds>& tets, const TetComplex& complex) {
 
 }  // namespace
 
-Improver::Improver(TetMesh mesh) : complex_(std::move(mesh)) {
+Improver::Improver(TetMesh mesh, double ascent_below) : complex_(std::move(mesh)), ascent_below_(ascent_below) {
   quality_.resize(complex_.slot_count());
   flips_failed_.assign(complex_.slot_count(), 0);
   insertion_failed_.assign(complex_.slot_count(), 0);
@@ -94,7 +91,7 @@ void Improver::commit(const std::vector<Index>& removed, const std::vector<TetId
 }
 
 bool Improver::remove_edge(Index a, Index b, Index tet) {
-  if (!complex_.edge_ring(a, b, tet, ring_tets_, ring_)) return false;
+  if (!complex_.edge_ring(a, b, tet, ring_tets_, ring_, kMaxRing)) return false;
   const std::size_t n = ring_.size();
   if (n < 3 || n > kMaxRing) return false;
   double old_min = 2.0;
@@ -209,11 +206,20 @@ void Improver::gather_link(Index v) {
 }
 
 Vec3 Improver::link_centroid() {
-  std::sort(link_ids_.begin(), link_ids_.end());
-  link_ids_.erase(std::unique(link_ids_.begin(), link_ids_.end()), link_ids_.end());
+  if (point_mark_.size() < complex_.point_count()) point_mark_.resize(complex_.point_count(), 0);
+  if (++mark_stamp_ == 0) {  // wrapped: clear once every 2^32 calls
+    std::fill(point_mark_.begin(), point_mark_.end(), 0);
+    mark_stamp_ = 1;
+  }
   Vec3 sum{};
-  for (Index u : link_ids_) sum += complex_.point(u);
-  return link_ids_.empty() ? sum : sum / static_cast<double>(link_ids_.size());
+  std::size_t distinct = 0;
+  for (Index u : link_ids_) {
+    if (point_mark_[u] == mark_stamp_) continue;
+    point_mark_[u] = mark_stamp_;
+    sum += complex_.point(u);
+    ++distinct;
+  }
+  return distinct == 0 ? sum : sum / static_cast<double>(distinct);
 }
 
 bool Improver::move_vertex(Index v, MoveRule rule) {
@@ -222,7 +228,8 @@ bool Improver::move_vertex(Index v, MoveRule rule) {
   move_settled_[v] = 1;  // whatever comes of this try, it is not worth repeating until the star changes
   if (link_.empty()) return false;
   const Vec3 here = complex_.point(v);
-  const LinkQuality now = link_quality(link_, here);
+  LinkQuality now{2.0, 0.0};  // from the cache: the star's tets are these qualities now
+  for (Index t : star_) now.min = std::min(now.min, quality_[t]), now.sum += quality_[t];
   Vec3 chosen = here;
   LinkQuality chosen_quality = now;
   auto consider = [&](const Vec3& candidate) {
@@ -239,7 +246,7 @@ bool Improver::move_vertex(Index v, MoveRule rule) {
       consider(0.5 * (here + odt));
       consider(0.5 * (here + centroid));
     }
-    if (chosen_quality.min < kAscentBelow) {
+    if (chosen_quality.min < ascent_below_) {
       const PointResult ascent = optimize_point(link_, chosen);
       if (ascent.min_quality > chosen_quality.min + kGain) {
         chosen = ascent.position;

@@ -55,7 +55,10 @@ enum class MoveRule {
 
 class Improver {
  public:
-  explicit Improver(TetMesh mesh);
+  // `ascent_below`: a vertex move ascends the star's worst quality (about 20 star evaluations)
+  // only when the star's worst tet is below this after the ODT / centroid step; the stars above
+  // it keep the closed-form step, which serves the mean better. The repair target fits.
+  Improver(TetMesh mesh, double ascent_below);
   TetMesh finish() &&;
 
   const TetComplex& complex() const { return complex_; }
@@ -85,7 +88,7 @@ class Improver {
   bool insert_vertex_in_cavity(Index tet, bool delaunay);
   void gather_link(Index v);
   // Centroid of the distinct vertices in link_ids_ (the paper's "centre of the surrounding
-  // polyhedron"); sorts link_ids_.
+  // polyhedron").
   Vec3 link_centroid();
   void commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region);
 
@@ -93,6 +96,7 @@ class Improver {
   void touch_star_of(Index v);
 
   TetComplex complex_;
+  double ascent_below_;
   std::vector<double> quality_;  // per slot; meaningless for dead slots
   // What failed and has not changed since, so the passes do not try it again: per slot, flips
   // and insertion; per vertex, a move. A change clears the flags of the tets it made and of
@@ -102,7 +106,9 @@ class Improver {
   // Scratch, reused between operations.
   std::vector<Index> star_, ring_tets_, ring_;
   std::vector<LinkFace> link_;
-  std::vector<Index> link_ids_;  // the link faces' vertex ids, with repeats until link_centroid()
+  std::vector<Index> link_ids_;  // the link faces' vertex ids, with repeats
+  std::vector<Index> point_mark_;  // per point: the link_centroid() call that last counted it
+  Index mark_stamp_ = 0;
   std::vector<Index> last_flips_;  // slots the last flip made
 };
 

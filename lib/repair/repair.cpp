@@ -108,7 +108,7 @@ OperationCounts repair_rounds(Improver& improver, const deck::RepairOptions& opt
 TetMesh repair_mesh(TetMesh mesh, const deck::RepairOptions& options, RepairReport& report) {
   report.slivers_before = find_slivers(mesh, options.min_dihedral_deg).size();
   const std::size_t points_before = mesh.points.size();
-  Improver improver(std::move(mesh));
+  Improver improver(std::move(mesh), options.target_quality);
   report.below_target_before = improver.tets_below(options.target_quality).size();
   report.worst_quality_before = improver.worst().first;
   report.operations += repair_rounds(improver, options, report.rounds);

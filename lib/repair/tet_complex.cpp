@@ -124,8 +124,8 @@ void TetComplex::star(Index v, std::vector<Index>& tets) const {
   }
 }
 
-bool TetComplex::edge_ring(Index a, Index b, Index start_tet, std::vector<Index>& tets,
-                           std::vector<Index>& ring) const {
+bool TetComplex::edge_ring(Index a, Index b, Index start_tet, std::vector<Index>& tets, std::vector<Index>& ring,
+                           std::size_t max_tets) const {
   tets.clear();
   ring.clear();
   Index t = start_tet;
@@ -145,7 +145,7 @@ bool TetComplex::edge_ring(Index a, Index b, Index start_tet, std::vector<Index>
     if (constrained(t, k)) return false;
     const Index next = neighbors_[4 * t + k] / 4;
     if (next == start_tet) break;
-    if (tets.size() > 64) return false;  // a ring this long is never worth removing
+    if (tets.size() >= max_tets) return false;
     t = next;
   }
   ring.pop_back();  // the first vertex again

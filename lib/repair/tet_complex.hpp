@@ -59,8 +59,10 @@ class TetComplex {
   // The tets around edge (a, b) in rotation order when the edge is interior and not on a
   // constrained face (its faces can all be removed); false otherwise. `ring` gets the other
   // vertices, ring[k] and ring[k+1] being the third and fourth vertex of tets[k] as seen
-  // rotating so that (a, b, ring[k], ring[k+1]) is positive.
-  bool edge_ring(Index a, Index b, Index start_tet, std::vector<Index>& tets, std::vector<Index>& ring) const;
+  // rotating so that (a, b, ring[k], ring[k+1]) is positive. False as well when more than
+  // `max_tets` tets are around the edge (the walk stops there).
+  bool edge_ring(Index a, Index b, Index start_tet, std::vector<Index>& tets, std::vector<Index>& ring,
+                 std::size_t max_tets = 64) const;
 
   // Takes the tets `removed` (live, distinct) out and puts `added` in (each positive, region
   // `region`), filling the same region. Returns the new tets' slots in `added` order.

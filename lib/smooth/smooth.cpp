@@ -1,5 +1,6 @@
 #include "smooth/smooth.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "geom/tet_measures.hpp"
@@ -37,7 +38,7 @@ double geometric_mean_radius_ratio(const TetMesh& mesh) {
 
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
                     SmoothReport& report) {
-  repair::Improver improver(std::move(mesh));
+  repair::Improver improver(std::move(mesh), repair_options.target_quality);
   double measure = geometric_mean_rho(improver.complex());
   report.geometric_mean_rho_before = measure;
   const repair::MoveRule rule =
@@ -46,12 +47,22 @@ TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck
   one_round.max_rounds = 1;
   for (int pass = 0; pass < options.iterations; ++pass) {
     SmoothPass record;
+    auto clock = std::chrono::steady_clock::now();
+    auto lap = [&clock] {
+      const auto now = std::chrono::steady_clock::now();
+      const double seconds = std::chrono::duration<double>(now - clock).count();
+      clock = now;
+      return seconds;
+    };
     record.vertices_moved = improver.smooth_pass(rule, 2.0).vertex_moves;
+    record.move_seconds = lap();
     if (options.flip_below_quality > 0.0) record.repair += improver.flip_pass(options.flip_below_quality);
+    record.flip_seconds = lap();
     if (repair_options.enabled) {
       int rounds = 0;
       record.repair += repair::repair_rounds(improver, one_round, rounds);
     }
+    record.repair_seconds = lap();
     record.geometric_mean_rho = geometric_mean_rho(improver.complex());
     record.worst_quality = improver.worst().first;
     const double gain = record.geometric_mean_rho - measure;

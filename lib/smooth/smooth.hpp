@@ -25,6 +25,7 @@ struct SmoothPass {
   repair::OperationCounts repair;  // what the repair round after the pass did
   double geometric_mean_rho = 0.0;  // after the pass and its repair round
   double worst_quality = 0.0;
+  double move_seconds = 0.0, flip_seconds = 0.0, repair_seconds = 0.0;  // wall time of each part
 };
 
 struct SmoothReport {

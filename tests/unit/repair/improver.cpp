@@ -68,7 +68,7 @@ TEST_CASE("repair_mesh: each operation alone keeps the mesh valid and never lowe
   const SurfaceMesh surface = boundary_surface(input);
   const double worst_before = worst_quality(input);
   for (int kind = 0; kind < 4; ++kind) {
-    repair::Improver improver(input);
+    repair::Improver improver(input, deck::RepairOptions{}.target_quality);
     repair::OperationCounts done;
     switch (kind) {
       case 0: done = improver.flip_pass(0.45); break;
