@@ -14,6 +14,7 @@ void add_operations(StageReport& report, const repair::OperationCounts& ops, con
   report.add(prefix + "face_removals", static_cast<double>(ops.face_removals));
   report.add(prefix + "vertex_moves", static_cast<double>(ops.vertex_moves));
   report.add(prefix + "insertions", static_cast<double>(ops.insertions));
+  report.add(prefix + "vertex_removals", static_cast<double>(ops.removals));
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ Improver::Improver(TetMesh mesh, double ascent_below) : complex_(std::move(mesh)
   quality_.resize(complex_.slot_count());
   flips_failed_.assign(complex_.slot_count(), 0);
   insertion_failed_.assign(complex_.slot_count(), 0);
+  removal_failed_.assign(complex_.slot_count(), 0);
   move_settled_.assign(complex_.point_count(), 0);
   for (Index t = 0; t < complex_.slot_count(); ++t) {
     const auto c = complex_.corners(t);
@@ -58,6 +59,7 @@ std::vector<Index> Improver::tets_below(double threshold) const {
 void Improver::touch_tet(Index t) {
   flips_failed_[t] = 0;
   insertion_failed_[t] = 0;
+  removal_failed_[t] = 0;
   for (Index v : complex_.tet(t)) move_settled_[v] = 0;
 }
 
@@ -78,6 +80,7 @@ void Improver::commit(const std::vector<Index>& removed, const std::vector<TetId
   quality_.resize(complex_.slot_count(), kInvertedQuality);
   flips_failed_.resize(complex_.slot_count(), 0);
   insertion_failed_.resize(complex_.slot_count(), 0);
+  removal_failed_.resize(complex_.slot_count(), 0);
   move_settled_.resize(complex_.point_count(), 0);
   for (Index s : last_flips_) {
     const auto c = complex_.corners(s);
@@ -190,7 +193,7 @@ OperationCounts Improver::flip_pass(double threshold) {
   }
   OperationCounts gained = counts_;
   gained.edge_removals -= before.edge_removals, gained.face_removals -= before.face_removals;
-  gained.vertex_moves = 0, gained.insertions = 0;
+  gained.vertex_moves = 0, gained.insertions = 0, gained.removals = 0;
   return gained;
 }
 
@@ -370,6 +373,62 @@ bool Improver::insert_vertex_in_cavity(Index tet, bool delaunay) {
   commit(removed, added, region);
   ++counts_.insertions;
   return true;
+}
+
+bool Improver::remove_vertex(Index v) {
+  if (complex_.fixed(v)) return false;
+  gather_link(v);
+  if (star_.empty()) return false;
+  double old_min = 2.0;
+  for (Index t : star_) old_min = std::min(old_min, quality_[t]);
+  // Candidates u: v's neighbours, in id order (deterministic).
+  std::vector<Index> neighbours = link_ids_;
+  std::sort(neighbours.begin(), neighbours.end());
+  neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+  Index best_u = kNoPoint;
+  double best_min = old_min + kGain;
+  for (Index u : neighbours) {
+    // Collapsing v onto u: the tets with both go, the others get u for v.
+    double worst = 2.0;
+    for (std::size_t k = 0; k < star_.size() && worst > best_min; ++k) {
+      const TetIds& tet = complex_.tet(star_[k]);
+      if (std::find(tet.begin(), tet.end(), u) != tet.end()) continue;
+      const LinkFace& f = link_[k];
+      worst = std::min(worst, tet_quality(complex_.point(u), f[0], f[1], f[2]));
+    }
+    if (worst > best_min) best_min = worst, best_u = u;
+  }
+  if (best_u == kNoPoint) return false;
+  std::vector<TetIds> added;
+  for (std::size_t k = 0; k < star_.size(); ++k) {
+    const TetIds& tet = complex_.tet(star_[k]);
+    if (std::find(tet.begin(), tet.end(), best_u) != tet.end()) continue;
+    const TriangleIds f = tet_face(tet, complex_.local_index(star_[k], v));
+    added.push_back({best_u, f[0], f[1], f[2]});
+  }
+  if (!all_positive(added, complex_)) return false;
+  const std::vector<Index> removed = star_;
+  commit(removed, added, complex_.region(removed.front()));
+  ++counts_.removals;
+  return true;
+}
+
+OperationCounts Improver::remove_pass(double threshold) {
+  const std::size_t before = counts_.removals;
+  for (Index t : tets_below(threshold)) {
+    if (!complex_.alive(t) || !(quality_[t] < threshold) || removal_failed_[t]) continue;
+    const TetIds vertices = complex_.tet(t);
+    bool removed = false;
+    for (Index v : vertices)
+      if (remove_vertex(v)) {
+        removed = true;
+        break;
+      }
+    if (!removed) removal_failed_[t] = 1;
+  }
+  OperationCounts gained;
+  gained.removals = counts_.removals - before;
+  return gained;
 }
 
 OperationCounts Improver::insert_pass(double threshold) {

@@ -18,7 +18,10 @@
 //   - vertex insertion: a new vertex in a bad tet, its cavity the tets whose circumspheres hold
 //     it or else the bad tet and its face neighbours (grown until star-shaped, never across a
 //     constrained face), the vertex then placed by the same optimisation before the change is
-//     weighed.
+//     weighed;
+//   - vertex removal: a free vertex collapsed onto one of its neighbours (its tets that hold
+//     both vanish, the others take the neighbour's place), the neighbour chosen to leave the
+//     best worst tet. The collapsed star is tiled again exactly when every new tet is positive.
 // Cost: each operation is O(cavity), and the passes visit only the tets below the threshold
 // they are given, so a good mesh costs one scan of its qualities.
 #pragma once
@@ -38,11 +41,12 @@ struct OperationCounts {
   std::size_t face_removals = 0;
   std::size_t vertex_moves = 0;
   std::size_t insertions = 0;
+  std::size_t removals = 0;  // vertices removed by collapsing them onto a neighbour
 
-  std::size_t total() const { return edge_removals + face_removals + vertex_moves + insertions; }
+  std::size_t total() const { return edge_removals + face_removals + vertex_moves + insertions + removals; }
   OperationCounts& operator+=(const OperationCounts& o) {
     edge_removals += o.edge_removals, face_removals += o.face_removals;
-    vertex_moves += o.vertex_moves, insertions += o.insertions;
+    vertex_moves += o.vertex_moves, insertions += o.insertions, removals += o.removals;
     return *this;
   }
 };
@@ -76,12 +80,16 @@ class Improver {
   OperationCounts smooth_pass(MoveRule rule, double threshold);
   // Insertion at the tets below `threshold` that flips and moves left.
   OperationCounts insert_pass(double threshold);
+  // Removal of a free vertex of each tet below `threshold`, collapsing it onto the neighbour
+  // that leaves the best tets (where a layer is too thin for a vertex inside it).
+  OperationCounts remove_pass(double threshold);
 
   // Operations that act where the caller points (the passes use them; tests call them too).
   bool remove_edge(Index a, Index b, Index tet);
   bool remove_face(Index tet, int face);
   bool move_vertex(Index v, MoveRule rule);
   bool insert_vertex(Index tet);
+  bool remove_vertex(Index v);
 
  private:
   bool improve_tet_by_flips(Index t);
@@ -101,7 +109,7 @@ class Improver {
   // What failed and has not changed since, so the passes do not try it again: per slot, flips
   // and insertion; per vertex, a move. A change clears the flags of the tets it made and of
   // their neighbours, and of their vertices (their stars changed).
-  std::vector<unsigned char> flips_failed_, insertion_failed_, move_settled_;
+  std::vector<unsigned char> flips_failed_, insertion_failed_, removal_failed_, move_settled_;
   OperationCounts counts_;
   // Scratch, reused between operations.
   std::vector<Index> star_, ring_tets_, ring_;

@@ -92,10 +92,9 @@ OperationCounts repair_rounds(Improver& improver, const deck::RepairOptions& opt
     OperationCounts done = improver.flip_pass(target);
     done += improver.smooth_pass(MoveRule::Optimize, target);
     done += improver.flip_pass(target);
-    if (options.insert_vertices) {
-      done += improver.insert_pass(target);
-      done += improver.flip_pass(target);
-    }
+    done += improver.remove_pass(target);
+    if (options.insert_vertices) done += improver.insert_pass(target);
+    done += improver.flip_pass(target);
     ++rounds;
     total += done;
     const double now = improver.worst().first;

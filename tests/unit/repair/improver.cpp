@@ -17,6 +17,15 @@ void require_valid(const TetMesh& mesh, const SurfaceMesh& surface) {
   REQUIRE(report.valid());
 }
 
+// The same boundary faces, in the same order with the same tags and the same point positions
+// bit for bit (the point ids may shift down when a free vertex was removed).
+void require_same_boundary(const TetMesh& output, const TetMesh& input) {
+  REQUIRE(output.boundary.size() == input.boundary.size());
+  CHECK(output.boundary_tags == input.boundary_tags);
+  for (std::size_t k = 0; k < input.boundary.size(); ++k)
+    for (int i = 0; i < 3; ++i) REQUIRE(output.points[output.boundary[k][i]] == input.points[input.boundary[k][i]]);
+}
+
 double worst_quality(const TetMesh& mesh) {
   double worst = 2.0;
   for (Index t = 0; t < mesh.tets.size(); ++t) {
@@ -49,10 +58,7 @@ TEST_CASE("repair_mesh: a perturbed box comes out valid, boundary kept, worst qu
   repair::RepairReport report;
   const TetMesh output = repair::repair_mesh(input, options, report);
   require_valid(output, surface);
-  CHECK(output.boundary == input.boundary);
-  CHECK(output.boundary_tags == input.boundary_tags);
-  for (const TriangleIds& f : input.boundary)
-    for (Index v : f) REQUIRE(output.points[v] == input.points[v]);
+  require_same_boundary(output, input);
   const double worst_after = worst_quality(output);
   INFO("worst quality " << worst_before << " -> " << worst_after << ", slivers " << report.slivers_before << " -> "
                         << report.slivers_after << ", ops " << report.operations.total());
@@ -118,4 +124,31 @@ TEST_CASE("find_slivers: a sliver at a boundary edge whose faces are both bounda
   REQUIRE(slivers.size() == 1);
   CHECK(slivers[0].forced_by_surface);
   CHECK(slivers[0].min_dihedral_deg < 10.0);
+}
+
+TEST_CASE("remove_pass: a vertex squeezed against the boundary is collapsed away", "[repair]") {
+  TetMesh mesh = test::box_mesh(2);
+  const Index v = (1 * 3 + 1) * 3 + 1;  // (1, 1, 1), the only interior point
+  REQUIRE(mesh.points[v] == Vec3{1, 1, 1});
+  // Towards the bottom face, as far as every tet stays positive: a thin layer under it.
+  for (double z = 0.02; z < 1.0; z *= 1.5) {
+    mesh.points[v] = {1, 1, z};
+    bool positive = true;
+    for (Index t = 0; t < mesh.tets.size(); ++t) {
+      const auto c = mesh.corners(t);
+      positive = positive && orient3d(c[0], c[1], c[2], c[3]) == Orientation::Positive;
+    }
+    if (positive) break;
+  }
+  const SurfaceMesh surface = boundary_surface(mesh);
+  require_valid(mesh, surface);
+  const double worst_before = worst_quality(mesh);
+  REQUIRE(worst_before < 0.2);
+  repair::Improver improver(mesh, 0.45);
+  const repair::OperationCounts done = improver.remove_pass(0.45);
+  CHECK(done.removals == 1);
+  const TetMesh output = std::move(improver).finish();
+  require_valid(output, surface);
+  CHECK(output.points.size() == mesh.points.size() - 1);
+  CHECK(worst_quality(output) > worst_before);
 }

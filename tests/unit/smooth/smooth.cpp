@@ -27,8 +27,10 @@ TEST_CASE("smooth_mesh: both methods raise the geometric mean, keep the boundary
     smooth::SmoothReport report;
     const TetMesh output = smooth::smooth_mesh(input, options, deck::RepairOptions{}, report);
     require_valid(output, surface);
-    for (const TriangleIds& f : input.boundary)
-      for (Index v : f) REQUIRE(output.points[v] == input.points[v]);
+    REQUIRE(output.boundary.size() == input.boundary.size());
+    for (std::size_t k = 0; k < input.boundary.size(); ++k)
+      for (int i = 0; i < 3; ++i)
+        REQUIRE(output.points[output.boundary[k][i]] == input.points[input.boundary[k][i]]);
     const double after = smooth::geometric_mean_radius_ratio(output);
     INFO("method " << static_cast<int>(method) << ": geometric mean rho " << before << " -> " << after << " in "
                    << report.passes.size() << " passes");
