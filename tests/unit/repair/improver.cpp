@@ -152,3 +152,25 @@ TEST_CASE("remove_pass: a vertex squeezed against the boundary is collapsed away
   CHECK(output.points.size() == mesh.points.size() - 1);
   CHECK(worst_quality(output) > worst_before);
 }
+
+TEST_CASE("remove_face: two flat tets on a triangle become three around their apexes' axis", "[repair]") {
+  TetMesh mesh;
+  mesh.points = {{1, 0, 0}, {-0.5, 0.8660254037844386, 0}, {-0.5, -0.8660254037844386, 0}, {0, 0, -0.3}, {0, 0, 0.3}};
+  mesh.tets = {{0, 1, 2, 4}, {0, 2, 1, 3}};
+  for (const TetIds& t : mesh.tets)
+    REQUIRE(orient3d(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) ==
+            Orientation::Positive);
+  mesh.tet_regions = {1, 1};
+  for (Index t = 0; t < 2; ++t)
+    for (int f = 0; f < 4; ++f)
+      if (f != 3) mesh.boundary.push_back(tet_face(mesh.tets[t], f));  // face 3 is the shared (0, 1, 2)
+  mesh.boundary_tags.assign(mesh.boundary.size(), 1);
+  const SurfaceMesh surface = boundary_surface(mesh);
+  require_valid(mesh, surface);
+  repair::Improver improver(mesh, 0.45);
+  REQUIRE(improver.remove_face(0, 3));
+  const TetMesh output = std::move(improver).finish();
+  CHECK(output.tets.size() == 3);
+  require_valid(output, surface);
+  CHECK(worst_quality(output) > worst_quality(mesh));
+}
