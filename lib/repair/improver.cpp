@@ -27,14 +27,12 @@ bool all_positive(const std::vector<TetIds>& tets, const TetComplex& complex) {
 
 Improver::Improver(TetMesh mesh, double ascent_below) : complex_(std::move(mesh)), ascent_below_(ascent_below) {
   quality_.resize(complex_.slot_count());
+  rho_.resize(complex_.slot_count());
   flips_failed_.assign(complex_.slot_count(), 0);
   insertion_failed_.assign(complex_.slot_count(), 0);
   removal_failed_.assign(complex_.slot_count(), 0);
   move_settled_.assign(complex_.point_count(), 0);
-  for (Index t = 0; t < complex_.slot_count(); ++t) {
-    const auto c = complex_.corners(t);
-    quality_[t] = tet_quality(c[0], c[1], c[2], c[3]);
-  }
+  for (Index t = 0; t < complex_.slot_count(); ++t) measure(t);
 }
 
 TetMesh Improver::finish() && { return std::move(complex_).to_mesh(); }
@@ -54,6 +52,13 @@ std::vector<Index> Improver::tets_below(double threshold) const {
     return quality_[a] != quality_[b] ? quality_[a] < quality_[b] : a < b;
   });
   return bad;
+}
+
+void Improver::measure(Index t) {
+  const auto c = complex_.corners(t);
+  const TetShape shape = tet_shape(c[0], c[1], c[2], c[3]);
+  quality_[t] = shape.quality;
+  rho_[t] = shape.radius_ratio;
 }
 
 void Improver::touch_tet(Index t) {
@@ -78,13 +83,13 @@ void Improver::touch_star_of(Index v) {
 void Improver::commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region) {
   last_flips_ = complex_.replace(removed, added, region);
   quality_.resize(complex_.slot_count(), kInvertedQuality);
+  rho_.resize(complex_.slot_count(), 0.0);
   flips_failed_.resize(complex_.slot_count(), 0);
   insertion_failed_.resize(complex_.slot_count(), 0);
   removal_failed_.resize(complex_.slot_count(), 0);
   move_settled_.resize(complex_.point_count(), 0);
   for (Index s : last_flips_) {
-    const auto c = complex_.corners(s);
-    quality_[s] = tet_quality(c[0], c[1], c[2], c[3]);
+    measure(s);
     touch_tet(s);
     for (int i = 0; i < 4; ++i) {
       const Index across = complex_.neighbor(4 * s + i);
@@ -231,8 +236,8 @@ bool Improver::move_vertex(Index v, MoveRule rule) {
   move_settled_[v] = 1;  // whatever comes of this try, it is not worth repeating until the star changes
   if (link_.empty()) return false;
   const Vec3 here = complex_.point(v);
-  LinkQuality now{2.0, 0.0};  // from the cache: the star's tets are these qualities now
-  for (Index t : star_) now.min = std::min(now.min, quality_[t]), now.sum += quality_[t];
+  LinkQuality now{2.0, 0.0};  // from the cache: the star's tets are these now
+  for (Index t : star_) now.min = std::min(now.min, quality_[t]), now.sum += rho_[t];
   Vec3 chosen = here;
   LinkQuality chosen_quality = now;
   auto consider = [&](const Vec3& candidate) {
@@ -259,10 +264,7 @@ bool Improver::move_vertex(Index v, MoveRule rule) {
   }
   if (chosen == here || !link_valid_exact(link_, chosen)) return false;
   complex_.move_point(v, chosen);
-  for (Index t : star_) {
-    const auto c = complex_.corners(t);
-    quality_[t] = tet_quality(c[0], c[1], c[2], c[3]);
-  }
+  for (Index t : star_) measure(t);
   touch_star_of(v);
   ++counts_.vertex_moves;
   return true;

@@ -100,12 +100,14 @@ class Improver {
   Vec3 link_centroid();
   void commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region);
 
+  void measure(Index t);  // quality_ and rho_ of slot t from its corners
   void touch_tet(Index t);
   void touch_star_of(Index v);
 
   TetComplex complex_;
   double ascent_below_;
   std::vector<double> quality_;  // per slot; meaningless for dead slots
+  std::vector<double> rho_;      // per slot, the radius ratio (what "the mean rises" sums)
   // What failed and has not changed since, so the passes do not try it again: per slot, flips
   // and insertion; per vertex, a move. A change clears the flags of the tets it made and of
   // their neighbours, and of their vertices (their stars changed).

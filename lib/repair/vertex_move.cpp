@@ -23,9 +23,10 @@ double link_min_quality(const std::vector<LinkFace>& link, const Vec3& p) {
 LinkQuality link_quality(const std::vector<LinkFace>& link, const Vec3& p, double floor) {
   LinkQuality result{1.0, 0.0};
   for (const LinkFace& f : link) {
-    const double q = tet_quality(p, f[0], f[1], f[2]);
+    const TetShape shape = tet_shape(p, f[0], f[1], f[2]);
+    const double q = shape.quality;
     result.min = std::min(result.min, q);
-    result.sum += q;
+    result.sum += shape.radius_ratio;
     if (q < floor || q == kInvertedQuality) break;
   }
   return result;

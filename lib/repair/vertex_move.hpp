@@ -26,8 +26,10 @@ using LinkFace = std::array<Vec3, 3>;
 
 // The smallest quality of (p, f0, f1, f2) over the link (kInvertedQuality if any is inverted).
 double link_min_quality(const std::vector<LinkFace>& link, const Vec3& p);
-// The same and the sum of the qualities (for "mean rises" rules). Stops early, with min below
-// `floor`, at the first tet under `floor`: the caller rejects such a position anyway.
+// The same and the sum of the radius ratios (for "mean rises" rules: the mean rho is what a
+// user measures, and summing rho instead of q lifts it by 0.002-0.003 on the corpus at the same
+// worst). Stops early, with min below `floor`, at the first tet under `floor`: the caller
+// rejects such a position anyway.
 struct LinkQuality {
   double min = 0.0;
   double sum = 0.0;
