@@ -17,6 +17,13 @@ void add_operations(StageReport& report, const repair::OperationCounts& ops, con
   report.add(prefix + "vertex_removals", static_cast<double>(ops.removals));
 }
 
+void add_slivers_removed(StageReport& report, const repair::RoundsRecord& record, const std::string& prefix = "") {
+  report.add(prefix + "slivers_removed_by_flips", static_cast<double>(record.slivers_removed.flips));
+  report.add(prefix + "slivers_removed_by_moves", static_cast<double>(record.slivers_removed.moves));
+  report.add(prefix + "slivers_removed_by_vertex_removal", static_cast<double>(record.slivers_removed.removals));
+  report.add(prefix + "slivers_removed_by_insertion", static_cast<double>(record.slivers_removed.insertions));
+}
+
 }  // namespace
 
 TetMesh repair_stage(const deck::RepairOptions& options, TetMesh mesh, StageReport& report) {
@@ -32,9 +39,10 @@ TetMesh repair_stage(const deck::RepairOptions& options, TetMesh mesh, StageRepo
   report.add("below_target_after", static_cast<double>(result.below_target_after));
   report.add("worst_quality_before", result.worst_quality_before);
   report.add("worst_quality_after", result.worst_quality_after);
-  add_operations(report, result.operations);
+  add_operations(report, result.rounds_record.operations);
+  add_slivers_removed(report, result.rounds_record);
   report.add("points_removed", static_cast<double>(result.points_removed));
-  report.add("rounds", result.rounds);
+  report.add("rounds", result.rounds_record.rounds);
   report.add("tets", static_cast<double>(repaired.tets.size()));
   return repaired;
 }
@@ -46,9 +54,10 @@ TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptio
     return mesh;
   }
   smooth::SmoothReport result;
-  TetMesh smoothed = smooth::smooth_mesh(std::move(mesh), options, repair_options, result);
+  TetMesh smoothed = smooth::smooth_mesh(std::move(mesh), options, repair_options, result,
+                                         [&report](double fraction) { report.report_progress(fraction); });
   report.add("geometric_mean_rho_before", result.geometric_mean_rho_before);
-  repair::OperationCounts repaired;
+  repair::RoundsRecord repaired;
   std::size_t moved = 0;
   for (std::size_t k = 0; k < result.passes.size(); ++k) {
     const smooth::SmoothPass& pass = result.passes[k];
@@ -59,12 +68,17 @@ TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptio
     report.add(prefix + "move_seconds", pass.move_seconds);
     report.add(prefix + "flip_seconds", pass.flip_seconds);
     report.add(prefix + "repair_seconds", pass.repair_seconds);
-    repaired += pass.repair;
+    repaired.operations += pass.repair.operations;
+    repaired.slivers_removed.flips += pass.repair.slivers_removed.flips;
+    repaired.slivers_removed.moves += pass.repair.slivers_removed.moves;
+    repaired.slivers_removed.removals += pass.repair.slivers_removed.removals;
+    repaired.slivers_removed.insertions += pass.repair.slivers_removed.insertions;
     moved += pass.vertices_moved;
   }
   report.add("passes", static_cast<double>(result.passes.size()));
   report.add("vertices_moved", static_cast<double>(moved));
-  add_operations(report, repaired, "repair_");
+  add_operations(report, repaired.operations, "repair_");
+  add_slivers_removed(report, repaired, "repair_");
   report.add("tets", static_cast<double>(smoothed.tets.size()));
   return smoothed;
 }

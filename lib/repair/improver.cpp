@@ -80,6 +80,18 @@ void Improver::touch_star_of(Index v) {
   move_settled_[v] = 1;
 }
 
+std::size_t Improver::count_slivers(double sine, double below) const {
+  constexpr double kRegularSine = 0.94280904158206336587;
+  const double bar = std::max(below, sine / kRegularSine);
+  std::size_t count = 0;
+  for (Index t = 0; t < complex_.slot_count(); ++t) {
+    if (!complex_.alive(t) || !(quality_[t] < bar)) continue;
+    const auto c = complex_.corners(t);
+    if (tet_shape(c[0], c[1], c[2], c[3]).min_sine < sine) ++count;
+  }
+  return count;
+}
+
 void Improver::commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region) {
   last_flips_ = complex_.replace(removed, added, region);
   quality_.resize(complex_.slot_count(), kInvertedQuality);

@@ -71,6 +71,10 @@ class Improver {
   std::pair<double, Index> worst() const;
   // The live tets below `threshold`, worst first (ties by slot).
   std::vector<Index> tets_below(double threshold) const;
+  // The live tets whose smallest dihedral sine is below `sine` (a sliver: a dihedral under
+  // asin(sine) or over 180 minus it); only tets below quality `below` are measured, which must
+  // be at least sine / sin 70.53 deg so that no sliver is missed.
+  std::size_t count_slivers(double sine, double below) const;
 
   // Flips (edge and face removal) at every tet below `threshold`, new bad tets included.
   OperationCounts flip_pass(double threshold);

@@ -84,38 +84,46 @@ std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg) {
   return slivers;
 }
 
-OperationCounts repair_rounds(Improver& improver, const deck::RepairOptions& options, int& rounds) {
-  OperationCounts total;
+void repair_rounds(Improver& improver, const deck::RepairOptions& options, RoundsRecord& record) {
   const double target = options.target_quality;
+  const double sliver_sine = sine_of_degrees(options.min_dihedral_deg);
   double worst = improver.worst().first;
+  std::size_t slivers = improver.count_slivers(sliver_sine, target);
+  // Runs one operation pass and credits it with the slivers that went.
+  auto run = [&](OperationCounts counts, std::size_t& credit) {
+    const std::size_t now = improver.count_slivers(sliver_sine, target);
+    if (now < slivers) credit += slivers - now;
+    slivers = now;
+    return counts;
+  };
   for (int round = 0; round < options.max_rounds; ++round) {
-    OperationCounts done = improver.flip_pass(target);
-    done += improver.smooth_pass(MoveRule::Optimize, target);
-    done += improver.flip_pass(target);
-    done += improver.remove_pass(target);
-    if (options.insert_vertices) done += improver.insert_pass(target);
-    done += improver.flip_pass(target);
-    ++rounds;
-    total += done;
+    OperationCounts done = run(improver.flip_pass(target), record.slivers_removed.flips);
+    done += run(improver.smooth_pass(MoveRule::Optimize, target), record.slivers_removed.moves);
+    done += run(improver.flip_pass(target), record.slivers_removed.flips);
+    done += run(improver.remove_pass(target), record.slivers_removed.removals);
+    if (options.insert_vertices) done += run(improver.insert_pass(target), record.slivers_removed.insertions);
+    done += run(improver.flip_pass(target), record.slivers_removed.flips);
+    ++record.rounds;
+    record.operations += done;
     const double now = improver.worst().first;
     if (done.total() == 0 || (now <= worst && round > 0)) break;
     worst = now;
   }
-  return total;
 }
 
 TetMesh repair_mesh(TetMesh mesh, const deck::RepairOptions& options, RepairReport& report) {
-  report.slivers_before = find_slivers(mesh, options.min_dihedral_deg).size();
   const std::size_t points_before = mesh.points.size();
+  const double sliver_sine = sine_of_degrees(options.min_dihedral_deg);
   Improver improver(std::move(mesh), options.target_quality);
+  report.slivers_before = improver.count_slivers(sliver_sine, options.target_quality);
   report.below_target_before = improver.tets_below(options.target_quality).size();
   report.worst_quality_before = improver.worst().first;
-  report.operations += repair_rounds(improver, options, report.rounds);
+  repair_rounds(improver, options, report.rounds_record);
+  report.slivers_after = improver.count_slivers(sliver_sine, options.target_quality);
   report.below_target_after = improver.tets_below(options.target_quality).size();
   report.worst_quality_after = improver.worst().first;
   TetMesh repaired = std::move(improver).finish();
-  report.points_removed = points_before + report.operations.insertions - repaired.points.size();
-  report.slivers_after = find_slivers(repaired, options.min_dihedral_deg).size();
+  report.points_removed = points_before + report.rounds_record.operations.insertions - repaired.points.size();
   return repaired;
 }
 

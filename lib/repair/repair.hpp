@@ -37,6 +37,16 @@ struct Sliver {
 // The slivers of `mesh`: tets with a dihedral below `min_dihedral_deg` or above 180 minus it.
 std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg);
 
+// What repair rounds did: operations kept, rounds run, and the slivers (repair.min_dihedral_deg)
+// that went during each kind of pass.
+struct RoundsRecord {
+  OperationCounts operations;
+  int rounds = 0;
+  struct {
+    std::size_t flips = 0, moves = 0, removals = 0, insertions = 0;
+  } slivers_removed;
+};
+
 struct RepairReport {
   std::size_t slivers_before = 0;
   std::size_t slivers_after = 0;
@@ -44,17 +54,16 @@ struct RepairReport {
   std::size_t below_target_after = 0;
   double worst_quality_before = 0.0;
   double worst_quality_after = 0.0;
-  OperationCounts operations;
-  std::size_t points_removed = 0;  // free vertices whose whole star an insertion cavity took
-  int rounds = 0;
+  RoundsRecord rounds_record;
+  std::size_t points_removed = 0;  // vertex removals plus free vertices an insertion cavity took
 };
 
 // Improves `mesh` in place of returning a copy. Preconditions: a valid mesh (every tet positive,
 // conforming, boundary faces listed).
 TetMesh repair_mesh(TetMesh mesh, const deck::RepairOptions& options, RepairReport& report);
 
-// The rounds on an existing improver (the smooth stage alternates them with its passes):
-// returns what they did.
-OperationCounts repair_rounds(Improver& improver, const deck::RepairOptions& options, int& rounds);
+// The rounds on an existing improver (the smooth stage alternates them with its passes); adds
+// what they did to `record`.
+void repair_rounds(Improver& improver, const deck::RepairOptions& options, RoundsRecord& record);
 
 }  // namespace tetfront::repair

@@ -37,7 +37,7 @@ double geometric_mean_radius_ratio(const TetMesh& mesh) {
 }
 
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
-                    SmoothReport& report) {
+                    SmoothReport& report, const std::function<void(double)>& progress) {
   repair::Improver improver(std::move(mesh), repair_options.target_quality);
   double measure = geometric_mean_rho(improver.complex());
   report.geometric_mean_rho_before = measure;
@@ -56,18 +56,16 @@ TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck
     };
     record.vertices_moved = improver.smooth_pass(rule, 2.0).vertex_moves;
     record.move_seconds = lap();
-    if (options.flip_below_quality > 0.0) record.repair += improver.flip_pass(options.flip_below_quality);
+    if (options.flip_below_quality > 0.0) record.repair.operations += improver.flip_pass(options.flip_below_quality);
     record.flip_seconds = lap();
-    if (repair_options.enabled) {
-      int rounds = 0;
-      record.repair += repair::repair_rounds(improver, one_round, rounds);
-    }
+    if (repair_options.enabled) repair::repair_rounds(improver, one_round, record.repair);
     record.repair_seconds = lap();
     record.geometric_mean_rho = geometric_mean_rho(improver.complex());
     record.worst_quality = improver.worst().first;
     const double gain = record.geometric_mean_rho - measure;
     measure = record.geometric_mean_rho;
     report.passes.push_back(record);
+    if (progress) progress(static_cast<double>(pass + 1) / options.iterations);
     if (record.vertices_moved == 0 || gain < options.tolerance * measure) break;
   }
   return std::move(improver).finish();

@@ -12,17 +12,18 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "deck/deck.hpp"
 #include "mesh/tet_mesh.hpp"
-#include "repair/improver.hpp"
+#include "repair/repair.hpp"
 
 namespace tetfront::smooth {
 
 struct SmoothPass {
   std::size_t vertices_moved = 0;
-  repair::OperationCounts repair;  // what the repair round after the pass did
+  repair::RoundsRecord repair;  // what the flips and the repair round after the pass did
   double geometric_mean_rho = 0.0;  // after the pass and its repair round
   double worst_quality = 0.0;
   double move_seconds = 0.0, flip_seconds = 0.0, repair_seconds = 0.0;  // wall time of each part
@@ -36,7 +37,8 @@ struct SmoothReport {
 // The paper's measure prod rho_i^(1/n) over the tets (0 when a tet is flat).
 double geometric_mean_radius_ratio(const TetMesh& mesh);
 
+// `progress` (may be empty) gets the fraction of the largest number of passes done, after each.
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
-                    SmoothReport& report);
+                    SmoothReport& report, const std::function<void(double)>& progress = {});
 
 }  // namespace tetfront::smooth

@@ -61,12 +61,16 @@ TEST_CASE("repair_mesh: a perturbed box comes out valid, boundary kept, worst qu
   require_same_boundary(output, input);
   const double worst_after = worst_quality(output);
   INFO("worst quality " << worst_before << " -> " << worst_after << ", slivers " << report.slivers_before << " -> "
-                        << report.slivers_after << ", ops " << report.operations.total());
+                        << report.slivers_after << ", ops " << report.rounds_record.operations.total());
   CHECK(worst_after > worst_before);
   CHECK(report.worst_quality_after == Approx(worst_after));
   CHECK(report.slivers_after < report.slivers_before + 1);
   CHECK(report.below_target_after < report.below_target_before);
-  CHECK(report.operations.total() > 0);
+  CHECK(report.rounds_record.operations.total() > 0);
+  const auto& removed = report.rounds_record.slivers_removed;
+  // Every sliver that went is credited to the pass it went in.
+  CHECK(removed.flips + removed.moves + removed.removals + removed.insertions >=
+        report.slivers_before - report.slivers_after);
 }
 
 TEST_CASE("repair_mesh: each operation alone keeps the mesh valid and never lowers the worst", "[repair]") {
@@ -95,7 +99,7 @@ TEST_CASE("repair_mesh: a good mesh comes back unchanged, bit for bit", "[repair
   deck::RepairOptions options;
   repair::RepairReport report;
   const TetMesh output = repair::repair_mesh(box, options, report);
-  CHECK(report.operations.total() == 0);
+  CHECK(report.rounds_record.operations.total() == 0);
   CHECK(output.tets == box.tets);
   CHECK(output.points == box.points);
 }
