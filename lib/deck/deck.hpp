@@ -235,6 +235,7 @@ struct Deck {
   SmoothOptions smooth;
   std::vector<OutputSpec> output;  // default: <name>.msh (msh22) and <name>.vtu
   std::optional<std::filesystem::path> report;  // default <name>.quality.json; `false` = none
+  DeckMark report_where;           // where `report` is given (line 0: the default)
   std::uint64_t seed = 1;          // the RNG seed
 
   // An InputLocation in the deck file, for stages that find a problem with a deck item.

@@ -73,8 +73,8 @@ std::string parse_name(const Reader& reader, const Section& root, const std::fil
   return name;
 }
 
-std::optional<std::filesystem::path> parse_report(const Reader& reader, const Section& root,
-                                                  const std::string& name) {
+std::optional<std::filesystem::path> parse_report(const Reader& reader, const Section& root, const std::string& name,
+                                                  const std::vector<OutputSpec>& outputs) {
   const auto entry = root.find("report");
   if (!entry) return std::filesystem::path(name + ".quality.json");
   bool flag = false;
@@ -82,7 +82,11 @@ std::optional<std::filesystem::path> parse_report(const Reader& reader, const Se
     if (!flag) return std::nullopt;
     reader.fail(*entry, "report: true is not a file name", "give a file name, or false for no report");
   }
-  return std::filesystem::path(reader.string(*entry));
+  std::filesystem::path file(reader.string(*entry));
+  if (!file.has_filename() || file.filename() == "." || file.filename() == "..")
+    reader.fail(*entry, fmt::format("report '{}' is not a file name", file.string()));
+  detail::check_report_apart(reader, *entry, file, outputs);
+  return file;
 }
 
 // A section that may be absent: absent and empty both mean "all defaults".
@@ -122,7 +126,8 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
   deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);
   deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", detail::parse_smooth);
   deck.output = detail::parse_output(reader, root.find("output"), deck.name);
-  deck.report = parse_report(reader, root, deck.name);
+  deck.report = parse_report(reader, root, deck.name, deck.output);
+  if (const auto entry = root.find("report")) deck.report_where = Reader::to_deck_mark(reader.mark_of(*entry));
   return deck;
 }
 

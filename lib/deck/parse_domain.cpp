@@ -1,6 +1,8 @@
 // The `domain` section: exactly one of shapes, surfaces or coastal, plus the weld tolerance.
 // Files are resolved against the deck's directory and must exist; their content is read later
 // by the surface stage.
+#include <cctype>
+
 #include <fmt/format.h>
 
 #include "deck/detail/parse_sections.hpp"
@@ -66,7 +68,14 @@ std::vector<SurfaceSpec> parse_surfaces(const Reader& reader, const Entry& entry
   for (const Section& item : reader.list_of_maps(entry)) {
     SurfaceSpec surface;
     surface.where = item.deck_mark();
-    surface.file = reader.existing_file(item.require("file"));
+    const Entry file = item.require("file");
+    surface.file = reader.existing_file(file);
+    // The readers' formats (io/read_surface.hpp): an unknown one fails here, before any meshing.
+    std::string ext = surface.file.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".stl" && ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".mesh" && ext != ".msh")
+      reader.fail(file, fmt::format("unknown surface format '{}' of '{}'", ext, surface.file.filename().string()),
+                  "known extensions: .stl .obj .off .ply .mesh .msh");
     surface.tag = reader.tag(item.require("tag"));
     surfaces.push_back(std::move(surface));
   }

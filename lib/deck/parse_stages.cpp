@@ -116,4 +116,29 @@ std::vector<OutputSpec> parse_output(const Reader& reader, const std::optional<E
   return specs;
 }
 
+void check_report_apart(const Reader& reader, const Entry& report, const std::filesystem::path& report_file,
+                        const std::vector<OutputSpec>& outputs) {
+  const std::string report_target = report_file.lexically_normal().generic_string();
+  for (const OutputSpec& spec : outputs) {
+    // A TetGen output writes three files: the report must be none of them.
+    std::vector<std::filesystem::path> targets{spec.file.lexically_normal()};
+    if (spec.format == MeshFormat::TetGen) {
+      std::filesystem::path stem = targets.front();
+      stem.replace_extension();
+      targets = {std::filesystem::path(stem).replace_extension(".node"),
+                 std::filesystem::path(stem).replace_extension(".ele"),
+                 std::filesystem::path(stem).replace_extension(".face")};
+    }
+    for (const std::filesystem::path& target : targets) {
+      if (target.generic_string() != report_target) continue;
+      const std::string where = spec.where.line > 0 ? fmt::format("listed in output at line {}, column {}",
+                                                                  spec.where.line, spec.where.column)
+                                                    : std::string("one of the default outputs");
+      reader.fail(report, fmt::format("report '{}' would overwrite the mesh output '{}'", report_file.string(),
+                                      target.string()),
+                  where + "; give the report another name, or report: false");
+    }
+  }
+}
+
 }  // namespace tetfront::deck::detail

@@ -32,6 +32,9 @@ SurfaceMesh read_surface(const std::filesystem::path& path) {
     throw InputError(location_in(file), fmt::format("unknown surface format '{}'", ext),
                      "known extensions: .stl .obj .off .ply .mesh .msh");
   }
+  if (surface.triangles.empty())
+    throw InputError(location_in(file), fmt::format("the surface has no facets ({} points, 0 triangles)", surface.points.size()),
+                     "a surface file holds the triangles of a closed boundary");
   normalize_tags(surface.tags, surface.tag_names);
   spdlog::debug("read {}: {} points, {} triangles", file, surface.points.size(), surface.triangles.size());
   return surface;

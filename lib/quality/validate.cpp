@@ -34,6 +34,7 @@ const char* to_string(DefectKind kind) {
     case DefectKind::UnusedPoint: return "unused point";
     case DefectKind::VolumeMismatch: return "volume not conserved";
     case DefectKind::OverlappingTets: return "overlapping tets";
+    case DefectKind::NoTets: return "no tets";
   }
   return "?";
 }
@@ -347,6 +348,11 @@ ValidationReport validate_mesh(const TetMesh& mesh, const SurfaceMesh* surface, 
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
   };
+  if (mesh.tets.empty()) {
+    log.add(DefectKind::NoTets, -1, -1, "the mesh has no tets ({} points, {} boundary faces)", mesh.points.size(),
+            mesh.boundary.size());
+    return finish();
+  }
   if (!ids_in_range(mesh, log)) return finish();  // nothing else can be looked at safely
 
   check_orientation(mesh, log, report);

@@ -14,6 +14,7 @@
 //      input files are often unordered);
 //   6. no duplicated points, no unused points;
 //   7. the tet volumes sum to the volume enclosed by the boundary to 1e-9 relative;
+//   0. at least one tet (an empty file or a mesh of points only is not a mesh);
 //   8. no two tets that do not share a face overlap (exact, pairs found through a uniform grid
 //      of bounding boxes; O(#tets) expected).
 // Together 2-4 and 7 imply 8 for a consistent mesh (the tets cover each point as often as the
@@ -47,8 +48,9 @@ enum class DefectKind {
   UnusedPoint,
   VolumeMismatch,
   OverlappingTets,
+  NoTets,                // the mesh has no tet at all: nothing to mesh with
 };
-inline constexpr int kDefectKindCount = 16;
+inline constexpr int kDefectKindCount = 17;
 
 const char* to_string(DefectKind kind);
 

@@ -19,6 +19,7 @@ void check_positive(double value, const char* what) {
 }
 
 double median_spacing(const std::vector<SpacingNode>& nodes) {
+  if (nodes.empty()) throw std::invalid_argument("sizing: no spacing nodes (an empty surface reached the size stage)");
   std::vector<double> values;
   values.reserve(nodes.size());
   for (const SpacingNode& n : nodes) values.push_back(n.spacing);

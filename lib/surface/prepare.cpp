@@ -15,6 +15,10 @@ PreparedSurface prepare_surface(const SurfaceMesh& soup, const SurfaceOptions& o
   PreparedSurface out;
   const SurfaceMesh welded =
       weld_surface(soup, weld_tolerance_from_relative(soup, options.weld_tolerance_rel), out.weld);
+  if (welded.triangles.empty())
+    throw InputError({}, fmt::format("no facet is left after welding: all {} facets are degenerate (corners that coincide "
+                                     "within the weld tolerance)", soup.triangles.size()),
+                     "the surface must hold the triangles of a closed boundary");
   report.add("weld_points_merged", static_cast<double>(out.weld.points_merged));
   report.add("weld_duplicate_facets_removed", static_cast<double>(out.weld.duplicate_facets_removed));
   report.add("weld_wall_facets_removed", static_cast<double>(out.weld.wall_facets_removed));

@@ -24,5 +24,8 @@ SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
 // `output` absent: <name>.msh and <name>.vtu.
 std::vector<OutputSpec> parse_output(const Reader& reader, const std::optional<Entry>& output,
                                      const std::string& name);
+// The report (deck `report`, at `report`) must not be one of the files the outputs write.
+void check_report_apart(const Reader& reader, const Entry& report, const std::filesystem::path& report_file,
+                        const std::vector<OutputSpec>& outputs);
 
 }  // namespace tetfront::deck::detail

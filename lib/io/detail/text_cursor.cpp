@@ -27,6 +27,7 @@ std::string read_whole_file(const std::filesystem::path& path) {
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) throw InputError(location_in(path.string()), "cannot read the file");
+  if (size == 0) throw InputError(location_in(path.string()), "the file is empty (0 bytes)");
   in.seekg(0, std::ios::beg);
   std::string content(static_cast<std::size_t>(size), '\0');
   if (size > 0 && !in.read(content.data(), size))

@@ -195,3 +195,18 @@ TEST_CASE("validate_mesh: surface points written with fewer digits match within 
   INFO(r.summary());
   CHECK(r.valid());
 }
+
+TEST_CASE("validate_mesh: issue 13 D5, a mesh with no tets is invalid", "[quality][validate]") {
+  const TetMesh empty;
+  const ValidationReport none = validate_mesh(empty);
+  CHECK_FALSE(none.valid());
+  CHECK(none.count(DefectKind::NoTets) == 1);
+
+  TetMesh points_only = test::box_mesh(1);
+  points_only.tets.clear();
+  points_only.tet_regions.clear();
+  const ValidationReport r = validate_mesh(points_only);
+  CHECK_FALSE(r.valid());
+  CHECK(r.count(DefectKind::NoTets) == 1);
+  CHECK(r.summary().find("no tets") != std::string::npos);
+}
