@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
   run->footer("With several decks, each runs in turn; their output names come from their decks.");
 
   std::vector<std::string> validate_decks;
-  auto* validate = app.add_subcommand("validate", "Parse and check decks (files exist, values in range); write nothing");
+  auto* validate = app.add_subcommand(
+      "validate", "Check decks as run does before meshing (keys, ranges, input files, output folders); write nothing");
   validate->add_option("deck", validate_decks, "Deck files (YAML)")->required();
+  validate->add_option("-o,--output,--output-dir", output_dir, "The output folder run would use; default: current folder");
 
   std::string mesh_file, surface_file;
   auto* check = app.add_subcommand("check", "Validate a tet mesh: orientation, conformity, boundary, volume, overlaps");
@@ -141,6 +143,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
   }
   set_up_logging(quiet, verbosity);
+  remove_temporaries_on_signals_for_program();
 
   try {
     if (*run) {
@@ -156,8 +159,8 @@ int main(int argc, char** argv) {
     }
     if (*validate) {
       for (const std::string& deck_file : validate_decks) {
-        const deck::Deck deck = deck::load_deck(deck_file);
-        std::printf("%s: ok\n%s\n", deck_file.c_str(), deck::describe_deck(deck).c_str());
+        const std::string description = validate_deck_file(deck_file, output_dir);
+        std::printf("%s: ok\n%s\n", deck_file.c_str(), description.c_str());
       }
       return 0;
     }

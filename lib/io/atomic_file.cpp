@@ -5,6 +5,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <csignal>
+
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -19,6 +22,45 @@ constexpr std::size_t kBufferBytes = std::size_t{1} << 20;
 constexpr int kMaxNameAttempts = 1000;
 
 std::string system_reason(int error_number) { return std::strerror(error_number); }
+
+// The live temporaries, for the signal handler: a fixed table of paths (no allocation, readable
+// from a handler). A slot is claimed by a compare-exchange on `state` (0 free, 1 being filled,
+// 2 listed); the handler unlinks only listed slots. More live temporaries than slots (a run
+// writes a handful) are simply not listed.
+constexpr int kSignalSlots = 64;
+constexpr std::size_t kSlotPathBytes = 4096;
+struct TemporarySlot {
+  std::atomic<int> state{0};
+  char path[kSlotPathBytes];
+};
+TemporarySlot g_temporaries[kSignalSlots];
+
+int list_temporary(const std::filesystem::path& path) noexcept {
+  const std::string& text = path.native();
+  if (text.size() >= kSlotPathBytes) return -1;
+  for (int i = 0; i < kSignalSlots; ++i) {
+    int expected = 0;
+    if (!g_temporaries[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_temporaries[i].path, text.c_str(), text.size() + 1);
+    g_temporaries[i].state.store(2);
+    return i;
+  }
+  return -1;
+}
+
+void unlist_temporary(int slot) noexcept {
+  if (slot >= 0) g_temporaries[slot].state.store(0);
+}
+
+extern "C" void remove_temporaries_and_reraise(int signal_number) {
+  for (TemporarySlot& slot : g_temporaries)
+    if (slot.state.load() == 2) ::unlink(slot.path);
+  struct sigaction action {};
+  action.sa_handler = SIG_DFL;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(signal_number, &action, nullptr);
+  ::raise(signal_number);
+}
 
 }  // namespace
 
@@ -39,11 +81,14 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
     if (fd_ >= 0) break;
     if (errno != EEXIST) {
       const int error_number = errno;
-      if (error_number == ENOENT)
+      // ENOENT also comes from folders that exist but take no new files (/proc/sys).
+      if (error_number == ENOENT && !std::filesystem::is_directory(folder.empty() ? "." : folder, error))
         throw WriteError(target_, fmt::format("cannot write: folder '{}' does not exist", folder.string()));
-      throw WriteError(target_, "cannot write: " + system_reason(error_number));
+      throw WriteError(target_, fmt::format("cannot write: no file can be created in folder '{}' ({})",
+                                            folder.empty() ? "." : folder.string(), system_reason(error_number)));
     }
   }
+  slot_ = list_temporary(temporary_);
   if (fd_ < 0) throw WriteError(target_, "cannot write: no free temporary file name");
   buffer_.reserve(kBufferBytes);
 }
@@ -56,6 +101,8 @@ void AtomicFile::discard() noexcept {
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   if (!temporary_.empty()) ::unlink(temporary_.c_str());
+  unlist_temporary(slot_);
+  slot_ = -1;
 }
 
 void AtomicFile::write(std::string_view bytes) {
@@ -117,6 +164,8 @@ void AtomicFile::publish() {
     throw WriteError(target_, "cannot replace the file: " + system_reason(error_number));
   }
   published_ = true;
+  unlist_temporary(slot_);
+  slot_ = -1;
 }
 
 void AtomicFile::commit() {
@@ -127,6 +176,24 @@ void AtomicFile::commit() {
 void commit_all(std::span<AtomicFile* const> files) {
   for (AtomicFile* file : files) file->finish();
   for (AtomicFile* file : files) file->publish();
+}
+
+void remove_temporaries_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = remove_temporaries_and_reraise;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  for (int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::sigaction(signal_number, &action, nullptr);
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  ::sigaction(SIGXFSZ, &ignore, nullptr);
+}
+
+std::size_t live_temporary_count() {
+  std::size_t count = 0;
+  for (const TemporarySlot& slot : g_temporaries) count += slot.state.load() == 2 ? 1 : 0;
+  return count;
 }
 
 WrittenFile written_file(const AtomicFile& file) {

@@ -14,6 +14,13 @@
 // Every byte written is also hashed (FNV-1a 64, core/hash.hpp) as it arrives, so the hash of
 // the published content is known without reading the file back (content_hash()).
 // Not thread-safe: one AtomicFile is used by one thread.
+//
+// Signals: every live temporary file is also listed in a fixed table that a signal handler can
+// read (the one piece of process-wide state in io, because a handler can reach nothing else).
+// remove_temporaries_on_signals(), called once by the program, makes SIGINT, SIGTERM, SIGHUP
+// and SIGQUIT remove them and then end the process as the signal would have; and SIGXFSZ
+// (file size limit) ignored, so that the write fails with EFBIG and throws WriteError like a
+// full disk. SIGKILL cannot be caught: its temporaries stay (named ".<name>.tmp.<pid>").
 #pragma once
 
 #include <cstdint>
@@ -75,9 +82,16 @@ class AtomicFile {
   std::uint64_t hash_ = kFnvOffset;
   std::uint64_t bytes_ = 0;
   int fd_ = -1;
+  int slot_ = -1;  // in the signal handler's table, or -1
   bool finished_ = false;
   bool published_ = false;
 };
+
+// Installs the signal handlers described above (idempotent). For programs, not for libraries.
+void remove_temporaries_on_signals();
+
+// How many temporary files are live (listed for the signal handler): for tests.
+std::size_t live_temporary_count();
 
 // Finishes every file, then publishes them in order: either all targets are replaced or (if
 // any write fails) none is. A rename failure after the first (practically only a vanished

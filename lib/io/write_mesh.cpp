@@ -83,18 +83,23 @@ MeshFormat format_from_path(const std::filesystem::path& path, std::string_view 
 
 namespace {
 
-std::vector<WrittenFile> write_view(const io_detail::MeshView& view, const std::filesystem::path& path,
-                                    MeshFormat format) {
+PendingFiles write_view_pending(const io_detail::MeshView& view, const std::filesystem::path& path, MeshFormat format) {
   using namespace io_detail;
   check_view(view, path);
-  std::vector<WrittenFile> written;
+  PendingFiles files;
   if (format == MeshFormat::TetGen) {
     std::filesystem::path base = path;
     const std::string ext = lower_extension(path);
     if (ext == ".node" || ext == ".ele" || ext == ".face") base.replace_extension();
-    written = write_tetgen(view, base);
+    for (const char* part : {".node", ".ele", ".face"}) {
+      std::filesystem::path file = base;
+      file += part;
+      files.push_back(std::make_unique<AtomicFile>(file));
+    }
+    write_tetgen(view, *files[0], *files[1], *files[2]);
   } else {
-    AtomicFile file(path);
+    files.push_back(std::make_unique<AtomicFile>(path));
+    AtomicFile& file = *files.front();
     switch (format) {
       case MeshFormat::Msh22: write_msh22(view, file); break;
       case MeshFormat::Msh41: write_msh41(view, file); break;
@@ -102,20 +107,39 @@ std::vector<WrittenFile> write_view(const io_detail::MeshView& view, const std::
       case MeshFormat::Medit: write_medit(view, file); break;
       case MeshFormat::TetGen: break;
     }
-    file.commit();
-    written.push_back(written_file(file));
   }
-  spdlog::debug("wrote {}: {} points, {} tets, {} triangles", path.string(), view.points.size(), view.tets.size(),
-                view.triangles.size());
-  return written;
+  for (const auto& file : files) file->finish();
+  spdlog::debug("wrote {}: {} points, {} tets, {} triangles (not yet published)", path.string(), view.points.size(),
+                view.tets.size(), view.triangles.size());
+  return files;
+}
+
+std::vector<WrittenFile> write_view(const io_detail::MeshView& view, const std::filesystem::path& path,
+                                    MeshFormat format) {
+  PendingFiles files = write_view_pending(view, path, format);
+  return publish_all(files);
 }
 
 }  // namespace
 
+std::vector<WrittenFile> publish_all(const PendingFiles& files) {
+  std::vector<AtomicFile*> all;
+  for (const auto& file : files) all.push_back(file.get());
+  commit_all(all);
+  std::vector<WrittenFile> written;
+  for (const auto& file : files) written.push_back(written_file(*file));
+  return written;
+}
+
+PendingFiles write_tet_mesh_pending(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format) {
+  return write_view_pending({mesh.points, mesh.tets, mesh.tet_regions, mesh.boundary, mesh.boundary_tags,
+                             &mesh.region_names, &mesh.boundary_names},
+                            path, format);
+}
+
 std::vector<WrittenFile> write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format) {
-  return write_view({mesh.points, mesh.tets, mesh.tet_regions, mesh.boundary, mesh.boundary_tags, &mesh.region_names,
-              &mesh.boundary_names},
-             path, format);
+  PendingFiles files = write_tet_mesh_pending(mesh, path, format);
+  return publish_all(files);
 }
 
 std::vector<WrittenFile> write_surface_mesh(const SurfaceMesh& surface, const std::filesystem::path& path,

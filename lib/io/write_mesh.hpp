@@ -31,6 +31,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 
 #include "core/error.hpp"
 #include "core/mesh_format.hpp"
@@ -54,6 +55,19 @@ MeshFormat format_from_path(const std::filesystem::path& path, std::string_view 
 // Returns the files published (one; three for TetGen: .node, .ele, .face), each with its size
 // and the FNV-1a 64 hash of its content computed while writing (io/atomic_file.hpp).
 std::vector<WrittenFile> write_tet_mesh(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format);
+
+// Files written to their temporaries and finished (flushed and closed, where a full disk shows),
+// not yet published. Several outputs that must appear together (a run's meshes and report) are
+// collected and published at once with publish_all(); dropped unpublished, their temporaries
+// are removed and the targets stay as they were.
+using PendingFiles = std::vector<std::unique_ptr<AtomicFile>>;
+
+// write_tet_mesh without the publishing: the files (one, or three for TetGen) as pending.
+PendingFiles write_tet_mesh_pending(const TetMesh& mesh, const std::filesystem::path& path, MeshFormat format);
+
+// Publishes every file (commit_all: all renamed only after all are finished) and returns their
+// records, in order.
+std::vector<WrittenFile> publish_all(const PendingFiles& files);
 
 // A surface as triangles only (Msh22, Msh41, Vtu, Medit; TetGen -> InputError: TetGen files
 // describe tet meshes). Tags and names as for a tet mesh's boundary.

@@ -1,19 +1,11 @@
 // TetGen .node/.ele/.face writer (layout in write_mesh.hpp): 1-based, like tetgen without -z.
-// The three files are written to temporaries and published together (commit_all).
+// The three files are written to temporaries; the caller publishes them together (commit_all).
 // Cost O(mesh size).
 #include "io/detail/mesh_view.hpp"
 
 namespace tetfront::io_detail {
 
-std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesystem::path& base) {
-  auto with_extension = [&](const char* ext) {
-    std::filesystem::path p = base;
-    p += ext;
-    return p;
-  };
-  AtomicFile node_file(with_extension(".node"));
-  AtomicFile ele_file(with_extension(".ele"));
-  AtomicFile face_file(with_extension(".face"));
+void write_tetgen(const MeshView& mesh, AtomicFile& node_file, AtomicFile& ele_file, AtomicFile& face_file) {
   {
     TextSink out(node_file);
     out.print("{} 3 0 0\n", mesh.points.size());
@@ -46,9 +38,6 @@ std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesyste
     }
     out.flush();
   }
-  AtomicFile* files[] = {&node_file, &ele_file, &face_file};
-  commit_all(files);
-  return {written_file(node_file), written_file(ele_file), written_file(face_file)};
 }
 
 }  // namespace tetfront::io_detail

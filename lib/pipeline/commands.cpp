@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include "core/hash.hpp"
+#include "deck/deck.hpp"
 #include "io/atomic_file.hpp"
 #include "io/read_mesh.hpp"
 #include "io/read_surface.hpp"
 #include "io/write_mesh.hpp"
+#include "pipeline/outputs.hpp"
 #include "quality/quality_report.hpp"
 #include "quality/validate.hpp"
 
@@ -20,7 +22,29 @@ void write_text_file(const fs::path& file, const std::string& text) {
   out.write(text);
   out.commit();
 }
+
+// quality and convert need tets: a file of points or triangles only is bad input for them
+// (check reads it and calls it invalid instead).
+TetMesh read_mesh_with_tets(const fs::path& mesh_file) {
+  TetMesh mesh = read_tet_mesh(mesh_file);
+  if (mesh.tets.empty())
+    throw InputError(location_in(mesh_file.string()),
+                     fmt::format("the mesh has no tets ({} points, {} boundary faces)", mesh.points.size(),
+                                 mesh.boundary.size()),
+                     "a tet mesh is needed");
+  return mesh;
+}
 }  // namespace
+
+std::string validate_deck_file(const fs::path& deck_file, const fs::path& output_dir) {
+  const deck::Deck deck = deck::load_deck(deck_file);
+  if (const auto* surfaces = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source))
+    for (const deck::SurfaceSpec& spec : *surfaces) read_surface(spec.file);
+  check_output_targets(deck, output_dir, true);
+  return deck::describe_deck(deck);
+}
+
+void remove_temporaries_on_signals_for_program() { remove_temporaries_on_signals(); }
 
 CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_file, bool check_overlaps,
                              double match_tolerance_rel) {
@@ -46,7 +70,7 @@ CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_
 }
 
 std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json_file, const fs::path& svg_file) {
-  const TetMesh mesh = read_tet_mesh(mesh_file);
+  const TetMesh mesh = read_mesh_with_tets(mesh_file);
   const QualityStats stats = compute_quality(mesh);
   std::string text = fmt::format("{}:\n{}", mesh_file.string(), format_quality_table(stats));
   if (!json_file.empty()) {
@@ -61,7 +85,7 @@ std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json
 }
 
 std::string convert_mesh_file(const fs::path& in_file, const fs::path& out_file, const std::string& format) {
-  const TetMesh mesh = read_tet_mesh(in_file);
+  const TetMesh mesh = read_mesh_with_tets(in_file);
   const MeshFormat target = format_from_path(out_file, format);
   const std::vector<WrittenFile> written = write_tet_mesh(mesh, out_file, target);
   return fmt::format("wrote {} ({}: {} points, {} tets, {} boundary faces; fnv1a64 {})\n", out_file.string(),

@@ -12,6 +12,18 @@ struct CheckOutcome {
   std::string text;  // the report: counts, figures, the defects found
 };
 
+// `validate`: loads the deck (every key, range and file, deck/deck.hpp), reads its surface
+// files (format, content, at least one facet) and checks every output it would write under
+// `output_dir` (pipeline/outputs.hpp: folders, permissions, name lengths), as `run` does before
+// any meshing. Writes nothing (but a probe file, removed at once). Returns the deck's
+// description; throws InputError on the first problem.
+std::string validate_deck_file(const std::filesystem::path& deck_file, const std::filesystem::path& output_dir);
+
+// For the program: a signal (SIGINT, SIGTERM, SIGHUP, SIGQUIT) removes the temporary files of
+// writes in progress before the process ends; SIGXFSZ becomes a write error
+// (io/atomic_file.hpp).
+void remove_temporaries_on_signals_for_program();
+
 // Reads a tet mesh (and optionally the surface it must be bounded by) and validates it.
 CheckOutcome check_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& surface_file,
                              bool check_overlaps, double match_tolerance_rel = 0.0);

@@ -1,7 +1,13 @@
 #include "pipeline/outputs.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
+#include <map>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -30,9 +36,107 @@ bool is_timing(const std::string& name) {
          name.find("per_second") != std::string::npos;
 }
 
+// A file name (one path component) of at most this many bytes: NAME_MAX (255 on Linux file
+// systems) less what the temporary ".<name>.tmp.<pid>[.N]" adds around it.
+constexpr std::size_t kNameMax = 255;
+constexpr std::size_t kTemporaryExtra = 1 + 5 + 10 + 4;
+
+InputLocation target_location(const deck::Deck& deck, const OutputTarget& target) {
+  if (target.where.line > 0) return deck.locate(target.where);
+  return location_in(target.file.string());
+}
+
+// Creates and removes a probe file in `folder`: the one sure way to know that a file can be
+// created there (permissions, read-only mounts, /proc, ACLs). Returns errno, or 0.
+int probe_folder(const fs::path& folder) {
+  const fs::path probe = folder / fmt::format(".tetfront-probe.{}", ::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) return errno == EEXIST ? 0 : errno;
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return 0;
+}
+
 }  // namespace
 
+std::vector<OutputTarget> output_targets(const deck::Deck& deck, const fs::path& output_dir) {
+  std::vector<OutputTarget> targets;
+  for (const deck::OutputSpec& spec : deck.output) {
+    const fs::path file = spec.file.is_absolute() ? spec.file : output_dir / spec.file;
+    if (spec.format != MeshFormat::TetGen) {
+      targets.push_back({file, spec.where});
+      continue;
+    }
+    fs::path base = file;
+    base.replace_extension();
+    for (const char* part : {".node", ".ele", ".face"}) targets.push_back({fs::path(base) += part, spec.where});
+  }
+  if (deck.report)
+    targets.push_back({deck.report->is_absolute() ? *deck.report : output_dir / *deck.report, deck.report_where});
+  return targets;
+}
+
+void check_output_targets(const deck::Deck& deck, const fs::path& output_dir, bool create_output_dir) {
+  std::error_code ec;
+  const bool dir_missing = create_output_dir && !fs::exists(output_dir, ec);
+  std::map<fs::path, int> probed;  // folder -> errno of its probe
+  if (dir_missing) {
+    // The folder is made when the first file is written: its nearest existing ancestor must
+    // let it be made.
+    fs::path ancestor = fs::absolute(output_dir, ec).lexically_normal();
+    while (!ancestor.empty() && !fs::exists(ancestor, ec) && ancestor != ancestor.root_path()) ancestor = ancestor.parent_path();
+    if (!fs::is_directory(ancestor, ec))
+      throw InputError(location_in(output_dir.string()),
+                       fmt::format("cannot create the output folder: '{}' is not a folder", ancestor.string()),
+                       "choose another folder with -o");
+    if (const int error = probe_folder(ancestor); error != 0)
+      throw InputError(location_in(output_dir.string()),
+                       fmt::format("cannot create the output folder in '{}' ({})", ancestor.string(), std::strerror(error)),
+                       "choose another folder with -o");
+  } else if (create_output_dir && !fs::is_directory(output_dir, ec)) {
+    throw InputError(location_in(output_dir.string()), "the output folder is a file, not a folder",
+                     "choose another folder with -o");
+  }
+  for (const OutputTarget& target : output_targets(deck, output_dir)) {
+    const InputLocation where = target_location(deck, target);
+    const std::string name = target.file.filename().string();
+    if (name.size() + kTemporaryExtra > kNameMax)
+      throw InputError(where, fmt::format("the output file name is {} bytes long; at most {} fit the file system "
+                                          "with the temporary file's extra characters", name.size(),
+                                          kNameMax - kTemporaryExtra),
+                       "choose a shorter name");
+    for (const fs::path& part : target.file.parent_path())
+      if (part.string().size() > kNameMax)
+        throw InputError(where, fmt::format("a folder name in the output path is {} bytes long; the file system "
+                                            "allows {}", part.string().size(), kNameMax));
+    const fs::path folder = target.file.parent_path().empty() ? fs::path(".") : target.file.parent_path();
+    if (dir_missing && folder.lexically_normal() == (output_dir / "x").parent_path().lexically_normal())
+      continue;  // run creates it
+    const auto status = fs::status(folder, ec);
+    if (!fs::exists(status))
+      throw InputError(where, fmt::format("cannot write '{}': folder '{}' does not exist", target.file.string(),
+                                          folder.string()),
+                       "create it first: only the output folder (-o) is created by tetfront");
+    if (!fs::is_directory(status))
+      throw InputError(where, fmt::format("cannot write '{}': '{}' is not a folder", target.file.string(),
+                                          folder.string()));
+    if (fs::is_directory(target.file, ec))
+      throw InputError(where, fmt::format("cannot write '{}': a folder of that name exists", target.file.string()));
+    auto [at, added] = probed.try_emplace(folder, 0);
+    if (added) at->second = probe_folder(folder);
+    if (at->second != 0)
+      throw InputError(where, fmt::format("cannot write '{}': no file can be created in folder '{}' ({})",
+                                          target.file.string(), folder.string(), std::strerror(at->second)),
+                       at->second == EACCES || at->second == EPERM ? "check the folder's permissions, or choose another with -o"
+                                                                   : "choose another folder with -o");
+  }
+}
+
 Outputs::Outputs(const deck::Deck& deck, const fs::path& output_dir) : deck_(deck), dir_(output_dir) {
+  check_output_targets(deck, dir_, true);
+}
+
+void Outputs::create_output_dir() const {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) {
@@ -42,6 +146,7 @@ Outputs::Outputs(const deck::Deck& deck, const fs::path& output_dir) : deck_(dec
 }
 
 fs::path Outputs::dump_path(Stage stage) const {
+  create_output_dir();
   const fs::path folder = dir_ / "stages";
   std::error_code ec;
   fs::create_directories(folder, ec);
@@ -74,22 +179,30 @@ fs::path Outputs::dump_mesh(Stage stage, const TetMesh& mesh) const {
   return file;
 }
 
-std::vector<WrittenFile> Outputs::write_meshes(const TetMesh& mesh, StageReport& report) const {
-  std::vector<WrittenFile> written;
+std::vector<WrittenFile> Outputs::write_all(const TetMesh& mesh, const RunResult& result, StageReport& write_stage) const {
+  create_output_dir();
+  PendingFiles pending;
   for (const deck::OutputSpec& spec : deck_.output) {
     const fs::path file = spec.file.is_absolute() ? spec.file : dir_ / spec.file;
-    const std::vector<WrittenFile> files = write_tet_mesh(mesh, file, spec.format);
-    log_written(files);
-    written.insert(written.end(), files.begin(), files.end());
+    for (auto& written : write_tet_mesh_pending(mesh, file, spec.format)) pending.push_back(std::move(written));
   }
-  report.add("files", static_cast<double>(written.size()));
+  write_stage.add("files", static_cast<double>(pending.size()));
+  if (deck_.report) {
+    std::vector<WrittenFile> meshes;
+    for (const auto& file : pending) meshes.push_back({file->target(), file->bytes_written(), file->content_hash()});
+    const std::string json = report_json(result, write_stage, meshes);
+    pending.push_back(std::make_unique<AtomicFile>(deck_.report->is_absolute() ? *deck_.report : dir_ / *deck_.report));
+    pending.back()->write(json);
+    pending.back()->finish();
+  }
+  // Only now, with every file complete, are they renamed into place.
+  const std::vector<WrittenFile> written = publish_all(pending);
+  log_written(written);
   return written;
 }
 
-std::optional<fs::path> Outputs::write_report(const RunResult& result, const StageReport& write_stage,
-                                              const std::vector<WrittenFile>& meshes) const {
-  if (!deck_.report) return std::nullopt;
-  const fs::path file = deck_.report->is_absolute() ? *deck_.report : dir_ / *deck_.report;
+std::string Outputs::report_json(const RunResult& result, const StageReport& write_stage,
+                                 const std::vector<WrittenFile>& meshes) const {
   JsonWriter json;
   json.begin_object();
   json.field("tetfront_report", 1);
@@ -132,11 +245,7 @@ std::optional<fs::path> Outputs::write_report(const RunResult& result, const Sta
   }
   json.end_array();
   json.end_object();
-  AtomicFile out(file);
-  out.write(json.str());
-  out.commit();
-  log_written({written_file(out)});
-  return file;
+  return json.str();
 }
 
 }  // namespace tetfront

@@ -1,6 +1,12 @@
 // Outputs: where a run's files go and how they are written: the deck's mesh files, the quality
 // report, and the --dump-stages files. Every file goes through io's AtomicFile (temporary file,
 // then rename), and every file written is logged with its size and content hash.
+//
+// Before any meshing, every file the deck will write is checked (check_output_targets): its
+// folder exists and takes new files, its name fits the file system, no folder has its name. At
+// the end the meshes and the report are all written to temporaries first and published (renamed)
+// together only when all are complete: a run that fails, at any point, leaves the files of the
+// previous run as they were and no new file under a final name.
 #pragma once
 
 #include <filesystem>
@@ -17,9 +23,27 @@
 
 namespace tetfront {
 
+// A file the deck writes (a mesh output, one of a TetGen output's three, or the report) and the
+// place in the deck that asks for it (line 0: a default).
+struct OutputTarget {
+  std::filesystem::path file;  // as it will be written: output_dir / the deck's path
+  deck::DeckMark where;
+};
+
+// The deck's output files, in the order they are written, the report last.
+std::vector<OutputTarget> output_targets(const deck::Deck& deck, const std::filesystem::path& output_dir);
+
+// Throws InputError (at the deck's line of the output) unless every target can be written:
+// the folder exists (`output_dir` itself may be missing if `create_output_dir`: run creates
+// it), is a folder, and lets a file be created in it (tried with a probe file, removed at once);
+// the name is short enough for the file system, also as its temporary ".<name>.tmp.<pid>";
+// no folder stands under the target's name. Writes nothing but the probe.
+void check_output_targets(const deck::Deck& deck, const std::filesystem::path& output_dir, bool create_output_dir);
+
 class Outputs {
  public:
-  // Creates the output folder if needed; throws InputError if it cannot.
+  // Checks every output target (check_output_targets; InputError if one fails). The output
+  // folder is created, if missing, when the first file is written into it.
   Outputs(const deck::Deck& deck, const std::filesystem::path& output_dir);
 
   // --dump-stages files, in output_dir/stages/: NN-<stage>.vtu (surfaces also NN-<stage>.msh).
@@ -30,17 +54,18 @@ class Outputs {
   std::filesystem::path dump_mesh(Stage stage, const TetMesh& mesh) const;
 
   // The deck's `output` files, in deck order (a TetGen output is its .node, .ele and .face),
-  // with their sizes and hashes as written.
-  std::vector<WrittenFile> write_meshes(const TetMesh& mesh, StageReport& report) const;
-
-  // The JSON quality report (deck `report`), unless the deck turned it off. It holds the stages'
-  // figures, the quality and the hashes of `meshes`, never timings: the same deck gives the
-  // same bytes.
-  std::optional<std::filesystem::path> write_report(const RunResult& result, const StageReport& write_stage,
-                                                    const std::vector<WrittenFile>& meshes) const;
+  // then the JSON quality report (deck `report`) unless the deck turned it off, with their
+  // sizes and hashes as written. All are written to temporaries and published together when
+  // all are complete; a failure publishes none. The report holds the stages' figures (those of
+  // `result` and `write_stage`), the quality and the hashes of the meshes, never timings: the
+  // same deck gives the same bytes.
+  std::vector<WrittenFile> write_all(const TetMesh& mesh, const RunResult& result, StageReport& write_stage) const;
 
  private:
   std::filesystem::path dump_path(Stage stage) const;
+  void create_output_dir() const;
+  std::string report_json(const RunResult& result, const StageReport& write_stage,
+                          const std::vector<WrittenFile>& meshes) const;
 
   const deck::Deck& deck_;
   std::filesystem::path dir_;

@@ -133,9 +133,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   }
 
   stages.run(Stage::Write, [&](StageReport& r) {
-    const std::vector<WrittenFile> meshes = outputs.write_meshes(mesh, r);
-    for (const WrittenFile& file : meshes) result.written.push_back(file.path);
-    if (const auto report = outputs.write_report(result, r, meshes)) result.written.push_back(*report);
+    for (const WrittenFile& file : outputs.write_all(mesh, result, r)) result.written.push_back(file.path);
     return 0;
   });
   return result;

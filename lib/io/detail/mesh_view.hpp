@@ -68,7 +68,7 @@ void write_msh22(const MeshView& mesh, AtomicFile& file);
 void write_msh41(const MeshView& mesh, AtomicFile& file);
 void write_vtu(const MeshView& mesh, AtomicFile& file);
 void write_medit(const MeshView& mesh, AtomicFile& file);
-// Writes base.node, base.ele, base.face (base without extension), committed together.
-std::vector<WrittenFile> write_tetgen(const MeshView& mesh, const std::filesystem::path& base);
+// Writes the .node, .ele and .face files of one TetGen mesh (published together by the caller).
+void write_tetgen(const MeshView& mesh, AtomicFile& node_file, AtomicFile& ele_file, AtomicFile& face_file);
 
 }  // namespace tetfront::io_detail
