@@ -64,6 +64,21 @@ class ProgressDisplay {
   int last_quarter_ = 0;
 };
 
+// A command-line word as it may be printed: control bytes as \xNN.
+std::string printable(const std::string& word) {
+  std::string out;
+  for (unsigned char c : word) {
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", c);
+      out += code;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 void set_up_logging(bool quiet, int verbosity) {
   auto logger = spdlog::stderr_color_mt("tetfront");
   logger->set_pattern("%^[%l]%$ %v");
@@ -136,6 +151,24 @@ int main(int argc, char** argv) {
   convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
   convert->add_option("--format", format, "msh22 (default for .msh), msh41, vtu, medit, tetgen");
 
+  // The first word that is not an option must name a command: say which word is unknown (CLI11
+  // alone says only that a subcommand is required). The global flags (-q, -v) take no value.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    bool known = true;
+    try {
+      app.get_subcommand(word);
+    } catch (const CLI::Error&) {
+      known = false;
+    }
+    if (!known) {
+      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, convert\n"
+                           "Run with --help for more information.\n", printable(word).c_str());
+      return static_cast<int>(ExitCode::BadInput);
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -16,18 +16,36 @@ std::string format_location(const InputLocation& where) {
   return text;
 }
 
+std::string printable_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+      out += fmt::format("\\x{:02x}", c);
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 namespace {
 std::string compose(const InputLocation& where, const std::string& message, const std::string& hint) {
-  std::string text = format_location(where) + ": " + message;
+  std::string text = printable_text(format_location(where)) + ": " + message;
   if (!hint.empty()) text += " (" + hint + ")";
   return text;
 }
 }  // namespace
 
+// Input text quoted in a message (a key, a token, a file name) may hold any byte: escaped, so
+// that the message stays one printable line.
 InputError::InputError(InputLocation where, std::string message, std::string hint)
-    : std::runtime_error(compose(where, message, hint)),
+    : std::runtime_error(compose(where, printable_text(message), printable_text(hint))),
       where_(std::move(where)),
-      message_(std::move(message)),
-      hint_(std::move(hint)) {}
+      message_(printable_text(message)),
+      hint_(printable_text(hint)) {
+  where_.file = printable_text(where_.file);
+}
 
 }  // namespace tetfront

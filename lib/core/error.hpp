@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace tetfront {
 
@@ -68,6 +69,10 @@ class InternalError : public std::logic_error {
  public:
   using std::logic_error::logic_error;
 };
+
+// `text` with its control bytes (but newline and tab) and DEL as \xNN: input quoted in a
+// message cannot garble the terminal or the log. Every InputError's message and hint pass here.
+std::string printable_text(std::string_view text);
 
 // Formats "file:line:col" (as much of it as is known) for messages.
 std::string format_location(const InputLocation& where);

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "deck/detail/parse_sections.hpp"
 
 namespace tetfront::deck {
@@ -21,6 +23,15 @@ YAML::Node load_single_document(std::string_view text, const std::string& label)
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp's own message for this is "bad file".
+    InputLocation where = location_in(label);
+    if (error.mark.line >= 0) {
+      where.line = error.mark.line + 1;
+      where.column = error.mark.column + 1;
+    }
+    throw InputError(std::move(where), fmt::format("the YAML nests more than {} levels deep here", error.depth()),
+                     "a deck nests a few levels: look for runaway brackets or indentation");
   } catch (const YAML::Exception& error) {
     InputLocation where = location_in(label);
     if (error.mark.line >= 0) {
@@ -121,6 +132,7 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
   const Section sizing = sizing_entry ? reader.section(*sizing_entry)
                                       : Section(reader, YAML::Node(), root.mark(), "sizing", "sizing");
   deck.sizing = detail::parse_sizing(reader, sizing, deck.domain, deck.units);
+  detail::check_shapes_resolvable(reader, deck.domain, deck.sizing);
   deck.seeding = parse_optional_section<SeedOptions>(reader, root, "seeding", detail::parse_seeding);
   deck.front = parse_optional_section<FrontOptions>(reader, root, "front", detail::parse_front);
   deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);

@@ -4,6 +4,8 @@
 // normals are ignored in both forms: the corner order defines the orientation.
 // Output: a triangle soup, 3 points per facet, all tags 1. Cost O(file size).
 #include <cmath>
+#include <cstring>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -24,13 +26,12 @@ bool starts_with_solid(std::string_view content) {
   return content.substr(i, 5) == "solid";
 }
 
-bool looks_like_ascii(std::string_view content) {
-  const std::string_view head = content.substr(0, kSniffBytes);
-  for (char c : head) {
+bool head_is_text(std::string_view content) {
+  for (char c : content.substr(0, kSniffBytes)) {
     const auto u = static_cast<unsigned char>(c);
     if (u >= 0x7f || (u < 0x20 && c != '\n' && c != '\r' && c != '\t')) return false;
   }
-  return head.find("facet") != std::string_view::npos || head.find("endsolid") != std::string_view::npos;
+  return true;
 }
 
 SurfaceMesh read_binary_stl(std::string_view content, const std::string& file) {
@@ -119,14 +120,22 @@ SurfaceMesh read_ascii_stl(std::string_view content, const std::string& file) {
 }  // namespace
 
 SurfaceMesh read_stl(std::string_view content, const std::string& file) {
-  const bool solid = starts_with_solid(content);
-  if (solid && looks_like_ascii(content)) return read_ascii_stl(content, file);
+  // The size first: a binary file whose header starts with "solid" (and even says "facet") has
+  // exactly 84 + 50 n bytes for the n facets it declares. A text file cannot match by chance
+  // below gigabytes: four text bytes read as a count give n >= 0x09090909.
+  std::optional<std::uint32_t> count;
   if (content.size() >= kHeaderBytes) {
-    std::uint32_t count = 0;
-    std::memcpy(&count, content.data() + 80, sizeof count);
-    if (std::endian::native == std::endian::big) count = BinaryCursor::byte_swapped(count);
-    if (kHeaderBytes + kFacetBytes * std::uint64_t{count} == content.size() || !solid) return read_binary_stl(content, file);
+    std::uint32_t declared = 0;
+    std::memcpy(&declared, content.data() + 80, sizeof declared);
+    if (std::endian::native == std::endian::big) declared = BinaryCursor::byte_swapped(declared);
+    count = declared;
   }
+  if (count && kHeaderBytes + kFacetBytes * std::uint64_t{*count} == content.size()) return read_binary_stl(content, file);
+  const bool solid = starts_with_solid(content);
+  const bool text = head_is_text(content);
+  if (solid && text) return read_ascii_stl(content, file);
+  // Not text, or not "solid": a binary file of the wrong size (the reader says so).
+  if (count && (!solid || !text)) return read_binary_stl(content, file);
   if (solid) return read_ascii_stl(content, file);
   throw InputError(io_detail::byte_location(file, 0),
                    fmt::format("not an STL file: {} bytes, too short for a binary STL and not starting with 'solid'",

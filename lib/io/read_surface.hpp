@@ -2,10 +2,10 @@
 //
 // Format by extension (case-insensitive):
 //   .stl   ASCII or binary, told apart by content, not by the "solid" keyword (binary files
-//          may start with "solid"): ASCII if the file starts with "solid" and its first 512
-//          bytes are text containing "facet" (or "endsolid"); otherwise binary if its size is
-//          84 + 50 n for the n facets it declares; otherwise ASCII if it starts with "solid";
-//          otherwise a size mismatch error. STL has no tags: every triangle gets tag 1. The
+//          may start with "solid"): binary if its size is 84 + 50 n for the n facets it
+//          declares; otherwise ASCII if the file starts with "solid" and its first 512 bytes
+//          are text; otherwise, from 84 bytes, binary of the wrong size (an error saying so);
+//          otherwise ASCII if it starts with "solid". STL has no tags: every triangle gets tag 1. The
 //          points are NOT welded: the result is a triangle soup of 3 points per facet (facet
 //          i uses points 3i, 3i+1, 3i+2); welding is the surface stage's job.
 //   .obj   "v x y z [w]" and "f" with polygon faces (fan-triangulated from their first corner),
