@@ -1,7 +1,10 @@
 // The `domain` section: exactly one of shapes, surfaces or coastal, plus the weld tolerance.
 // Files are resolved against the deck's directory and must exist; their content is read later
 // by the surface stage.
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -151,6 +154,56 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain) {
     if (auto f = repair.find("max_hole_edges")) options.max_hole_edges = reader.integer(*f);
   }
   return options;
+}
+
+// Largest |coordinate| a shape's points take and its smallest size (sphere: diameter; box: the
+// shortest side; cylinder: the smaller of diameter and length).
+std::pair<double, double> shape_reach_and_size(const ShapeSpec& shape) {
+  auto reach = [](const DeckPoint& p, double pad) {
+    return std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])}) + pad;
+  };
+  if (const auto* box = std::get_if<BoxShape>(&shape.geometry))
+    return {std::max(reach(box->min, 0.0), reach(box->max, 0.0)),
+            std::min({box->max[0] - box->min[0], box->max[1] - box->min[1], box->max[2] - box->min[2]})};
+  if (const auto* sphere = std::get_if<SphereShape>(&shape.geometry))
+    return {reach(sphere->center, sphere->radius), 2.0 * sphere->radius};
+  const auto& cylinder = std::get<CylinderShape>(shape.geometry);
+  const DeckPoint top{cylinder.base[0] + cylinder.axis[0], cylinder.base[1] + cylinder.axis[1],
+                      cylinder.base[2] + cylinder.axis[2]};
+  const double length = std::sqrt(cylinder.axis[0] * cylinder.axis[0] + cylinder.axis[1] * cylinder.axis[1] +
+                                  cylinder.axis[2] * cylinder.axis[2]);
+  return {std::max(reach(cylinder.base, cylinder.radius), reach(top, cylinder.radius)),
+          std::min(2.0 * cylinder.radius, length)};
+}
+
+void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, const SizingOptions& sizing) {
+  const auto* shapes = std::get_if<std::vector<ShapeSpec>>(&domain.source);
+  if (shapes == nullptr) return;
+  for (const ShapeSpec& shape : *shapes) {
+    const auto [reach, size] = shape_reach_and_size(shape);
+    const std::string name = fmt::format("shape '{}'", shape.tag);
+    if (!(reach <= kMaxShapeCoordinate))
+      reader.fail(shape.where, fmt::format("{} reaches coordinate {:.3g}: coordinates beyond {:.0e} overflow the "
+                                           "geometry's products", name, reach, kMaxShapeCoordinate),
+                  "use smaller units (deck `units`) or move the shape towards the origin");
+    // The spacing on the shape's surface: its own, bounded by sizing.default.
+    std::optional<double> spacing = shape.spacing;
+    if (sizing.default_spacing) spacing = spacing ? std::min(*spacing, *sizing.default_spacing) : *sizing.default_spacing;
+    if (!spacing) continue;  // from_surface without a shape spacing: the surface stage says so
+    if (*spacing > size / 2.0)
+      reader.fail(shape.where, fmt::format("spacing {:.6g} cannot resolve {}: its smallest size is {:.6g}, and at least "
+                                           "two spacings must fit across it", *spacing, name, size),
+                  fmt::format("give a spacing of at most {:.6g} (sizing.default or the shape's own `spacing`)", size / 2.0));
+    // Coordinates of magnitude `reach` are ulp(reach) apart: the spacing must span many of them.
+    const double ulp = std::nextafter(reach, std::numeric_limits<double>::infinity()) - reach;
+    if (*spacing < ulp * kMinSpacingInUlps)
+      reader.fail(shape.where,
+                  fmt::format("spacing {:.6g} is too fine for the coordinates of {}: near {:.6g} doubles are {:.3g} "
+                              "apart, and a spacing needs at least {:.3g} of those steps", *spacing, name, reach, ulp,
+                              kMinSpacingInUlps),
+                  fmt::format("move the shape towards the origin (coordinates below {:.3g} hold this spacing)",
+                              *spacing / kMinSpacingInUlps * std::pow(2.0, 52)));
+  }
 }
 
 }  // namespace tetfront::deck::detail

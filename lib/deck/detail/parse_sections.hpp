@@ -21,6 +21,13 @@ SeedOptions parse_seeding(const Reader& reader, const Section& seeding);
 FrontOptions parse_front(const Reader& reader, const Section& front);
 RepairOptions parse_repair(const Reader& reader, const Section& repair);
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
+// Shapes whose coordinates a double cannot hold with the spacing, or that the spacing cannot
+// resolve (sizing.default or the shape's own spacing larger than half its smallest size):
+// fails at the shape, naming it, the spacing and the numbers.
+inline constexpr double kMaxShapeCoordinate = 1e100;  // cubes of coordinates stay finite
+inline constexpr double kMinSpacingInUlps = 1 << 24;  // a spacing spans 2^24 representable steps
+void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, const SizingOptions& sizing);
+
 // `output` absent: <name>.msh and <name>.vtu.
 std::vector<OutputSpec> parse_output(const Reader& reader, const std::optional<Entry>& output,
                                      const std::string& name);
