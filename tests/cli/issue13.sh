@@ -139,6 +139,86 @@ case $case_name in
       [[ -z $(find out -name '.*tmp*') ]] || fail "temporary left after SIG$sig: $(ls -a out)"
     done ;;
 
+  # D9: validate checks what run would refuse, before any meshing.
+  d9_unknown_surface_format)
+    touch surf.xyz; surface_deck d.yaml surf.xyz
+    expect 2 "d.yaml:4:[0-9]+: unknown surface format '.xyz'" "$T" validate d.yaml
+    expect 2 "d.yaml:4:[0-9]+: unknown surface format '.xyz'" "$T" run d.yaml -o out
+    nothing_in out ;;
+  d9_output_subfolder_missing)
+    sphere_deck d.yaml 0.3 'output: [sub/a.msh]'
+    expect 2 "d.yaml:6:[0-9]+: cannot write .*sub/a.msh': folder .*sub' does not exist" "$T" validate d.yaml -o out
+    expect 2 "d.yaml:6:[0-9]+: cannot write .*sub/a.msh': folder .*sub' does not exist" "$T" run d.yaml -o out
+    nothing_in out ;;
+  d9_unwritable_folder)
+    sphere_deck d.yaml 0.3
+    # /proc/sys takes no new file, even for root (a chmod'ed folder would not stop root).
+    expect 2 "no file can be created in folder '/proc/sys'" "$T" validate d.yaml -o /proc/sys
+    expect 2 "no file can be created in folder '/proc/sys'" "$T" run d.yaml -o /proc/sys
+    expect 2 "cannot create the output folder in '/proc/sys'" "$T" run d.yaml -o /proc/sys/new
+    if [[ $(id -u) -ne 0 ]]; then
+      mkdir locked; chmod a-w locked
+      expect 2 "no file can be created in folder 'locked'.*(Permission denied)" "$T" run d.yaml -o locked
+      nothing_in locked
+    fi ;;
+  d9_long_name)
+    name=$(printf 'x%.0s' $(seq 300))
+    sphere_deck d.yaml 0.3 "output: [$name.msh]"
+    expect 2 "d.yaml:6:[0-9]+: the output file name is 304 bytes long" "$T" validate d.yaml
+    expect 2 "the output file name is 304 bytes long" "$T" run d.yaml -o out
+    nothing_in out ;;
+
+  # D10: clear messages.
+  d10_deep_yaml)
+    python3 -c "print('tetfront: 1\ndomain: ' + '[' * 600 + ']' * 600)" > d.yaml
+    expect 2 "d.yaml:2:[0-9]+: the YAML nests more than 500 levels" "$T" validate d.yaml ;;
+  d10_control_bytes_escaped)
+    printf 'tetfront: 1\nna\001m\033e: 1\ndomain: {}\n' > d.yaml
+    expect 2 "unknown key 'na.x01m.x1be'" "$T" validate d.yaml
+    output=$("$T" validate d.yaml 2>&1)
+    [[ $output != *$'\001'* && $output != *$'\033'* ]] || fail "raw control bytes in the message" ;;
+  d10_binary_stl_named_solid)
+    python3 - <<'PY'
+import struct
+pts = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+faces = [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]
+header = b'solid facet written by an exporter'.ljust(80, b' ')
+body = b''.join(struct.pack('<3f', 0, 0, 0) + b''.join(struct.pack('<3f', *pts[i]) for i in f) + b'\0\0' for f in faces)
+open('tet.stl', 'wb').write(header + struct.pack('<I', 4) + body)
+open('short.stl', 'wb').write(header + struct.pack('<I', 5) + body)
+PY
+    surface_deck d.yaml tet.stl
+    expect 0 "wrote" "$T" run d.yaml -o out
+    surface_deck d.yaml short.stl
+    expect 2 "short.stl: byte 80: binary STL declares 5 facets, which need 334 bytes, but the file has 284" \
+      "$T" run d.yaml -o out2
+    nothing_in out2 ;;
+  d10_proc_sys_exists)
+    sphere_deck d.yaml 0.3
+    expect 2 "/proc/sys" "$T" run d.yaml -o /proc/sys
+    output=$("$T" run d.yaml -o /proc/sys 2>&1)
+    [[ $output != *"does not exist"* ]] || fail "says an existing folder does not exist" ;;
+  d10_far_sphere)
+    printf 'tetfront: 1\ndomain:\n  shapes:\n    - {sphere: {center: [1e16,0,0], radius: 1}, tag: wall}\nsizing: {default: 0.2}\n' > d.yaml
+    expect 2 "d.yaml:4:[0-9]+: spacing 0.2 is too fine for the coordinates of shape 'wall': near 1e\+16 doubles are 2 apart" \
+      "$T" run d.yaml -o out
+    nothing_in out ;;
+  d10_huge_sphere)
+    printf 'tetfront: 1\ndomain:\n  shapes:\n    - {sphere: {center: [0,0,0], radius: 1e300}, tag: wall}\nsizing: {default: 0.2}\n' > d.yaml
+    expect 2 "d.yaml:4:[0-9]+: shape 'wall' reaches coordinate 1e\+300" "$T" validate d.yaml
+    output=$("$T" run d.yaml -o out 2>&1)
+    [[ $output != *nan* ]] || fail "nan in the message"
+    nothing_in out ;;
+  d10_unknown_command)
+    expect 2 "unknown command 'frobnicate'" "$T" frobnicate
+    expect 2 "unknown command 'frobnicate'" "$T" -q frobnicate ;;
+
+  # D8 b: a spacing that cannot resolve a shape is an error naming the shape and the spacing.
+  d8_spacing_cannot_resolve_shape)
+    sphere_deck d.yaml 1e308
+    expect 2 "d.yaml:4:[0-9]+: spacing 1e\+308 cannot resolve shape 'wall': its smallest size is 2" "$T" run d.yaml -o out
+    nothing_in out ;;
+
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok"
