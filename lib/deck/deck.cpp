@@ -29,4 +29,15 @@ InputLocation Deck::locate(DeckMark mark) const {
   return where;
 }
 
+std::vector<std::string> deck_warnings(const Deck& deck) {
+  std::vector<std::string> warnings;
+  if (deck.domain.is_surfaces() && !deck.domain.remesh.enabled && deck.sizing.default_spacing)
+    warnings.push_back(fmt::format(
+        "sizing.default {} does not set the spacing here: the surfaces are not remeshed, so the spacing comes from "
+        "their facets' sizes (with clustering, refine, min and max); set domain.remesh: true to mesh the surface and "
+        "the volume at sizing.default",
+        *deck.sizing.default_spacing));
+  return warnings;
+}
+
 }  // namespace tetfront::deck

@@ -257,4 +257,9 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
 // A short multi-line summary of the deck for the log (no trailing newline).
 std::string describe_deck(const Deck& deck);
 
+// Settings the deck gives that will not act as written, one sentence each (validate and run
+// log them as warnings): sizing.default on unremeshed surfaces, where the spacing comes from
+// the facets.
+std::vector<std::string> deck_warnings(const Deck& deck);
+
 }  // namespace tetfront::deck

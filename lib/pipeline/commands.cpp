@@ -41,7 +41,9 @@ std::string validate_deck_file(const fs::path& deck_file, const fs::path& output
   if (const auto* surfaces = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source))
     for (const deck::SurfaceSpec& spec : *surfaces) read_surface(spec.file);
   check_output_targets(deck, output_dir, true);
-  return deck::describe_deck(deck);
+  std::string text = deck::describe_deck(deck);
+  for (const std::string& warning : deck::deck_warnings(deck)) text += "\nwarning: " + warning;
+  return text;
 }
 
 void remove_temporaries_on_signals_for_program() { remove_temporaries_on_signals(); }

@@ -77,6 +77,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   const Outputs outputs(deck, options.output_dir);
   spdlog::info("deck {} ({}), seed {}", deck.name, deck.deck_file.string(), deck.seed);
   spdlog::debug("{}", deck::describe_deck(deck));
+  for (const std::string& warning : deck::deck_warnings(deck)) spdlog::warn("{}", warning);
   if (options.threads > 1) spdlog::info("--threads {}: the stages are serial in this version; running on one", options.threads);
 
   // Thin domains are meshed stretched in z (vertical_scale.hpp): every stage after the surface

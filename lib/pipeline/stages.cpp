@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "front/front.hpp"
 #include "io/read_surface.hpp"
+#include "pipeline/surface_files.hpp"
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/sizing_inputs.hpp"
 #include "pipeline/vertical_scale.hpp"
@@ -142,8 +143,10 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
   SurfaceMesh all;
   TagTable tags;
   if (deck.domain.is_surfaces()) {
+    SharedFacetCheck shared_facets;
     for (const deck::SurfaceSpec& spec : std::get<std::vector<deck::SurfaceSpec>>(deck.domain.source)) {
       const SurfaceMesh piece = read_surface(spec.file);
+      shared_facets.add(piece, spec);
       spdlog::debug("surface: {} has {} facets, tag '{}'", spec.file.string(), piece.triangles.size(), spec.tag);
       append_surface(all, piece, tags.id_of(spec.tag));
     }

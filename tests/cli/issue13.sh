@@ -41,6 +41,25 @@ no_facets() {  # no_facets FILE
   expect 2 "$1.*(no facets|empty)" "$T" validate d.yaml
 }
 
+# A closed tetrahedron as ASCII STL, its corners shifted by $2 in x.
+tet_stl() {  # tet_stl FILE [DX]
+  local dx=${2:-0}
+  python3 - "$1" "$dx" <<'PY'
+import sys
+dx = float(sys.argv[2])
+p = [(0 + dx, 0, 0), (1 + dx, 0, 0), (0 + dx, 1, 0), (0 + dx, 0, 1)]
+faces = [(0, 2, 1), (0, 1, 3), (1, 2, 3), (0, 3, 2)]
+with open(sys.argv[1], 'w') as out:
+    out.write('solid t\n')
+    for f in faces:
+        out.write(' facet normal 0 0 0\n  outer loop\n')
+        for i in f:
+            out.write('   vertex %r %r %r\n' % p[i])
+        out.write('  endloop\n endfacet\n')
+    out.write('endsolid t\n')
+PY
+}
+
 case $case_name in
   # D1: surfaces with no facets (the crash was in the size stage).
   d1_empty_ascii_stl) printf 'solid x\nendsolid x\n' > empty.stl; no_facets empty.stl ;;
@@ -217,6 +236,19 @@ PY
   d8_spacing_cannot_resolve_shape)
     sphere_deck d.yaml 1e308
     expect 2 "d.yaml:4:[0-9]+: spacing 1e\+308 cannot resolve shape 'wall': its smallest size is 2" "$T" run d.yaml -o out
+    nothing_in out ;;
+
+  # D8 a: sizing.default on unremeshed surfaces is said not to apply (validate and run).
+  d8_default_on_unremeshed_surface)
+    tet_stl t.stl; surface_deck d.yaml t.stl
+    expect 0 "warning: sizing.default 0.1 does not set the spacing here.*domain.remesh" "$T" validate d.yaml
+    expect 0 "sizing.default 0.1 does not set the spacing here" "$T" run d.yaml -o out ;;
+  # D8 c: one facet in two files with two tags is an error naming both files.
+  d8_duplicate_facets_two_tags)
+    tet_stl a.stl; tet_stl b.stl
+    printf 'tetfront: 1\ndomain:\n  surfaces:\n    - {file: a.stl, tag: wall}\n    - {file: b.stl, tag: inner}\n' > d.yaml
+    expect 2 "b.stl: element 0: facet 0 .* is also facet 0 of .*a.stl, tagged 'wall' there and 'inner' here" \
+      "$T" run d.yaml -o out
     nothing_in out ;;
 
   *) fail "unknown case $case_name" ;;
