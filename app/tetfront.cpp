@@ -64,6 +64,21 @@ class ProgressDisplay {
   int last_quarter_ = 0;
 };
 
+// A command-line word as it may be printed: control bytes as \xNN.
+std::string printable(const std::string& word) {
+  std::string out;
+  for (unsigned char c : word) {
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", c);
+      out += code;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 void set_up_logging(bool quiet, int verbosity) {
   auto logger = spdlog::stderr_color_mt("tetfront");
   logger->set_pattern("%^[%l]%$ %v");
@@ -108,8 +123,10 @@ int main(int argc, char** argv) {
   run->footer("With several decks, each runs in turn; their output names come from their decks.");
 
   std::vector<std::string> validate_decks;
-  auto* validate = app.add_subcommand("validate", "Parse and check decks (files exist, values in range); write nothing");
+  auto* validate = app.add_subcommand(
+      "validate", "Check decks as run does before meshing (keys, ranges, input files, output folders); write nothing");
   validate->add_option("deck", validate_decks, "Deck files (YAML)")->required();
+  validate->add_option("-o,--output,--output-dir", output_dir, "The output folder run would use; default: current folder");
 
   std::string mesh_file, surface_file;
   auto* check = app.add_subcommand("check", "Validate a tet mesh: orientation, conformity, boundary, volume, overlaps");
@@ -134,6 +151,24 @@ int main(int argc, char** argv) {
   convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
   convert->add_option("--format", format, "msh22 (default for .msh), msh41, vtu, medit, tetgen");
 
+  // The first word that is not an option must name a command: say which word is unknown (CLI11
+  // alone says only that a subcommand is required). The global flags (-q, -v) take no value.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    bool known = true;
+    try {
+      app.get_subcommand(word);
+    } catch (const CLI::Error&) {
+      known = false;
+    }
+    if (!known) {
+      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, convert\n"
+                           "Run with --help for more information.\n", printable(word).c_str());
+      return static_cast<int>(ExitCode::BadInput);
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -141,6 +176,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
   }
   set_up_logging(quiet, verbosity);
+  remove_temporaries_on_signals_for_program();
 
   try {
     if (*run) {
@@ -156,8 +192,8 @@ int main(int argc, char** argv) {
     }
     if (*validate) {
       for (const std::string& deck_file : validate_decks) {
-        const deck::Deck deck = deck::load_deck(deck_file);
-        std::printf("%s: ok\n%s\n", deck_file.c_str(), deck::describe_deck(deck).c_str());
+        const std::string description = validate_deck_file(deck_file, output_dir);
+        std::printf("%s: ok\n%s\n", deck_file.c_str(), description.c_str());
       }
       return 0;
     }

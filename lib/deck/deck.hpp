@@ -252,6 +252,7 @@ struct Deck {
   SmoothOptions smooth;
   std::vector<OutputSpec> output;  // default: <name>.msh (msh22) and <name>.vtu
   std::optional<std::filesystem::path> report;  // default <name>.quality.json; `false` = none
+  DeckMark report_where;           // where `report` is given (line 0: the default)
   std::uint64_t seed = 1;          // the RNG seed
 
   // An InputLocation in the deck file, for stages that find a problem with a deck item.
@@ -272,5 +273,10 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
 
 // A short multi-line summary of the deck for the log (no trailing newline).
 std::string describe_deck(const Deck& deck);
+
+// Settings the deck gives that will not act as written, one sentence each (validate and run
+// log them as warnings): sizing.default on unremeshed surfaces, where the spacing comes from
+// the facets.
+std::vector<std::string> deck_warnings(const Deck& deck);
 
 }  // namespace tetfront::deck

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "deck/detail/parse_sections.hpp"
 
 namespace tetfront::deck {
@@ -21,6 +23,15 @@ YAML::Node load_single_document(std::string_view text, const std::string& label)
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp's own message for this is "bad file".
+    InputLocation where = location_in(label);
+    if (error.mark.line >= 0) {
+      where.line = error.mark.line + 1;
+      where.column = error.mark.column + 1;
+    }
+    throw InputError(std::move(where), fmt::format("the YAML nests more than {} levels deep here", error.depth()),
+                     "a deck nests a few levels: look for runaway brackets or indentation");
   } catch (const YAML::Exception& error) {
     InputLocation where = location_in(label);
     if (error.mark.line >= 0) {
@@ -73,8 +84,8 @@ std::string parse_name(const Reader& reader, const Section& root, const std::fil
   return name;
 }
 
-std::optional<std::filesystem::path> parse_report(const Reader& reader, const Section& root,
-                                                  const std::string& name) {
+std::optional<std::filesystem::path> parse_report(const Reader& reader, const Section& root, const std::string& name,
+                                                  const std::vector<OutputSpec>& outputs) {
   const auto entry = root.find("report");
   if (!entry) return std::filesystem::path(name + ".quality.json");
   bool flag = false;
@@ -82,7 +93,11 @@ std::optional<std::filesystem::path> parse_report(const Reader& reader, const Se
     if (!flag) return std::nullopt;
     reader.fail(*entry, "report: true is not a file name", "give a file name, or false for no report");
   }
-  return std::filesystem::path(reader.string(*entry));
+  std::filesystem::path file(reader.string(*entry));
+  if (!file.has_filename() || file.filename() == "." || file.filename() == "..")
+    reader.fail(*entry, fmt::format("report '{}' is not a file name", file.string()));
+  detail::check_report_apart(reader, *entry, file, outputs);
+  return file;
 }
 
 // A section that may be absent: absent and empty both mean "all defaults".
@@ -117,12 +132,14 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
   const Section sizing = sizing_entry ? reader.section(*sizing_entry)
                                       : Section(reader, YAML::Node(), root.mark(), "sizing", "sizing");
   deck.sizing = detail::parse_sizing(reader, sizing, deck.domain, deck.units);
+  detail::check_shapes_resolvable(reader, deck.domain, deck.sizing);
   deck.seeding = parse_optional_section<SeedOptions>(reader, root, "seeding", detail::parse_seeding);
   deck.front = parse_optional_section<FrontOptions>(reader, root, "front", detail::parse_front);
   deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);
   deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", detail::parse_smooth);
   deck.output = detail::parse_output(reader, root.find("output"), deck.name);
-  deck.report = parse_report(reader, root, deck.name);
+  deck.report = parse_report(reader, root, deck.name, deck.output);
+  if (const auto entry = root.find("report")) deck.report_where = Reader::to_deck_mark(reader.mark_of(*entry));
   return deck;
 }
 

@@ -96,6 +96,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   const Outputs outputs(deck, options.output_dir);
   spdlog::info("deck {} ({}), seed {}", deck.name, deck.deck_file.string(), deck.seed);
   spdlog::debug("{}", deck::describe_deck(deck));
+  for (const std::string& warning : deck::deck_warnings(deck)) spdlog::warn("{}", warning);
   if (options.threads > 1) spdlog::info("--threads {}: the stages are serial in this version; running on one", options.threads);
 
   // Thin domains are meshed stretched in z (vertical_scale.hpp): every stage after the surface
@@ -173,9 +174,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Smooth, mesh));
 
   stages.run(Stage::Write, [&](StageReport& r) {
-    const std::vector<WrittenFile> meshes = outputs.write_meshes(mesh, r);
-    for (const WrittenFile& file : meshes) result.written.push_back(file.path);
-    if (const auto report = outputs.write_report(result, r, meshes)) result.written.push_back(*report);
+    for (const WrittenFile& file : outputs.write_all(mesh, result, r)) result.written.push_back(file.path);
     return 0;
   });
   return result;
