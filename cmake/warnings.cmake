@@ -8,6 +8,17 @@ if(TETFRONT_SANITIZE)
   target_compile_options(tetfront_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(tetfront_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+# Assertion level of core/assert.hpp: 0 cheap checks only, 1 + debug checks, 2 + paranoid
+# checks. Default: 2 in the sanitizer build (CI), else 1 without NDEBUG and 0 with it.
+if(TETFRONT_SANITIZE)
+  set(_tetfront_assert_default 2)
+else()
+  set(_tetfront_assert_default "")
+endif()
+set(TETFRONT_ASSERT_LEVEL "${_tetfront_assert_default}" CACHE STRING "core/assert.hpp level (0, 1, 2; empty = from NDEBUG)")
+if(NOT TETFRONT_ASSERT_LEVEL STREQUAL "")
+  target_compile_definitions(tetfront_warnings INTERFACE TETFRONT_ASSERT_LEVEL=${TETFRONT_ASSERT_LEVEL})
+endif()
 
 # tetfront_add_library(NAME SOURCES... DEPS ...): lib/NAME as target tetfront_NAME.
 function(tetfront_add_library name)

@@ -1,5 +1,7 @@
 #include "core/error.hpp"
 
+#include "core/assert.hpp"
+
 #include <fmt/format.h>
 
 namespace tetfront {
@@ -29,5 +31,11 @@ InputError::InputError(InputLocation where, std::string message, std::string hin
       where_(std::move(where)),
       message_(std::move(message)),
       hint_(std::move(hint)) {}
+
+void assertion_failed(const char* stage, const char* condition, const char* file, int line, const std::string& ids) {
+  throw InternalError(fmt::format("{}: internal error: invariant `{}` broken ({}:{}){}{}; this is a bug in tetfront, "
+                                  "please send the deck and its input files",
+                                  stage, condition, file, line, ids.empty() ? "" : ": ", ids));
+}
 
 }  // namespace tetfront

@@ -4,6 +4,7 @@
 //   tets, faces_tried, candidates_per_tet, rejected_wrong_side, rejected_node_inside,
 //   rejected_intersection, rejected_quality, deferrals, parked_faces, gap_regenerations,
 //   regeneration_tets_removed, largest_regeneration, steiner_points, steiner_fan_tets,
+//   star_fans_rejected, grown_fans_rejected,
 //   closure_seconds (gap closure alone), unclosed_regions,
 //   interior_nodes_used, interior_nodes_dropped, tets_per_second, bytes_per_tet,
 //   mean_radius_ratio, min_radius_ratio, tets_below_0.3 (quality before repair), seconds.
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "core/assert.hpp"
 #include "core/error.hpp"
 #include "front/detail/advance.hpp"
 #include "front/detail/assemble.hpp"
@@ -46,14 +48,14 @@ void advance_queue(front_detail::FrontState& s, front_detail::Advancer& advancer
   Index face;
   while (s.pop(face)) {
     const front_detail::Choice choice = advancer.best_candidate(face);
-    const int deferrals = s.faces[face].deferrals;
+    const int deferrals = s.face(face).deferrals;
     const bool last_chance = deferrals >= o.max_deferrals;
     // The quality asked for halves with each deferral: the front around the face has moved,
     // and what is left there is what it will get.
     const double required = std::ldexp(o.defer_gamma, -deferrals);
     if (choice.node != kNoIndex && (choice.gamma >= required || last_chance)) {
-      const TriangleIds v = s.faces[face].v;
-      s.insert_tet({v[0], v[2], v[1], choice.node}, s.faces[face].label);
+      const TriangleIds v = s.face(face).v;
+      s.insert_tet({v[0], v[2], v[1], choice.node}, s.face(face).label);
       if ((s.tets.size() & 0x3fff) == 0 && expected_tets > 0)
         report.report_progress(std::min(0.99, static_cast<double>(s.tets.size()) / expected_tets));
       continue;
@@ -61,13 +63,10 @@ void advance_queue(front_detail::FrontState& s, front_detail::Advancer& advancer
     if (!last_chance) {
       if (choice.node != kNoIndex) ++s.counters.rejected_quality;
       ++s.counters.deferrals;
-      ++s.faces[face].deferrals;
-      s.queue(face);
+      s.defer(face);
       continue;
     }
-    s.faces[face].parked = 1;
-    s.parked.push_back(face);
-    ++s.counters.parked;
+    s.park(face);
   }
 }
 
@@ -84,10 +83,15 @@ FrontResult run_front(const SurfaceMesh& surface, const std::vector<Vec3>& inter
   front_detail::Advancer advancer(state);
   const std::size_t expected_tets = 6 * interior_nodes.size() + surface.size();
   advance_queue(state, advancer, report, expected_tets);
+  TETFRONT_PARANOID_ASSERT("front", (state.check_invariants(), true), "");
   const std::size_t peak_bytes_main = state.memory_bytes();
   front_detail::Closer closer(state, advancer, [&] { advance_queue(state, advancer, report, 0); });
   const auto closure_start = std::chrono::steady_clock::now();
   closer.close_all(result.unclosed);
+  TETFRONT_PARANOID_ASSERT("front", (state.check_invariants(), true), "");
+  // Every face left on the front belongs to a region reported unclosed.
+  TETFRONT_ASSERT("front", !result.unclosed.empty() || state.live_faces() == 0,
+                  fmt::format("{} faces left on the front and no region reported unclosed", state.live_faces()));
   const double closure_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - closure_start).count();
   const std::size_t peak_bytes = std::max(peak_bytes_main, state.memory_bytes());
@@ -128,6 +132,8 @@ FrontResult run_front(const SurfaceMesh& surface, const std::vector<Vec3>& inter
   report.add("largest_regeneration", static_cast<double>(c.largest_regeneration));
   report.add("steiner_points", static_cast<double>(result.steiner_points));
   report.add("steiner_fan_tets", static_cast<double>(c.steiner_fan_tets));
+  report.add("star_fans_rejected", static_cast<double>(c.star_fans_rejected));
+  report.add("grown_fans_rejected", static_cast<double>(c.grown_fans_rejected));
   report.add("closure_seconds", closure_seconds);
   report.add("unclosed_regions", static_cast<double>(result.unclosed.size()));
   report.add("interior_nodes_used", static_cast<double>(assembled.interior_nodes_used));

@@ -34,7 +34,7 @@ bool same_cycle(const TriangleIds& x, Index a, Index b, Index c) {
 }  // namespace
 
 Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
-  const TriangleIds f = s_.faces[face].v;
+  const TriangleIds f = s_.face(face).v;
   const Vec3& c1 = s_.points[f[0]];
   const Vec3& c2 = s_.points[f[1]];
   const Vec3& c3 = s_.points[f[2]];
@@ -128,7 +128,7 @@ Verdict Advancer::check_tet(Index face, Index p, bool ignore_unused_interior) {
 
 double Advancer::gamma(Index face, Index q, double length) const {
   // The paper's shape factor with the future tets' factors: for the deferral rule and the report.
-  const TriangleIds f = s_.faces[face].v;
+  const TriangleIds f = s_.face(face).v;
   const Vec3& x = s_.points[q];
   double gamma = radius_ratio_fast(s_.points[f[0]], s_.points[f[2]], s_.points[f[1]], x);
   const Index nf[3][2] = {{f[0], f[1]}, {f[2], f[0]}, {f[1], f[2]}};
@@ -141,7 +141,7 @@ double Advancer::gamma(Index face, Index q, double length) const {
 
 void Advancer::gather(Index face, const Vec3& centre, double radius) {
   candidates_.clear();
-  const TriangleIds f = s_.faces[face].v;
+  const TriangleIds f = s_.face(face).v;
   const Vec3& c1 = s_.points[f[0]];
   const Vec3& c2 = s_.points[f[1]];
   const Vec3& c3 = s_.points[f[2]];
@@ -214,7 +214,7 @@ std::size_t Advancer::delaunay_best(Index face) const {
   // a strict total order (the perturbed key of gather), so the scan finds its minimum whatever
   // the order; gather's floating order only makes the first candidate the winner, which keeps
   // the comparisons away from near-ties.
-  const TriangleIds f = s_.faces[face].v;
+  const TriangleIds f = s_.face(face).v;
   std::size_t best = candidates_.size();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     if (candidates_[i].node == kNoIndex) continue;

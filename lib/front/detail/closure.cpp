@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/assert.hpp"
 #include "front/detail/chebyshev.hpp"
 #include "front/detail/shape.hpp"
 #include "geom/predicates.hpp"
@@ -11,8 +12,6 @@
 namespace tetfront::front_detail {
 
 namespace {
-constexpr std::uint8_t kParked = 1;
-constexpr std::uint8_t kAbandoned = 2;
 // A pocket larger than this is not fanned (its kernel is then almost surely empty, and the
 // checks would cost O(pocket^2)).
 constexpr std::size_t kMaxPocket = 4096;
@@ -43,12 +42,6 @@ Vec3 Closer::relax_into_kernel(Vec3 start, const std::vector<Index>& faces, doub
   return p;
 }
 
-void Closer::give_back(Index face) {
-  s_.faces[face].parked = 0;
-  s_.faces[face].deferrals = 0;
-  s_.queue(face);
-}
-
 void Closer::count_regeneration(std::size_t tets_removed) {
   ++s_.counters.regenerations;
   s_.counters.regeneration_tets_removed += tets_removed;
@@ -70,25 +63,14 @@ bool Closer::fan_is_valid(const std::vector<Index>& cavity, Index apex) {
 }
 
 void Closer::fan_tet(Index face, Index apex) {
-  const TriangleIds v = s_.faces[face].v;
-  s_.insert_tet({v[0], v[2], v[1], apex}, s_.faces[face].label);
+  const TriangleIds v = s_.face(face).v;
+  s_.insert_tet({v[0], v[2], v[1], apex}, s_.face(face).label);
   ++s_.counters.steiner_fan_tets;
 }
 
 Vec3 Closer::centroid(Index face) const {
   const auto c = s_.corners(face);
   return (c[0] + c[1] + c[2]) / 3.0;
-}
-
-std::vector<Index> Closer::live_parked() {
-  std::vector<Index> live;
-  for (Index f : s_.parked)
-    if (s_.faces[f].alive && s_.faces[f].parked == kParked) live.push_back(f);
-  // Oldest face first (face slots are reused, so ids do not tell age; serials do).
-  std::sort(live.begin(), live.end(), by_serial());
-  live.erase(std::unique(live.begin(), live.end()), live.end());
-  s_.parked = live;  // drop the dead entries for good
-  return live;
 }
 
 template <class F>
@@ -98,7 +80,7 @@ void Closer::for_each_parked_near(const Vec3& centre, double radius, F&& f) {
   const Vec3 reach{radius, radius, radius};
   const std::uint32_t stamp = s_.next_visit();
   s_.face_grid.for_each_near(centre - reach, centre + reach, [&](Index g, const TriangleIds&) {
-    if (s_.faces[g].alive && s_.faces[g].parked == kParked && s_.first_visit(g, stamp) &&
+    if (s_.is_parked(g) && s_.first_visit(g, stamp) &&
         distance(centroid(g), centre) <= radius)
       scratch_faces_.push_back(g);
   });
@@ -111,15 +93,17 @@ void Closer::for_each_parked_near(const Vec3& centre, double radius, F&& f) {
 void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
   dig_budget_ = std::max<std::size_t>(
       4096, static_cast<std::size_t>(s_.options.regeneration_budget * static_cast<double>(s_.tets.size())));
-  std::size_t rounds_left = 4 * live_parked().size() + 64;
+  std::size_t rounds_left = 4 * s_.live_parked().size() + 64;
   for (;;) {
-    const std::vector<Index> live = live_parked();
+    const std::vector<Index> live = s_.live_parked();
     if (live.empty()) return;
     const Index seed = live.front();
-    if (rounds_left-- > 0 && close_gap(seed)) continue;
+    const bool closed = rounds_left-- > 0 && close_gap(seed);
+    TETFRONT_PARANOID_ASSERT("front", (s_.check_invariants(), true), "after a gap");
+    if (closed) continue;
     // Give up on this gap: report the faces edge-connected to the parked face nearest it.
     const Vec3 centre = centroid(seed);
-    const Index near = s_.faces[seed].alive && s_.faces[seed].parked == kParked ? seed : nearest_parked(centre, HUGE_VAL);
+    const Index near = s_.is_parked(seed) ? seed : nearest_parked(centre, HUGE_VAL);
     std::vector<Index> pocket;
     if (near != kNoIndex) pocket_of(near, pocket);
     if (pocket.empty()) pocket.push_back(seed);
@@ -128,10 +112,10 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
     for (Index f : pocket) sum += centroid(f);
     region.centre = sum / static_cast<double>(pocket.size());
     for (Index f : pocket)
-      for (Index v : s_.faces[f].v) region.radius = std::max(region.radius, distance(region.centre, s_.points[v]));
+      for (Index v : s_.face(f).v) region.radius = std::max(region.radius, distance(region.centre, s_.points[v]));
     region.faces_left = pocket.size();
-    for (Index f : pocket) s_.faces[f].parked = kAbandoned;
-    s_.faces[seed].parked = kAbandoned;
+    for (Index f : pocket) s_.abandon(f);
+    if (s_.face(seed).alive) s_.abandon(seed);
     unclosed.push_back(region);
   }
 }
@@ -145,7 +129,7 @@ bool Closer::close_gap(Index seed) {
   const double h = spacing > 0.0 ? spacing : s_.face_mean_edge(seed);
   const double growth = s_.options.cavity_growth_factor;
   double radius = 0.0;
-  for (Index v : s_.faces[seed].v) radius = std::max(radius, distance(centre, s_.points[v]));
+  for (Index v : s_.face(seed).v) radius = std::max(radius, distance(centre, s_.points[v]));
   radius = std::max(radius * growth, h);
   const double max_radius = std::max(s_.options.max_cavity_radius_factor * h, radius);
   const double first_radius = radius;
@@ -258,7 +242,7 @@ bool Closer::dig(const Vec3& centre, double radius) {
 }
 
 void Closer::unpark_near(const Vec3& centre, double radius) {
-  for_each_parked_near(centre, radius, [&](Index f) { give_back(f); });
+  for_each_parked_near(centre, radius, [&](Index f) { s_.give_back(f); });
 }
 
 std::size_t Closer::parked_near(const Vec3& centre, double radius) {
@@ -272,7 +256,7 @@ Index Closer::nearest_parked(const Vec3& centre, double radius) {
   double best_distance = HUGE_VAL;
   const auto consider = [&](Index f) {
     const double d = distance(centroid(f), centre);
-    if (d < best_distance || (d == best_distance && s_.faces[f].serial < s_.faces[best].serial)) {
+    if (d < best_distance || (d == best_distance && s_.face(f).serial < s_.face(best).serial)) {
       best_distance = d;
       best = f;
     }
@@ -280,7 +264,7 @@ Index Closer::nearest_parked(const Vec3& centre, double radius) {
   if (std::isfinite(radius)) {
     for_each_parked_near(centre, radius, consider);
   } else {
-    for (Index f : live_parked()) consider(f);
+    for (Index f : s_.live_parked()) consider(f);
   }
   return best;
 }
@@ -293,7 +277,7 @@ bool Closer::pocket_of(Index seed, std::vector<Index>& pocket) {
   pocket.push_back(seed);
   bool closed = true;
   for (std::size_t k = 0; k < pocket.size(); ++k) {
-    const TriangleIds v = s_.faces[pocket[k]].v;
+    const TriangleIds v = s_.face(pocket[k]).v;
     for (int e = 0; e < 3; ++e) {
       const Index a = v[e], b = v[(e + 1) % 3];
       Box3 box;
@@ -303,7 +287,7 @@ bool Closer::pocket_of(Index seed, std::vector<Index>& pocket) {
       s_.face_grid.for_each_near(box.lo, box.hi, [&](Index g, const TriangleIds& gv) {
         const bool has_a = gv[0] == a || gv[1] == a || gv[2] == a;
         const bool has_b = gv[0] == b || gv[1] == b || gv[2] == b;
-        if (g == pocket[k] || !has_a || !has_b || !s_.faces[g].alive) return;
+        if (g == pocket[k] || !has_a || !has_b || !s_.face(g).alive) return;
         has_neighbour = true;
         if (s_.first_visit(g, stamp)) pocket.push_back(g);
       });
@@ -346,7 +330,7 @@ bool Closer::grow_star_cavity(const Vec3& p, const std::vector<Index>& pocket, s
   // up P too, unless `merge_fronts`: then that part's closed pocket joins the cavity (the face
   // between them vanishes with the tet).
   boundary.clear();
-  for (Index f : pocket) boundary.push_back(s_.faces[f].v);
+  for (Index f : pocket) boundary.push_back(s_.face(f).v);
   removed.clear();
   std::vector<Index> members;  // the front faces in the cavity (pocket_of takes its own stamps)
   if (merge_fronts) members = pocket;
@@ -388,7 +372,7 @@ bool Closer::grow_star_cavity(const Vec3& p, const std::vector<Index>& pocket, s
       if (!closed || boundary.size() + other.size() > kMaxPocket) return false;
       for (Index o : other) {
         members.push_back(o);
-        if (o != g) boundary.push_back(s_.faces[o].v);
+        if (o != g) boundary.push_back(s_.face(o).v);
       }
     }
     k = 0;  // the boundary changed: check it again from the start
@@ -408,9 +392,9 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
   double size = 0.0;
   std::vector<Index> fixed_faces;
   for (Index f : pocket) {
-    for (Index v : s_.faces[f].v) sum += s_.points[v];
+    for (Index v : s_.face(f).v) sum += s_.points[v];
     size = std::max(size, s_.face_mean_edge(f));
-    if (tet_behind(s_.faces[f].v) == kNoIndex) fixed_faces.push_back(f);
+    if (tet_behind(s_.face(f).v) == kNoIndex) fixed_faces.push_back(f);
   }
   const Vec3 middle = sum / static_cast<double>(3 * pocket.size());
   for (double margin : {0.1, 0.02, 0.002}) {
@@ -420,7 +404,7 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
   std::vector<std::pair<double, Index>> faces;  // nearest the middle first
   for (Index f : pocket) faces.push_back({distance(centroid(f), middle), f});
   std::sort(faces.begin(), faces.end(), [this](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : s_.faces[a.second].serial < s_.faces[b.second].serial;
+    return a.first != b.first ? a.first < b.first : s_.face(a.second).serial < s_.face(b.second).serial;
   });
   for (std::size_t k = 0; k < faces.size() && k < 8; ++k) {
     const Index f = faces[k].second;
@@ -452,12 +436,11 @@ bool Closer::fill_star_cavity(const std::vector<Index>& pocket) {
     }
     // Not valid after all (a node or face the visibility test cannot see): the cavity is left
     // open for the ordinary front to re-advance.
+    ++s_.counters.star_fans_rejected;
     for (Index f : cavity)
-      if (f != kNoIndex) {
-        s_.faces[f].parked = 0;
-        s_.faces[f].deferrals = 0;
-      }
+      if (f != kNoIndex) s_.give_back(f);
     s_.drop_last_steiner_point();
+    TETFRONT_PARANOID_ASSERT("front", (s_.check_invariants(), true), "after a rejected star fan");
     return false;
   }
   return false;
@@ -472,7 +455,7 @@ void Closer::fan_part_of_cavity(Index id, const std::vector<TriangleIds>& bounda
   std::size_t made = 0;
   const Vec3 p = s_.points[id];
   for (Index f : cavity) {
-    if (f == kNoIndex || !s_.faces[f].alive) continue;
+    if (f == kNoIndex || !s_.face(f).alive) continue;
     const auto c = s_.corners(f);
     if (orient3d(c[0], c[1], c[2], p) != Orientation::Negative) continue;
     if (advancer_.check_tet(f, id, /*ignore_unused_interior=*/true) != Verdict::Valid) continue;
@@ -480,7 +463,7 @@ void Closer::fan_part_of_cavity(Index id, const std::vector<TriangleIds>& bounda
     ++made;
   }
   for (Index f : cavity)
-    if (f != kNoIndex && s_.faces[f].alive) give_back(f);
+    if (f != kNoIndex && s_.face(f).alive) s_.give_back(f);
   if (made == 0) {
     s_.drop_last_steiner_point();
   } else {
@@ -506,7 +489,7 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
     const Vec3 u = normalized(n);
     normals.push_back(u);
     offsets.push_back(dot(u, c[0]));
-    if (tet_behind(s_.faces[f].v) == kNoIndex) {
+    if (tet_behind(s_.face(f).v) == kNoIndex) {
       fixed_normals.push_back(u);
       fixed_offsets.push_back(dot(u, c[0]));
     }
@@ -517,7 +500,7 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
   tries.push_back(all.centre);
   std::vector<Index> fixed_faces;
   for (Index f : pocket)
-    if (tet_behind(s_.faces[f].v) == kNoIndex) fixed_faces.push_back(f);
+    if (tet_behind(s_.face(f).v) == kNoIndex) fixed_faces.push_back(f);
   double size = 0.0;
   for (Index f : pocket) size = std::max(size, s_.face_mean_edge(f));
   if (!fixed_faces.empty()) {
@@ -528,7 +511,7 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
   std::vector<std::pair<double, Index>> faces;  // nearest the centre first
   for (Index f : pocket) faces.push_back({distance(centroid(f), all.centre), f});
   std::sort(faces.begin(), faces.end(), [this](const auto& a, const auto& b) {
-    return a.first != b.first ? a.first < b.first : s_.faces[a.second].serial < s_.faces[b.second].serial;
+    return a.first != b.first ? a.first < b.first : s_.face(a.second).serial < s_.face(b.second).serial;
   });
   for (std::size_t k = 0; k < faces.size() && k < 4; ++k) {
     const auto c = s_.corners(faces[k].second);
@@ -562,8 +545,9 @@ bool Closer::fill_grown_cavity(const std::vector<Index>& pocket) {
     if (!removed.empty()) count_regeneration(removed.size());
     if (!valid) {
       // Left open for the ordinary front to re-advance (a different pocket comes back).
+      ++s_.counters.grown_fans_rejected;
       for (Index f : cavity)
-        if (f != kNoIndex) give_back(f);
+        if (f != kNoIndex) s_.give_back(f);
       s_.drop_last_steiner_point();
       return true;
     }
@@ -589,7 +573,7 @@ bool Closer::fill_with_steiner(const std::vector<Index>& pocket) {
   double area_total = 0.0;
   std::vector<Index> vertices;
   for (Index f : pocket)
-    for (Index v : s_.faces[f].v) vertices.push_back(v);
+    for (Index v : s_.face(f).v) vertices.push_back(v);
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
   for (Index v : vertices) vertex_sum += s_.points[v];
@@ -627,7 +611,7 @@ bool Closer::fill_with_steiner(const std::vector<Index>& pocket) {
       continue;
     }
     for (Index f : pocket) {
-      if (!s_.faces[f].alive) continue;
+      if (!s_.face(f).alive) continue;
       fan_tet(f, id);
     }
     ++s_.counters.steiner_points;
@@ -642,7 +626,7 @@ bool Closer::fill_partial_fan(const std::vector<Index>& pocket) {
   Vec3 sum{};
   double size = 0.0;
   for (Index f : pocket) {
-    for (Index v : s_.faces[f].v) sum += s_.points[v];
+    for (Index v : s_.face(f).v) sum += s_.points[v];
     size = std::max(size, s_.face_mean_edge(f));
   }
   const Vec3 middle = sum / static_cast<double>(3 * pocket.size());
@@ -671,7 +655,7 @@ bool Closer::fill_partial_fan(const std::vector<Index>& pocket) {
     const Index id = s_.add_steiner_point(p);
     std::size_t made = 0;
     for (Index f : pocket) {
-      if (!s_.faces[f].alive) continue;
+      if (!s_.face(f).alive) continue;
       const auto c = s_.corners(f);
       if (orient3d(c[0], c[1], c[2], p) != Orientation::Negative) continue;
       // Each tet is checked against the front as it now stands (the fan's own faces included),

@@ -136,8 +136,6 @@ class Closer {
   bool sees_all(const Vec3& p, const std::vector<Index>& pocket) const;
   // The tet of front face `face` and the Steiner point `apex`, counted as a fan tet.
   void fan_tet(Index face, Index apex);
-  // A parked or dug face back in the ordinary front's queue, its deferrals forgotten.
-  void give_back(Index face);
   void count_regeneration(std::size_t tets_removed);
   // Charges the dig budget for `removed`, takes those tets out and returns the front faces of
   // `boundary` (kNoIndex for one that is not on the front).
@@ -145,7 +143,6 @@ class Closer {
   // Every face of the cavity is on the front and its tet with `apex` passes the exact checks.
   bool fan_is_valid(const std::vector<Index>& cavity, Index apex);
   void build_incidence();
-  std::vector<Index> live_parked();
   Vec3 centroid(Index face) const;
   // A point moved from `start` towards the kernel of the faces: onto the side of each face
   // plane its normal points away from, `margin` beyond each plane it had to cross.
@@ -155,7 +152,7 @@ class Closer {
   void for_each_parked_near(const Vec3& centre, double radius, F&& f);
   // Orders live face ids by creation serial (older first): the deterministic face order.
   auto by_serial() const {
-    return [this](Index a, Index b) { return s_.faces[a].serial < s_.faces[b].serial; };
+    return [this](Index a, Index b) { return s_.face(a).serial < s_.face(b).serial; };
   }
 
   FrontState& s_;

@@ -6,6 +6,9 @@
 #include <functional>
 #include <numeric>
 
+#include <fmt/format.h>
+
+#include "core/assert.hpp"
 #include "front/detail/morton.hpp"
 #include "mesh/adjacency.hpp"
 
@@ -103,7 +106,7 @@ FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& inte
     }
   std::vector<Index> label_of_root(n, kNoIndex);
   init_blocks();
-  faces.reserve(2 * n + 1024);
+  faces_.reserve(2 * n + 1024);
   // ~5.9 tets per node (measured: 5.8 on the corpus sphere and icospheres).
   tets.reserve(6 * points.size() + 64);
   tet_label.reserve(tets.capacity());
@@ -150,9 +153,9 @@ void FrontState::drop_last_steiner_point() {
 }
 
 void FrontState::face_box(Index face, Vec3& lo, Vec3& hi) const {
-  const Vec3& a = points[faces[face].v[0]];
-  const Vec3& b = points[faces[face].v[1]];
-  const Vec3& c = points[faces[face].v[2]];
+  const Vec3& a = points[faces_[face].v[0]];
+  const Vec3& b = points[faces_[face].v[1]];
+  const Vec3& c = points[faces_[face].v[2]];
   lo = {std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}), std::min({a.z, b.z, c.z})};
   hi = {std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y}), std::max({a.z, b.z, c.z})};
 }
@@ -177,10 +180,10 @@ Index FrontState::add_face(const TriangleIds& v, Index label) {
   if (!free_faces_.empty()) {
     id = free_faces_.back();
     free_faces_.pop_back();
-    faces[id] = f;
+    faces_[id] = f;
   } else {
-    id = static_cast<Index>(faces.size());
-    faces.push_back(f);
+    id = static_cast<Index>(faces_.size());
+    faces_.push_back(f);
     face_visit_.push_back(0);
   }
   table.insert(sorted_triple(v[0], v[1], v[2]), id);
@@ -188,21 +191,88 @@ Index FrontState::add_face(const TriangleIds& v, Index label) {
   face_box(id, lo, hi);
   face_grid.insert(id, v, lo, hi);
   for (Index n : v) ++node_front_faces[n];
-  ++live_faces;
+  ++live_faces_;
   queue(id);
   return id;
 }
 
 void FrontState::remove_face(Index face) {
-  FrontFace& f = faces[face];
+  FrontFace& f = faces_[face];
   f.alive = 0;
   table.erase(sorted_triple(f.v[0], f.v[1], f.v[2]));
   Vec3 lo, hi;
   face_box(face, lo, hi);
   face_grid.erase(face, lo, hi);
   for (Index n : f.v) --node_front_faces[n];
-  --live_faces;
+  --live_faces_;
   pending_free_.push_back(face);
+}
+
+void FrontState::defer(Index face) {
+  TETFRONT_DEBUG_ASSERT("front", faces_[face].alive && faces_[face].state == FaceState::Queued, fmt::format("face {}", face));
+  ++faces_[face].deferrals;
+  queue(face);
+}
+
+void FrontState::park(Index face) {
+  TETFRONT_DEBUG_ASSERT("front", faces_[face].alive && faces_[face].state == FaceState::Queued, fmt::format("face {}", face));
+  faces_[face].state = FaceState::Parked;
+  parked_.push_back(face);
+  ++counters.parked;
+}
+
+void FrontState::give_back(Index face) {
+  TETFRONT_DEBUG_ASSERT("front", faces_[face].alive, fmt::format("face {}", face));
+  faces_[face].state = FaceState::Queued;
+  faces_[face].deferrals = 0;
+  queue(face);
+}
+
+void FrontState::abandon(Index face) {
+  TETFRONT_DEBUG_ASSERT("front", faces_[face].alive, fmt::format("face {}", face));
+  faces_[face].state = FaceState::Abandoned;
+}
+
+std::vector<Index> FrontState::live_parked() {
+  std::vector<Index> live;
+  for (Index f : parked_)
+    if (is_parked(f)) live.push_back(f);
+  // Oldest face first (face slots are reused, so ids do not tell age; serials do).
+  std::sort(live.begin(), live.end(), [this](Index a, Index b) { return faces_[a].serial < faces_[b].serial; });
+  live.erase(std::unique(live.begin(), live.end()), live.end());
+  parked_ = live;  // drop the dead entries for good
+  return live;
+}
+
+void FrontState::check_invariants() const {
+  std::vector<Index> per_node(points.size(), 0);
+  std::size_t live = 0;
+  std::vector<std::uint8_t> in_parked(faces_.size(), 0), in_queue(faces_.size(), 0);
+  for (Index f : parked_) in_parked[f] = 1;
+  const auto mark_queued = [&](const std::vector<HeapEntry>& heap) {
+    for (const HeapEntry& e : heap)
+      if (faces_[e.face].serial == e.serial && faces_[e.face].deferrals == e.deferrals) in_queue[e.face] = 1;
+  };
+  mark_queued(heap_);
+  for (const BlockQueue& b : blocks_) mark_queued(b.heap);
+  for (Index f = 0; f < faces_.size(); ++f) {
+    const FrontFace& face = faces_[f];
+    if (!face.alive) continue;
+    ++live;
+    for (Index n : face.v) ++per_node[n];
+    TETFRONT_ASSERT("front", table.find(sorted_triple(face.v[0], face.v[1], face.v[2])) == f,
+                    fmt::format("live face {} not in the face table", f));
+    if (face.state == FaceState::Parked)
+      TETFRONT_ASSERT("front", in_parked[f], fmt::format("parked face {} not in the parked list", f));
+    if (face.state == FaceState::Queued)
+      TETFRONT_ASSERT("front", in_queue[f],
+                      fmt::format("face {} (serial {}, {} deferrals) is neither queued, parked nor abandoned", f,
+                                  face.serial, face.deferrals));
+  }
+  TETFRONT_ASSERT("front", live == live_faces_, fmt::format("{} live faces counted, {} recorded", live, live_faces_));
+  for (Index n = 0; n < points.size(); ++n)
+    TETFRONT_ASSERT("front", per_node[n] == node_front_faces[n],
+                    fmt::format("node {}: {} live faces, {} recorded", n, per_node[n], node_front_faces[n]));
 }
 
 void FrontState::init_blocks() {
@@ -238,7 +308,7 @@ std::size_t FrontState::block_of(Index face) const {
 }
 
 void FrontState::queue(Index face) {
-  const FrontFace& f = faces[face];
+  const FrontFace& f = faces_[face];
   const bool fresh = f.deferrals == 0 && f.serial + 1 == next_serial_;
   if (fresh) {
     const std::size_t b = block_of(face);
@@ -287,8 +357,8 @@ bool FrontState::pop(Index& face) {
     } else {
       return false;
     }
-    const FrontFace& f = faces[face];
-    if (f.alive && !f.parked && f.serial == serial && f.deferrals == deferrals) return true;
+    const FrontFace& f = faces_[face];
+    if (f.alive && f.state == FaceState::Queued && f.serial == serial && f.deferrals == deferrals) return true;
   }
 }
 
@@ -302,7 +372,7 @@ void FrontState::insert_tet(const TetIds& tet, Index label) {
     if (existing != kNoIndex) {
       // The front face bounds the region the tet now fills: it has the tet on its negative
       // side, i.e. the same orientation as `out`. Closed: both vanish.
-      unite_labels(label, faces[existing].label);
+      unite_labels(label, faces_[existing].label);
       remove_face(existing);
     } else {
       add_face({out[0], out[2], out[1]}, label);
@@ -318,7 +388,7 @@ void FrontState::remove_tet(Index t) {
   for (int i = 0; i < 4; ++i) {
     const TriangleIds out = tet_face(tet, i);
     const Index existing = find_face(out[0], out[1], out[2]);
-    if (existing != kNoIndex && !same_cycle(faces[existing].v, out)) {
+    if (existing != kNoIndex && !same_cycle(faces_[existing].v, out)) {
       remove_face(existing);  // it faced the tet: the region is now one
     } else if (existing == kNoIndex) {
       add_face(out, label);  // the neighbour (or the outside) now bounds the unmeshed region
@@ -350,9 +420,9 @@ void FrontState::unite_labels(Index a, Index b) {
 
 std::size_t FrontState::memory_bytes() const {
   return points.capacity() * sizeof(Vec3) + (node_front_faces.capacity() + node_tets.capacity()) * sizeof(Index) +
-         faces.capacity() * sizeof(FrontFace) + face_visit_.capacity() * sizeof(std::uint32_t) +
+         faces_.capacity() * sizeof(FrontFace) + face_visit_.capacity() * sizeof(std::uint32_t) +
          tets.capacity() * sizeof(TetIds) + tet_label.capacity() * sizeof(Index) +
-         queue_bytes() + (parked.capacity() + free_faces_.capacity() + pending_free_.capacity()) * sizeof(Index) + point_grid.memory_bytes() +
+         queue_bytes() + (parked_.capacity() + free_faces_.capacity() + pending_free_.capacity()) * sizeof(Index) + point_grid.memory_bytes() +
          face_grid.memory_bytes() + table.memory_bytes();
 }
 

@@ -32,10 +32,14 @@
 
 #include "front/detail/face_grid.hpp"
 #include "front/detail/face_table.hpp"
-#include "front/detail/point_grid.hpp"
+#include "front/detail/node_grid.hpp"
 #include "front/front.hpp"
 
 namespace tetfront::front_detail {
+
+// Where a live face stands: waiting in the queue (or being advanced), handed to closure, or
+// given up by closure (reported in an UnclosedRegion).
+enum class FaceState : std::uint8_t { Queued = 0, Parked = 1, Abandoned = 2 };
 
 struct FrontFace {
   TriangleIds v{};
@@ -43,7 +47,7 @@ struct FrontFace {
   std::uint32_t serial = 0;     // creation order of the faces, 0 first
   std::uint16_t deferrals = 0;  // times it was re-queued
   std::uint8_t alive = 0;       // on the front now
-  std::uint8_t parked = 0;      // handed to closure (no candidate after all its deferrals)
+  FaceState state = FaceState::Queued;
 };
 
 // Queue order (see FrontState's queue): every fresh face before any deferred one; fresh faces
@@ -87,6 +91,10 @@ struct FrontCounters {
   std::size_t largest_regeneration = 0;  // tets removed by the largest dig
   std::size_t steiner_points = 0;
   std::size_t steiner_fan_tets = 0;
+  // Cavities whose fan failed the exact checks, left open to the ordinary front: star-shaped
+  // (fill_star_cavity) and grown (fill_grown_cavity) ones.
+  std::size_t star_fans_rejected = 0;
+  std::size_t grown_fans_rejected = 0;
 };
 
 class FrontState {
@@ -112,15 +120,36 @@ class FrontState {
   void drop_last_steiner_point();
 
   // --- faces
+  // A face's state changes only through the methods below, which keep these invariants
+  // (check_invariants() tests them all): a live face is Queued, Parked or Abandoned; a Queued
+  // face has a heap entry matching its serial and deferrals (so pop() returns it); a Parked
+  // one is in the parked list; live_faces() counts the live faces, and each node's
+  // node_front_faces its live faces.
+  const FrontFace& face(Index f) const { return faces_[f]; }
+  std::size_t face_slots() const { return faces_.size(); }
+  std::size_t live_faces() const { return live_faces_; }
+  bool is_parked(Index f) const { return faces_[f].alive && faces_[f].state == FaceState::Parked; }
   std::array<Vec3, 3> corners(Index face) const {
-    const TriangleIds& f = faces[face].v;
+    const TriangleIds& f = faces_[face].v;
     return {points[f[0]], points[f[1]], points[f[2]]};
   }
   Index find_face(Index a, Index b, Index c) const { return table.find(sorted_triple(a, b, c)); }
   Index add_face(const TriangleIds& v, Index label);  // also queues it; may reuse a free slot
   void remove_face(Index face);
-  void queue(Index face);  // (re)pushes with its current deferral count
   bool pop(Index& face);   // next live queued face; false when the queue is empty
+  // The face just popped goes back in the queue behind the fresh faces, one deferral more.
+  void defer(Index face);
+  // The face just popped found no fourth point after all its deferrals: handed to closure.
+  void park(Index face);
+  // A parked face (or a live face a cavity left open) back in the queue, deferrals forgotten.
+  void give_back(Index face);
+  // Closure gave up on a parked face: it stays on the front, reported unclosed.
+  void abandon(Index face);
+  // The live parked faces, oldest (lowest serial) first; drops the dead entries of the list.
+  std::vector<Index> live_parked();
+  // Throws InternalError (core/assert.hpp) naming the first broken invariant of the face
+  // state. O(faces + queue); called at the paranoid level after the front and closure.
+  void check_invariants() const;
   double face_area(Index face) const;
   double face_mean_edge(Index face) const;
 
@@ -160,21 +189,23 @@ class FrontState {
   std::vector<Vec3> points;
   std::vector<Index> node_front_faces;  // live front faces per node
   std::vector<Index> node_tets;         // live tets per node
-  std::vector<FrontFace> faces;
   std::vector<TetIds> tets;
   std::vector<Index> tet_label;
   std::vector<Index> label_parent;      // union-find
   std::vector<Index> label_min_facet;   // lowest input facet id of each label's component
-  std::vector<Index> parked;            // faces handed to closure (may hold dead ones)
-  std::size_t live_faces = 0;
   FrontCounters counters;
   UniformGrid grid;
-  PointGrid point_grid;
+  NodeGrid point_grid;
   FaceGrid face_grid;
   FaceTable table;
 
  private:
   void face_box(Index face, Vec3& lo, Vec3& hi) const;
+  void queue(Index face);  // (re)pushes with its current deferral count
+
+  std::vector<FrontFace> faces_;
+  std::vector<Index> parked_;  // faces handed to closure (may hold dead or given-back ones)
+  std::size_t live_faces_ = 0;
 
   Index surface_points_ = 0;
   Index interior_end_ = 0;

@@ -89,3 +89,28 @@ TEST_CASE("run_front: a starved front still closes by regeneration and Steiner p
   CHECK(report.figure("parked_faces") > 0.0);
   CHECK(report.figure("gap_regenerations") > 0.0);
 }
+
+TEST_CASE("run_front: a star cavity whose fan fails the exact checks gives its faces back (issue 10)", "[front]") {
+  // A 3 x 3 x 3 block with its middle cell a cavity, no interior nodes, a starved front and no
+  // regeneration: the outer shell's pocket is star-shaped around points inside the inner cube,
+  // so fill_star_cavity finds a P that sees it whole, but the fan crosses the inner shell and
+  // fails fan_is_valid. Those faces must go back into the queue (they were un-parked and left
+  // out of it before; the sanitizer build's paranoid check after the branch names such a face),
+  // and the block still closes, valid.
+  const VoxelShape shape{uniform_coordinates(0, 3, 3), uniform_coordinates(0, 3, 3), uniform_coordinates(0, 3, 3),
+                         [](int i, int j, int k) { return !(i == 1 && j == 1 && k == 1); }};
+  const SurfaceMesh s = voxel_surface(shape);
+  FrontOptions options;
+  options.max_candidates_checked = 1;
+  options.search_radius_growths = 0;
+  options.search_radius_factor = 0.5;
+  options.max_deferrals = 0;
+  options.gap_regeneration_attempts = 0;
+  StageReport report;
+  const FrontResult r = run_simple(s, {}, 1.0, &report, options);
+  CHECK(report.figure("star_fans_rejected") > 0.0);  // the branch is reached
+  const CheckedMesh check = check_front_output(r, s);
+  INFO(check.problems);
+  REQUIRE(check.valid);
+  CHECK(check.regions == 1);
+}

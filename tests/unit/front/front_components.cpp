@@ -5,7 +5,7 @@
 #include <random>
 
 #include "front/detail/face_table.hpp"
-#include "front/detail/point_grid.hpp"
+#include "front/detail/node_grid.hpp"
 #include "front/detail/shape.hpp"
 
 using namespace tetfront;
@@ -39,14 +39,14 @@ TEST_CASE("FaceTable: agrees with std::map over many inserts and erases", "[fron
   for (const auto& [key, face] : reference) CHECK(table.find(key) == face);
 }
 
-TEST_CASE("PointGrid: a box query reports every point in the box", "[front]") {
+TEST_CASE("NodeGrid: a box query reports every point in the box", "[front]") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-2.0, 3.0);
   std::vector<Vec3> points(2000);
   for (Vec3& p : points) p = {u(rng), u(rng), u(rng)};
   Box3 box;
   for (const Vec3& p : points) box.add(p);
-  const PointGrid grid(points, UniformGrid(box, 0.3, 100000));
+  const NodeGrid grid(points, UniformGrid(box, 0.3, 100000));
   for (int q = 0; q < 50; ++q) {
     const Vec3 lo{u(rng), u(rng), u(rng)};
     const Vec3 hi = lo + Vec3{0.7, 0.4, 1.1};

@@ -68,7 +68,7 @@ TEST_CASE("run_front: subdivided cube with a body-centred lattice", "[front]") {
   CHECK(r.mesh.points.size() == s.points.size() + nodes.size());
 }
 
-TEST_CASE("run_front: icosphere level 3 with lattice nodes, quality straight out of the front", "[front][!mayfail]") {
+TEST_CASE("run_front: icosphere level 3 with lattice nodes, quality straight out of the front", "[front]") {
   const SurfaceMesh s = icosphere(3, 1.0);
   const double h = 0.16;
   const std::vector<Vec3> nodes = lattice_seeds(s, h, 0.6 * h, [](const Vec3& p) { return norm(p) < 1.0; });

@@ -49,7 +49,7 @@ TEST_CASE("run_front: an L-shaped prism (re-entrant corner)", "[front]") {
   REQUIRE(check.valid);
 }
 
-TEST_CASE("run_front: a thin slab, thickness 1/50 of its length", "[front][!mayfail]") {
+TEST_CASE("run_front: a thin slab, thickness 1/50 of its length", "[front]") {
   const VoxelShape shape{uniform_coordinates(0, 1, 50), uniform_coordinates(0, 0.2, 10),
                          uniform_coordinates(0, 0.02, 1), [](int, int, int) { return true; }};
   const SurfaceMesh s = voxel_surface(shape);
@@ -62,7 +62,7 @@ TEST_CASE("run_front: a thin slab, thickness 1/50 of its length", "[front][!mayf
                      << r.steiner_points);
 }
 
-TEST_CASE("run_front: a strongly graded box (cell sizes varying 20x)", "[front][!mayfail]") {
+TEST_CASE("run_front: a strongly graded box (cell sizes varying 20x)", "[front]") {
   const std::vector<double> graded = graded_coordinates(0, 1, 0.025, 0.5);
   // The same grading on every axis: cells from 0.025 at the origin corner to 0.5 opposite.
   const VoxelShape cube{graded, graded, graded, [](int, int, int) { return true; }};

@@ -1,4 +1,4 @@
-// PointGrid: the nodes of the front (surface, interior and Steiner points) bucketed in a
+// NodeGrid: the nodes of the front (surface, interior and Steiner points) bucketed in a
 // uniform grid, for the candidate search and the node-inside-tet test.
 // The nodes given at construction are stored as a compressed cell -> ids list (two flat
 // arrays, 4 bytes per node + 4 per cell); points added later (Steiner points, a handful per
@@ -12,9 +12,9 @@
 
 namespace tetfront::front_detail {
 
-class PointGrid {
+class NodeGrid {
  public:
-  PointGrid(const std::vector<Vec3>& points, const UniformGrid& grid) : grid_(grid) {
+  NodeGrid(const std::vector<Vec3>& points, const UniformGrid& grid) : grid_(grid) {
     offsets_.assign(grid_.cell_count() + 1, 0);
     for (const Vec3& p : points) ++offsets_[grid_.cell_of(p) + 1];
     for (std::size_t c = 0; c + 1 < offsets_.size(); ++c) offsets_[c + 1] += offsets_[c];
