@@ -1,4 +1,4 @@
-// Deck: the typed, validated content of a tetfront YAML deck, one options struct per stage.
+// Deck: the typed, validated content of a tetfront YAML deck, one section struct per stage.
 // load_deck() reads and checks a file; every problem is an InputError naming the deck file, the
 // 1-based line and column, and a hint. After a successful load, every value is in range, every
 // referenced file exists (paths are absolute), and cross-key rules hold (min <= max, exactly
@@ -8,8 +8,12 @@
 // whether a clustering node lies inside the domain or whether a shape nests inside another;
 // those checks belong to the stages, which can point back at the deck with Deck::locate().
 //
-// The reference for every key (type, unit, default, range, meaning) is docs/deck.md, kept in
-// step with the schema table in deck/schema.cpp; the defaults below equal the schema's.
+// Defaults: a key that a stage's own options struct also has (front.*, seeding.boundary_clearance,
+// domain.weld_tolerance, ...) is a std::optional here, empty when the deck does not give it; the
+// pipeline starts from the stage's struct (FrontOptions{}, SeedOptions{}, ...) and overrides only
+// the keys given (pipeline/stage_options.hpp), so such a default lives in the stage's header
+// alone. Keys only the deck has keep their default below. Types, units, defaults and ranges of
+// every key: the schema table (deck/schema.cpp) and docs/deck.md, kept in step by tests.
 // Lengths are in the deck's `units` ("length" below).
 #pragma once
 
@@ -55,7 +59,7 @@ struct CylinderShape {
 
 // One analytic closed shape. A shape lying inside another shape is a cavity (a hole in the
 // volume); the surface stage decides nesting from the geometry, not from the list order.
-struct ShapeSpec {
+struct ShapeItem {
   std::variant<BoxShape, SphereShape, CylinderShape> geometry;
   std::string tag;                // boundary tag of its faces; required
   std::optional<double> spacing;  // length > 0; largest edge on its surface; default sizing.default
@@ -110,18 +114,18 @@ struct RefineBox {
 struct SurfaceRemeshOptions {
   bool enabled = false;             // the block is present
   std::optional<RefineBox> within;  // only facets whose centroid lies in this box; nullopt = all
-  double feature_angle_deg = 30.0;  // [0, 180]; a dihedral turning more than this is a crease
+  std::optional<double> feature_angle_deg;  // a dihedral turning more than this is a crease
 };
 
 struct DomainOptions {
   // Exactly one source of boundary surfaces.
-  std::variant<std::vector<ShapeSpec>, std::vector<SurfaceSpec>, CoastalOptions> source;
-  double weld_tolerance_rel = 1e-9;  // fraction of the bbox diagonal, [0, 1e-3]; vertex merging
+  std::variant<std::vector<ShapeItem>, std::vector<SurfaceSpec>, CoastalOptions> source;
+  std::optional<double> weld_tolerance_rel;  // fraction of the bbox diagonal; vertex merging
   // domain.repair: opt-in fixes of the surfaces, each reported (surface/check.hpp).
-  bool drop_zero_area_facets = false;
-  int max_hole_edges = 0;  // [0, 1000]; 0 = never close a hole
+  std::optional<bool> drop_zero_area_facets;
+  std::optional<int> max_hole_edges;  // 0 = never close a hole
   // z is multiplied by this while meshing (every stage works in the stretched space: thin seas
-  // get tets that are flat in true coordinates) and divided by it again on output. (0, 1000].
+  // get tets that are flat in true coordinates) and divided by it again on output.
   double vertical_scale = 1.0;
   SurfaceRemeshOptions remesh;
 
@@ -153,8 +157,8 @@ struct ClusterNode {
 };
 
 struct InterpolationOptions {
-  int power = 2;   // m in weights d^-m, [1, 8]
-  int points = 4;  // n spacing nodes per interpolation, [1, 64]
+  std::optional<int> power;   // m in weights d^-m
+  std::optional<int> points;  // n spacing nodes per interpolation
 };
 
 struct RefineRegion {
@@ -163,11 +167,11 @@ struct RefineRegion {
   DeckMark where;
 };
 
-struct SizingOptions {
+struct SizingSection {
   std::optional<double> default_spacing;  // length > 0; nullopt = from_surface (the default)
   std::optional<double> min_spacing;      // length > 0; nullopt = no lower clamp
   std::optional<double> max_spacing;      // length > 0, >= min; nullopt = no upper clamp
-  double growth = 1.3;                    // (1, 10]; max ratio of neighbouring spacings
+  double growth = 1.3;                    // max ratio of neighbouring spacings
   std::vector<ClusterNode> clustering;
   InterpolationOptions interpolation;
   std::vector<RefineRegion> refine;
@@ -178,22 +182,24 @@ struct SizingOptions {
 // ---------------------------------------------------------------------------------------------
 // seeding, front, repair, smooth
 
-struct SeedOptions {
+struct SeedingSection {
   // Interrogation interval delta (length > 0). nullopt: the seed stage derives it as a third
   // of the smallest spacing of the sizing field (seed/seed_interior.hpp), and logs it.
   std::optional<double> interval;
   // Coarse-pass interval (length > 0, >= interval). nullopt: chosen by the size stage
   // (sizing/lattice_layout.hpp: from the median surface spacing and the bounding box).
   std::optional<double> coarse_interval;
-  double boundary_clearance = 0.5;  // fraction of the local spacing, [0, 2]
+  std::optional<double> boundary_clearance;  // fraction of the local spacing
 };
 
-struct FrontOptions {
-  int max_candidates = 32;             // [4, 1024]; nearest candidate nodes tried per face
-  int max_deferrals = 3;               // [0, 100]; requeues of a face below the threshold
-  double defer_below_quality = 0.05;   // [0, 1]; gamma = rho0 rho1 rho2 rho3 threshold
-  int regeneration_attempts = 8;       // [0, 100]; cavity remesh tries per unclosed gap
-  bool allow_steiner = true;           // last resort: new nodes to close a gap (reported)
+// front/front.hpp's FrontOptions: max_candidates_checked, max_deferrals, defer_gamma,
+// gap_regeneration_attempts, allow_steiner.
+struct FrontSection {
+  std::optional<int> max_candidates;
+  std::optional<int> max_deferrals;
+  std::optional<double> defer_below_quality;
+  std::optional<int> regeneration_attempts;
+  std::optional<bool> allow_steiner;
 };
 
 struct RepairOptions {
@@ -228,9 +234,9 @@ struct Deck {
   std::filesystem::path deck_file;  // absolute
   std::filesystem::path base_dir;   // deck_file's directory: relative deck paths start here
   DomainOptions domain;
-  SizingOptions sizing;
-  SeedOptions seeding;
-  FrontOptions front;
+  SizingSection sizing;
+  SeedingSection seeding;
+  FrontSection front;
   RepairOptions repair;
   SmoothOptions smooth;
   std::vector<OutputSpec> output;  // default: <name>.msh (msh22) and <name>.vtu

@@ -1,4 +1,6 @@
 // describe_deck: the few lines the pipeline logs at start, so a log says what was asked for.
+#include <type_traits>
+
 #include <fmt/format.h>
 
 #include "deck/deck.hpp"
@@ -12,7 +14,16 @@ std::string optional_text(const std::optional<double>& value, std::string_view a
   return value ? fmt::format("{:g}", *value) : std::string(absent);
 }
 
-std::string shape_text(const ShapeSpec& shape) {
+// A key the stage has its own default for: its value when the deck gives it, else "default".
+template <class T>
+std::string given(const std::optional<T>& value) {
+  if (!value) return "default";
+  if constexpr (std::is_same_v<T, bool>) return *value ? "true" : "false";
+  else if constexpr (std::is_integral_v<T>) return fmt::format("{}", *value);
+  else return fmt::format("{:g}", *value);
+}
+
+std::string shape_text(const ShapeItem& shape) {
   std::string text;
   if (const auto* box = std::get_if<BoxShape>(&shape.geometry))
     text = fmt::format("box {}..{}", point_text(box->min), point_text(box->max));
@@ -28,9 +39,9 @@ std::string shape_text(const ShapeSpec& shape) {
 
 std::string domain_text(const DomainOptions& domain) {
   std::string text;
-  if (const auto* shapes = std::get_if<std::vector<ShapeSpec>>(&domain.source)) {
+  if (const auto* shapes = std::get_if<std::vector<ShapeItem>>(&domain.source)) {
     text = fmt::format("{} shape(s)", shapes->size());
-    for (const ShapeSpec& shape : *shapes) text += "; " + shape_text(shape);
+    for (const ShapeItem& shape : *shapes) text += "; " + shape_text(shape);
   } else if (const auto* surfaces = std::get_if<std::vector<SurfaceSpec>>(&domain.source)) {
     text = fmt::format("{} surface(s)", surfaces->size());
     for (const SurfaceSpec& surface : *surfaces)
@@ -50,21 +61,21 @@ std::string domain_text(const DomainOptions& domain) {
     if (!coastal.remesh_seabed) text += ", seabed as the plan lifted onto the bed";
   }
   if (domain.remesh.enabled)
-    text += fmt::format("; remeshed{} (creases over {:g} deg kept)", domain.remesh.within ? " within a box" : "",
-                        domain.remesh.feature_angle_deg);
+    text += fmt::format("; remeshed{} (creases over {} deg kept)", domain.remesh.within ? " within a box" : "",
+                        given(domain.remesh.feature_angle_deg));
   if (domain.vertical_scale != 1.0) text += fmt::format("; z stretched by {:g} while meshing", domain.vertical_scale);
-  text += fmt::format("; weld tolerance {:g} of the bbox diagonal", domain.weld_tolerance_rel);
-  if (domain.drop_zero_area_facets) text += "; zero-area facets dropped";
-  if (domain.max_hole_edges > 0) text += fmt::format("; holes of up to {} edges closed", domain.max_hole_edges);
+  if (domain.weld_tolerance_rel) text += fmt::format("; weld tolerance {:g} of the bbox diagonal", *domain.weld_tolerance_rel);
+  if (domain.drop_zero_area_facets.value_or(false)) text += "; zero-area facets dropped";
+  if (domain.max_hole_edges.value_or(0) > 0) text += fmt::format("; holes of up to {} edges closed", *domain.max_hole_edges);
   return text;
 }
 
 }  // namespace
 
 std::string describe_deck(const Deck& deck) {
-  const SizingOptions& sizing = deck.sizing;
-  const SeedOptions& seeding = deck.seeding;
-  const FrontOptions& front = deck.front;
+  const SizingSection& sizing = deck.sizing;
+  const SeedingSection& seeding = deck.seeding;
+  const FrontSection& front = deck.front;
   std::string outputs;
   for (const OutputSpec& spec : deck.output)
     outputs += fmt::format("{}{} ({})", outputs.empty() ? "" : ", ", spec.file.string(), format_name(spec.format));
@@ -77,15 +88,15 @@ std::string describe_deck(const Deck& deck) {
       "power {} points {}, {} refine region(s)\n",
       optional_text(sizing.default_spacing, "from_surface"), optional_text(sizing.min_spacing, "none"),
       optional_text(sizing.max_spacing, "none"), sizing.growth, sizing.clustering.size(),
-      sizing.interpolation.power, sizing.interpolation.points, sizing.refine.size());
-  text += fmt::format("  seeding: interval {}, coarse interval {}, boundary clearance {:g}\n",
+      given(sizing.interpolation.power), given(sizing.interpolation.points), sizing.refine.size());
+  text += fmt::format("  seeding: interval {}, coarse interval {}, boundary clearance {}\n",
                       optional_text(seeding.interval, "derived"),
-                      optional_text(seeding.coarse_interval, "derived"), seeding.boundary_clearance);
+                      optional_text(seeding.coarse_interval, "derived"), given(seeding.boundary_clearance));
   text += fmt::format(
-      "  front: {} candidates, {} deferrals below quality {:g}, {} regeneration attempts, "
+      "  front: candidates {}, deferrals {}, below quality {}, regeneration attempts {}, "
       "Steiner points {}\n",
-      front.max_candidates, front.max_deferrals, front.defer_below_quality,
-      front.regeneration_attempts, front.allow_steiner ? "allowed" : "forbidden");
+      given(front.max_candidates), given(front.max_deferrals), given(front.defer_below_quality),
+      given(front.regeneration_attempts), front.allow_steiner.value_or(true) ? "allowed" : "forbidden");
   text += fmt::format("  repair: {}, min dihedral {:g} deg; smooth: {} iteration(s)\n",
                       deck.repair.enabled ? "on" : "off", deck.repair.min_dihedral_deg,
                       deck.smooth.iterations);

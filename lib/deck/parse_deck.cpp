@@ -117,8 +117,8 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
   const Section sizing = sizing_entry ? reader.section(*sizing_entry)
                                       : Section(reader, YAML::Node(), root.mark(), "sizing", "sizing");
   deck.sizing = detail::parse_sizing(reader, sizing, deck.domain, deck.units);
-  deck.seeding = parse_optional_section<SeedOptions>(reader, root, "seeding", detail::parse_seeding);
-  deck.front = parse_optional_section<FrontOptions>(reader, root, "front", detail::parse_front);
+  deck.seeding = parse_optional_section<SeedingSection>(reader, root, "seeding", detail::parse_seeding);
+  deck.front = parse_optional_section<FrontSection>(reader, root, "front", detail::parse_front);
   deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);
   deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", detail::parse_smooth);
   deck.output = detail::parse_output(reader, root.find("output"), deck.name);

@@ -20,8 +20,8 @@ void check_box_corners(const Reader& reader, const Entry& max_entry, const DeckP
   }
 }
 
-ShapeSpec parse_shape(const Reader& reader, const Section& item) {
-  ShapeSpec shape;
+ShapeItem parse_shape(const Reader& reader, const Section& item) {
+  ShapeItem shape;
   shape.where = item.deck_mark();
   const std::string kind = item.exactly_one_of({"box", "sphere", "cylinder"});
   const Section body = reader.section(item.require(kind));
@@ -53,8 +53,8 @@ ShapeSpec parse_shape(const Reader& reader, const Section& item) {
   return shape;
 }
 
-std::vector<ShapeSpec> parse_shapes(const Reader& reader, const Entry& entry) {
-  std::vector<ShapeSpec> shapes;
+std::vector<ShapeItem> parse_shapes(const Reader& reader, const Entry& entry) {
+  std::vector<ShapeItem> shapes;
   for (const Section& item : reader.list_of_maps(entry)) shapes.push_back(parse_shape(reader, item));
   if (shapes.empty())
     reader.fail(entry, "domain.shapes is empty", "list at least one box, sphere or cylinder");

@@ -66,9 +66,9 @@ void check_from_surface(const Reader& reader, const std::optional<Entry>& defaul
     reader.fail(std::get<CoastalOptions>(domain.source).where,
                 message + " (the default when sizing.default is absent)", hint);
   }
-  if (const auto* shapes = std::get_if<std::vector<ShapeSpec>>(&domain.source)) {
+  if (const auto* shapes = std::get_if<std::vector<ShapeItem>>(&domain.source)) {
     for (std::size_t i = 0; i < shapes->size(); ++i) {
-      const ShapeSpec& shape = (*shapes)[i];
+      const ShapeItem& shape = (*shapes)[i];
       if (shape.spacing) continue;
       reader.fail(shape.where,
                   fmt::format("domain.shapes[{}] has no spacing and sizing.default is from_surface{}",
@@ -80,9 +80,9 @@ void check_from_surface(const Reader& reader, const std::optional<Entry>& defaul
 
 }  // namespace
 
-SizingOptions parse_sizing(const Reader& reader, const Section& sizing, const DomainOptions& domain,
+SizingSection parse_sizing(const Reader& reader, const Section& sizing, const DomainOptions& domain,
                            const std::string& units) {
-  SizingOptions options;
+  SizingSection options;
   const std::optional<Entry> default_entry = sizing.find("default");
   if (default_entry && !(default_entry->value.IsScalar() &&
                          default_entry->value.Scalar() == "from_surface"))

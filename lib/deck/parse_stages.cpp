@@ -5,8 +5,8 @@
 
 namespace tetfront::deck::detail {
 
-SeedOptions parse_seeding(const Reader& reader, const Section& seeding) {
-  SeedOptions options;
+SeedingSection parse_seeding(const Reader& reader, const Section& seeding) {
+  SeedingSection options;
   if (auto e = seeding.find("interval")) options.interval = reader.number(*e);
   if (auto e = seeding.find("coarse_interval")) {
     options.coarse_interval = reader.number(*e);
@@ -19,8 +19,8 @@ SeedOptions parse_seeding(const Reader& reader, const Section& seeding) {
   return options;
 }
 
-FrontOptions parse_front(const Reader& reader, const Section& front) {
-  FrontOptions options;
+FrontSection parse_front(const Reader& reader, const Section& front) {
+  FrontSection options;
   if (auto e = front.find("max_candidates")) options.max_candidates = reader.integer(*e);
   if (auto e = front.find("max_deferrals")) options.max_deferrals = reader.integer(*e);
   if (auto e = front.find("defer_below_quality")) options.defer_below_quality = reader.number(*e);

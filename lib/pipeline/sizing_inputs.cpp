@@ -1,5 +1,7 @@
 #include "pipeline/sizing_inputs.hpp"
 
+#include "pipeline/stage_options.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,20 +58,6 @@ std::vector<RefinementRegion> refinement_regions(const deck::Deck& deck, double 
     }
   }
   return regions;
-}
-
-SizingOptions sizing_options(const deck::Deck& deck) {
-  const deck::SizingOptions& sizing = deck.sizing;
-  SizingOptions options;
-  options.interpolation.power = sizing.interpolation.power;
-  options.interpolation.points = sizing.interpolation.points;
-  options.min_spacing = sizing.min_spacing.value_or(0.0);
-  options.max_spacing = sizing.max_spacing.value_or(0.0);
-  // A ratio `growth` between neighbouring points a spacing s apart is a slope of growth - 1.
-  options.clustering_growth = sizing.growth - 1.0;
-  // The coarse pass of section 3.1: the deck's interval, else the size stage's own choice.
-  if (deck.seeding.coarse_interval) options.coarse_interval = *deck.seeding.coarse_interval;
-  return options;
 }
 
 SizingField spacing_without_surface(const deck::Deck& deck, const Box3& box, const coastal::Bathymetry* bathymetry,

@@ -24,9 +24,6 @@ std::vector<SpacingNode> clustering_nodes(const deck::Deck& deck, const coastal:
 // The refinement regions, z x vertical_scale (a sphere stays a sphere in the stretched space).
 std::vector<RefinementRegion> refinement_regions(const deck::Deck& deck, double vertical_scale);
 
-// Interpolation and clamps; the coarse interval when the deck gives one.
-SizingOptions sizing_options(const deck::Deck& deck);
-
 Vec3 deck_point(const deck::DeckPoint& p);
 
 // The deck's spacing where no surface sizes it yet (a coastal plan, a surface remeshed at a

@@ -12,6 +12,7 @@
 #include "io/read_surface.hpp"
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/sizing_inputs.hpp"
+#include "pipeline/stage_options.hpp"
 #include "pipeline/vertical_scale.hpp"
 #include "seed/seed_interior.hpp"
 #include "surface/prepare.hpp"
@@ -149,7 +150,7 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
     }
   } else {
     std::vector<ShapeSpec> shapes;
-    for (const deck::ShapeSpec& spec : std::get<std::vector<deck::ShapeSpec>>(deck.domain.source)) {
+    for (const deck::ShapeItem& spec : std::get<std::vector<deck::ShapeItem>>(deck.domain.source)) {
       ShapeSpec shape;
       // The shape's own spacing bounds the deck's field on its surface (0: the field alone).
       shape.spacing = spec.spacing.value_or(0.0);
@@ -200,8 +201,7 @@ OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, d
     for (const Vec3& p : ordered.mesh.points) box.add(p);
     return spacing_without_surface(deck, box, nullptr, vertical_scale);
   }();
-  RemeshOptions options;
-  options.feature_angle_deg = deck.domain.remesh.feature_angle_deg;
+  const RemeshOptions options = remesh_options(deck);
   std::optional<RemeshRegion> region;
   if (deck.domain.remesh.within) {
     region.emplace();
@@ -244,10 +244,7 @@ OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, d
 
 OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, double vertical_scale,
                            StageReport& report) {
-  SurfaceOptions options;
-  options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
-  options.repair.drop_zero_area_facets = deck.domain.drop_zero_area_facets;
-  options.repair.max_hole_edges = static_cast<std::size_t>(deck.domain.max_hole_edges);
+  SurfaceOptions options = surface_options(deck);
   // A coastal surface is sized by the plan's field, not by the default: the surface stage
   // reports its edges against the local spacing.
   options.target_spacing = deck.domain.is_coastal() ? 0.0 : deck.sizing.default_spacing.value_or(0.0);
@@ -277,21 +274,12 @@ SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const
 
 std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,
                              StageReport& report) {
-  SeedOptions options;
-  options.interval = deck.seeding.interval.value_or(0.0);
-  options.boundary_clearance = deck.seeding.boundary_clearance;
-  options.random_seed = deck.seed;
-  return seed_interior(ordered, sizing, options, report).nodes;
+  return seed_interior(ordered, sizing, seed_options(deck), report).nodes;
 }
 
 TetMesh front_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
                     const SizingField& sizing, StageReport& report) {
-  FrontOptions options;
-  options.max_candidates_checked = deck.front.max_candidates;
-  options.max_deferrals = deck.front.max_deferrals;
-  options.defer_gamma = deck.front.defer_below_quality;
-  options.gap_regeneration_attempts = deck.front.regeneration_attempts;
-  options.allow_steiner = deck.front.allow_steiner;
+  const FrontOptions options = front_options(deck);
   const SpacingFn spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
   FrontResult result = run_front(ordered, nodes, spacing, options, report);
   if (result.status != FrontStatus::Closed) {

@@ -87,7 +87,7 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   std::size_t repairs = 0;
   const std::vector<DiscreteRing> discrete = discretize_all(rings, spacing, discretize_options, repairs);
 
-  detail::FrontOptions front_options;
+  detail::Front2dOptions front_options;
   front_options.min_distance_ratio = options.min_distance_ratio;
   front_options.max_distance_ratio = options.max_distance_ratio;
   front_options.node_exclusion = options.node_exclusion;

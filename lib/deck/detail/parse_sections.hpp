@@ -15,10 +15,10 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain);
 // A box given as [[xmin, ymin, zmin], [xmax, ymax, zmax]], max > min in every coordinate.
 RefineBox parse_box(const Reader& reader, const Entry& box_entry);
 // `units` sets the default g of Courant clustering nodes.
-SizingOptions parse_sizing(const Reader& reader, const Section& sizing,
+SizingSection parse_sizing(const Reader& reader, const Section& sizing,
                            const DomainOptions& domain, const std::string& units);
-SeedOptions parse_seeding(const Reader& reader, const Section& seeding);
-FrontOptions parse_front(const Reader& reader, const Section& front);
+SeedingSection parse_seeding(const Reader& reader, const Section& seeding);
+FrontSection parse_front(const Reader& reader, const Section& front);
 RepairOptions parse_repair(const Reader& reader, const Section& repair);
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
 // `output` absent: <name>.msh and <name>.vtu.

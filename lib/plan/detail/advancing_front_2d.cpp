@@ -34,7 +34,7 @@ const double kFirstAttemptMaxCosine = std::cos(15.0 * std::numbers::pi / 180.0);
 class Front {
  public:
   Front(std::vector<Vec2> points, const std::vector<std::vector<Index>>& loops, const PlanSpacing& spacing,
-        const FrontOptions& options)
+        const Front2dOptions& options)
       : points_(std::move(points)),
         spacing_(spacing),
         options_(options),
@@ -281,7 +281,7 @@ class Front {
   std::vector<Vec2> points_;
   double diagonal_ = 0.0;  // of the boundary's bounding box: the fallback's largest search
   const PlanSpacing& spacing_;
-  FrontOptions options_;
+  Front2dOptions options_;
   BucketGrid2d nodes_;
   BucketGrid2d edges_grid_;
   std::vector<FrontEdge> edges_;
@@ -298,7 +298,7 @@ class Front {
 }  // namespace
 
 FrontResult advance_front(std::vector<Vec2> points, const std::vector<std::vector<Index>>& loops,
-                          const PlanSpacing& spacing, const FrontOptions& options) {
+                          const PlanSpacing& spacing, const Front2dOptions& options) {
   Front front(std::move(points), loops, spacing, options);
   return front.run();
 }

@@ -33,7 +33,7 @@
 
 namespace tetfront::plan::detail {
 
-struct FrontOptions {
+struct Front2dOptions {
   double min_distance_ratio = 0.55;  // apex distance from a, b at least this x edge length
   double max_distance_ratio = 2.0;   // and at most this
   double node_exclusion = 0.7;       // a new node keeps this x d from every node
@@ -53,6 +53,6 @@ struct FrontResult {
 // Throws MeshingError only if the fallback finds no valid node, which the precondition rules
 // out (an internal failure).
 FrontResult advance_front(std::vector<Vec2> points, const std::vector<std::vector<Index>>& loops,
-                          const PlanSpacing& spacing, const FrontOptions& options);
+                          const PlanSpacing& spacing, const Front2dOptions& options);
 
 }  // namespace tetfront::plan::detail

@@ -33,15 +33,21 @@ std::string text(double value) { return fmt::format("{}", value); }
 std::string text(int value) { return fmt::format("{}", value); }
 std::string text(bool value) { return value ? "true" : "false"; }
 
+// A key whose default the stage's options struct holds (pipeline/stage_options.hpp): the deck
+// leaves it unset, and tests/unit/pipeline/stage_options.cpp checks the stage's value.
+template <class T>
+std::string stage_default(const std::optional<T>& value) {
+  return value ? "given: " + text(*value) : "stage default";
+}
+
 // The value each key with a literal default takes in a minimal deck, as text.
 std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> default_getters() {
   return {
       {"units", [](const Deck& d, const Deck&) { return d.units; }},
       {"seed", [](const Deck& d, const Deck&) { return fmt::format("{}", d.seed); }},
-      {"domain.weld_tolerance", [](const Deck& d, const Deck&) { return text(d.domain.weld_tolerance_rel); }},
-      {"domain.repair.drop_zero_area_facets",
-       [](const Deck& d, const Deck&) { return text(d.domain.drop_zero_area_facets); }},
-      {"domain.repair.max_hole_edges", [](const Deck& d, const Deck&) { return text(d.domain.max_hole_edges); }},
+      {"domain.weld_tolerance", [](const Deck& d, const Deck&) { return stage_default(d.domain.weld_tolerance_rel); }},
+      {"domain.repair.drop_zero_area_facets", [](const Deck& d, const Deck&) { return stage_default(d.domain.drop_zero_area_facets); }},
+      {"domain.repair.max_hole_edges", [](const Deck& d, const Deck&) { return stage_default(d.domain.max_hole_edges); }},
       {"domain.coastal.free_surface",
        [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).free_surface); }},
       {"domain.coastal.depth_spacing_ratio",
@@ -49,7 +55,7 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
       {"domain.coastal.remesh_seabed",
        [](const Deck&, const Deck& c) { return text(std::get<CoastalOptions>(c.domain.source).remesh_seabed); }},
       {"domain.vertical_scale", [](const Deck& d, const Deck&) { return text(d.domain.vertical_scale); }},
-      {"domain.remesh.feature_angle", [](const Deck& d, const Deck&) { return text(d.domain.remesh.feature_angle_deg); }},
+      {"domain.remesh.feature_angle", [](const Deck& d, const Deck&) { return stage_default(d.domain.remesh.feature_angle_deg); }},
       {"domain.coastal.outline.tag",
        [](const Deck&, const Deck& c) { return std::get<CoastalOptions>(c.domain.source).land_tag; }},
       {"domain.coastal.outline.shoreline.min_island_area",
@@ -61,14 +67,14 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
       {"domain.coastal.tags.bottom",
        [](const Deck&, const Deck& c) { return std::get<CoastalOptions>(c.domain.source).bottom_tag; }},
       {"sizing.growth", [](const Deck& d, const Deck&) { return text(d.sizing.growth); }},
-      {"sizing.interpolation.power", [](const Deck& d, const Deck&) { return text(d.sizing.interpolation.power); }},
-      {"sizing.interpolation.points", [](const Deck& d, const Deck&) { return text(d.sizing.interpolation.points); }},
-      {"seeding.boundary_clearance", [](const Deck& d, const Deck&) { return text(d.seeding.boundary_clearance); }},
-      {"front.max_candidates", [](const Deck& d, const Deck&) { return text(d.front.max_candidates); }},
-      {"front.max_deferrals", [](const Deck& d, const Deck&) { return text(d.front.max_deferrals); }},
-      {"front.defer_below_quality", [](const Deck& d, const Deck&) { return text(d.front.defer_below_quality); }},
-      {"front.regeneration_attempts", [](const Deck& d, const Deck&) { return text(d.front.regeneration_attempts); }},
-      {"front.allow_steiner", [](const Deck& d, const Deck&) { return text(d.front.allow_steiner); }},
+      {"sizing.interpolation.power", [](const Deck& d, const Deck&) { return stage_default(d.sizing.interpolation.power); }},
+      {"sizing.interpolation.points", [](const Deck& d, const Deck&) { return stage_default(d.sizing.interpolation.points); }},
+      {"seeding.boundary_clearance", [](const Deck& d, const Deck&) { return stage_default(d.seeding.boundary_clearance); }},
+      {"front.max_candidates", [](const Deck& d, const Deck&) { return stage_default(d.front.max_candidates); }},
+      {"front.max_deferrals", [](const Deck& d, const Deck&) { return stage_default(d.front.max_deferrals); }},
+      {"front.defer_below_quality", [](const Deck& d, const Deck&) { return stage_default(d.front.defer_below_quality); }},
+      {"front.regeneration_attempts", [](const Deck& d, const Deck&) { return stage_default(d.front.regeneration_attempts); }},
+      {"front.allow_steiner", [](const Deck& d, const Deck&) { return stage_default(d.front.allow_steiner); }},
       {"repair.enabled", [](const Deck& d, const Deck&) { return text(d.repair.enabled); }},
       {"repair.min_dihedral_deg", [](const Deck& d, const Deck&) { return text(d.repair.min_dihedral_deg); }},
       {"smooth.iterations", [](const Deck& d, const Deck&) { return text(d.smooth.iterations); }},
@@ -92,7 +98,7 @@ bool has_literal_default(const deck::KeyInfo& key) {
 
 }  // namespace
 
-TEST_CASE("parse_deck: a minimal deck takes every literal default of the schema", "[deck]") {
+TEST_CASE("parse_deck: a minimal deck takes every literal default of the schema, or leaves it to the stage", "[deck]") {
   const Deck deck = parse_text(kMinimal);
   const Deck coastal = parse_text(kMinimalCoastal);
   const auto getters = default_getters();
@@ -103,6 +109,10 @@ TEST_CASE("parse_deck: a minimal deck takes every literal default of the schema"
     const auto getter = getters.find(std::string(key.path));
     REQUIRE(getter != getters.end());  // a new key with a default needs a line in default_getters()
     const std::string actual = getter->second(deck, coastal);
+    if (actual == "stage default") {
+      ++checked;
+      continue;
+    }
     if (const auto expected = as_number(key.default_text))
       CHECK(as_number(actual) == expected);
     else

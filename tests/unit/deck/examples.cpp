@@ -53,7 +53,7 @@ TEST_CASE("load_deck: decks/sphere.yaml is the corpus sphere at spacing 0.05", "
 
 TEST_CASE("load_deck: decks/box-cavities.yaml has a box and two spherical cavities", "[deck][examples]") {
   const Deck deck = load_deck(decks_dir() / "box-cavities.yaml");
-  const auto& shapes = std::get<std::vector<ShapeSpec>>(deck.domain.source);
+  const auto& shapes = std::get<std::vector<ShapeItem>>(deck.domain.source);
   REQUIRE(shapes.size() == 3);
   REQUIRE(std::holds_alternative<BoxShape>(shapes[0].geometry));
   CHECK(std::get<BoxShape>(shapes[0].geometry).min == DeckPoint{-1, -1, -1});

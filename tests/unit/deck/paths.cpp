@@ -83,7 +83,7 @@ TEST_CASE("load_deck: a complete coastal deck", "[deck]") {
   CHECK(deck.front.max_deferrals == 5);
   CHECK(deck.front.defer_below_quality == 0.1);
   CHECK(deck.front.regeneration_attempts == 4);
-  CHECK_FALSE(deck.front.allow_steiner);
+  CHECK(deck.front.allow_steiner == false);
   CHECK_FALSE(deck.repair.enabled);
   CHECK(deck.repair.min_dihedral_deg == 12.5);
   CHECK(deck.smooth.iterations == 30);
