@@ -35,6 +35,17 @@ bool convex_diagonals_outside(const SurfaceMesh& s) {
   }
   return true;
 }
+
+// One candidate checked per face, no ball growth and no deferral: many faces get stuck and
+// closure has to do the work.
+FrontOptions starved_front() {
+  FrontOptions options;
+  options.max_candidates_checked = 1;
+  options.search_radius_growths = 0;
+  options.max_deferrals = 0;
+  options.search_radius_factor = 0.5;
+  return options;
+}
 }  // namespace
 
 TEST_CASE("run_front: the Schönhardt prism is meshed with a Steiner point inside", "[front]") {
@@ -71,18 +82,11 @@ TEST_CASE("run_front: without Steiner points the Schönhardt prism comes back Un
 }
 
 TEST_CASE("run_front: a starved front still closes by regeneration and Steiner points", "[front]") {
-  // One candidate checked per face, no ball growth and no deferral: many faces get stuck and
-  // closure has to do the work.
   const VoxelShape shape{uniform_coordinates(0, 1, 4), uniform_coordinates(0, 1, 4), uniform_coordinates(0, 1, 4),
                          [](int, int, int) { return true; }};
   const SurfaceMesh s = voxel_surface(shape);
-  FrontOptions options;
-  options.max_candidates_checked = 1;
-  options.search_radius_growths = 0;
-  options.max_deferrals = 0;
-  options.search_radius_factor = 0.5;
   StageReport report;
-  const FrontResult r = run_simple(s, voxel_seeds(shape), 0.25, &report, options);
+  const FrontResult r = run_simple(s, voxel_seeds(shape), 0.25, &report, starved_front());
   const CheckedMesh check = check_front_output(r, s);
   INFO(check.problems);
   REQUIRE(check.valid);
@@ -100,11 +104,7 @@ TEST_CASE("run_front: a star cavity whose fan fails the exact checks gives its f
   const VoxelShape shape{uniform_coordinates(0, 3, 3), uniform_coordinates(0, 3, 3), uniform_coordinates(0, 3, 3),
                          [](int i, int j, int k) { return !(i == 1 && j == 1 && k == 1); }};
   const SurfaceMesh s = voxel_surface(shape);
-  FrontOptions options;
-  options.max_candidates_checked = 1;
-  options.search_radius_growths = 0;
-  options.search_radius_factor = 0.5;
-  options.max_deferrals = 0;
+  FrontOptions options = starved_front();
   options.gap_regeneration_attempts = 0;
   StageReport report;
   const FrontResult r = run_simple(s, {}, 1.0, &report, options);
