@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 namespace tetfront::coastal {
 namespace {
 
@@ -188,8 +190,8 @@ double water_depth(const Bathymetry& bathymetry, double x, double y, double free
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& bathymetry,
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report) {
-  if (!(options.min_depth > 0.0) || !(options.vertical_scale > 0.0))
-    throw std::invalid_argument("build_coastal_surface: min_depth and vertical_scale must be > 0");
+  require_option(options.min_depth > 0.0, "coastal", "min_depth", options.min_depth, "(0, inf)");
+  require_option(options.vertical_scale > 0.0, "coastal", "vertical_scale", options.vertical_scale, "(0, inf)");
   SurfaceMesh surface;
   SurfaceTags tags(plan.tag_names, options);
   const std::size_t n = plan.points.size();

@@ -32,6 +32,13 @@ InputError::InputError(InputLocation where, std::string message, std::string hin
       message_(std::move(message)),
       hint_(std::move(hint)) {}
 
+void require_option(bool ok, const char* stage, const char* option, double value, const char* range) {
+  if (ok) return;
+  throw InternalError(fmt::format("{}: option {} = {} is out of {}; the deck checks every option it sets, so this is a "
+                                  "bug in tetfront: please send the deck",
+                                  stage, option, value, range));
+}
+
 void assertion_failed(const char* stage, const char* condition, const char* file, int line, const std::string& ids) {
   throw InternalError(fmt::format("{}: internal error: invariant `{}` broken ({}:{}){}{}; this is a bug in tetfront, "
                                   "please send the deck and its input files",

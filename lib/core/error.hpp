@@ -69,6 +69,11 @@ class InternalError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+// Throws InternalError unless `ok`: a stage option (or a value derived from checked input) is
+// out of its range, which the deck's checks should have made impossible. The message names the
+// stage, the option, its value and its range: "sizing: option power = 9 is out of [1, 8]".
+void require_option(bool ok, const char* stage, const char* option, double value, const char* range);
+
 // Formats "file:line:col" (as much of it as is known) for messages.
 std::string format_location(const InputLocation& where);
 

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "core/error.hpp"
 #include "coastal/build_coastal.hpp"
 #include "geom/predicates.hpp"
 #include "surface/check.hpp"
@@ -115,10 +116,10 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
                           Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,
                           const SeabedRemeshOptions& options, StageReport& report, SeabedRemeshFigures* figures) {
   const double scale = options.vertical_scale;
-  if (!is_power_of_two(scale))
-    throw std::invalid_argument(fmt::format("remesh_seabed: vertical_scale {} is not a power of two", scale));
-  if (first_facet + facet_count > surface.size())
-    throw std::invalid_argument("remesh_seabed: the seabed facets run past the end of the surface");
+  require_option(is_power_of_two(scale), "surface", "remesh_seabed vertical_scale", scale,
+                 "the powers of two (exact_vertical_scale)");
+  require_option(first_facet + facet_count <= surface.size(), "surface", "remesh_seabed last seabed facet",
+                 static_cast<double>(first_facet + facet_count), "[0, facets of the surface]");
   SeabedRemeshFigures local;
   SeabedRemeshFigures& f = figures ? *figures : local;
   f = SeabedRemeshFigures{};

@@ -91,7 +91,7 @@ struct SeabedRemeshFigures {
 // facet and node unchanged; the output order is the remesher's (kept facets in their order).
 // Figures go to `report` with the prefix "seabed_remesh_". When the remeshed surface crosses
 // itself with both fold guards (exact test), the input surface is returned unchanged, with a warning
-// (figure seabed_remesh_kept_plan). Throws std::invalid_argument when vertical_scale is not a
+// (figure seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
 // power of two or the facet range is out of the surface, InputError for bad remesher options.
 SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,
                           Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "seed/column_inside.hpp"
 #include "seed/facet_grid.hpp"
 #include "seed/point_grid.hpp"
@@ -23,14 +24,15 @@ double seconds_since(Clock::time_point start) {
 }
 
 void check_options(const SeedOptions& o) {
-  if (!(o.interval >= 0.0 && std::isfinite(o.interval))) throw std::invalid_argument("seed: interval must be >= 0");
-  if (!(o.jitter_fraction >= 0.0 && o.jitter_fraction <= 0.4))
-    throw std::invalid_argument("seed: jitter_fraction must be in [0, 0.4]");
-  if (!(o.exclusion_fraction > 0.0 && o.exclusion_fraction <= 2.0))
-    throw std::invalid_argument("seed: exclusion_fraction must be in (0, 2]");
-  if (!(o.boundary_clearance >= 0.0 && o.boundary_clearance <= 2.0))
-    throw std::invalid_argument("seed: boundary_clearance must be in [0, 2]");
-  if (!(o.max_interrogation_points >= 1.0)) throw std::invalid_argument("seed: max_interrogation_points must be >= 1");
+  require_option(o.interval >= 0.0 && std::isfinite(o.interval), "seed", "interval", o.interval, "[0, inf)");
+  require_option(o.jitter_fraction >= 0.0 && o.jitter_fraction <= 0.4, "seed", "jitter_fraction", o.jitter_fraction,
+                 "[0, 0.4]");
+  require_option(o.exclusion_fraction > 0.0 && o.exclusion_fraction <= 2.0, "seed", "exclusion_fraction",
+                 o.exclusion_fraction, "(0, 2]");
+  require_option(o.boundary_clearance >= 0.0 && o.boundary_clearance <= 2.0, "seed", "boundary_clearance",
+                 o.boundary_clearance, "[0, 2]");
+  require_option(o.max_interrogation_points >= 1.0, "seed", "max_interrogation_points", o.max_interrogation_points,
+                 "[1, inf)");
 }
 
 // The interrogation lattice: n[a] points per axis at origin[a] + i delta, centred in the box.

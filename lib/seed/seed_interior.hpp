@@ -63,7 +63,7 @@ struct SeedResult {
 };
 
 // `surface` must be closed (every edge shared by an even number of facets); its orientation
-// is not used. Throws std::invalid_argument on options out of range. Adds the "seed" figures
+// is not used. Throws InternalError (core/error.hpp) on options out of range. Adds the "seed" figures
 // (counts, spacing and ratio statistics, time per pass) to `report`.
 SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, const SeedOptions& options,
                          StageReport& report);

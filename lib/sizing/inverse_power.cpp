@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "geom/predicates.hpp"
 
 namespace tetfront {
@@ -180,20 +183,21 @@ NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std
 InversePowerInterpolator::InversePowerInterpolator(std::vector<SpacingNode> nodes,
                                                    InversePowerOptions options)
     : options_(options) {
-  if (nodes.empty()) throw std::invalid_argument("inverse-power interpolation: no spacing nodes");
-  if (options.power < 1 || options.power > 8)
-    throw std::invalid_argument("inverse-power interpolation: power m must be in [1, 8]");
-  if (options.points < 1 || options.points > 64)
-    throw std::invalid_argument("inverse-power interpolation: points n must be in [1, 64]");
-  if (options.search_budget < 16 || options.search_budget > (1 << 30))
-    throw std::invalid_argument("inverse-power interpolation: search_budget must be in [16, 2^30]");
+  require_option(!nodes.empty(), "sizing", "spacing node count", 0.0, "[1, inf)");
+  require_option(options.power >= 1 && options.power <= 8, "sizing", "interpolation power", options.power, "[1, 8]");
+  require_option(options.points >= 1 && options.points <= 64, "sizing", "interpolation points", options.points, "[1, 64]");
+  require_option(options.search_budget >= 16 && options.search_budget <= (1 << 30), "sizing",
+                 "interpolation search_budget", options.search_budget, "[16, 2^30]");
   positions_.reserve(nodes.size());
   spacing_.reserve(nodes.size());
   min_spacing_ = HUGE_VAL;
   max_spacing_ = 0.0;
   for (const SpacingNode& node : nodes) {
     if (!(std::isfinite(node.spacing) && node.spacing > 0.0))
-      throw std::invalid_argument("inverse-power interpolation: spacing must be finite and > 0");
+      throw InternalError(fmt::format("sizing: the spacing node at ({:.9g}, {:.9g}, {:.9g}) has spacing {}, not finite "
+                                      "and > 0; the surface checks and the deck's should have made this impossible, "
+                                      "so this is a bug in tetfront: please send the deck",
+                                      node.position.x, node.position.y, node.position.z, node.spacing));
     positions_.push_back(node.position);
     spacing_.push_back(node.spacing);
     bounds_.add(node.position);

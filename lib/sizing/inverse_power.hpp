@@ -81,7 +81,7 @@ NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree,
 
 class InversePowerInterpolator {
  public:
-  // Throws std::invalid_argument when `nodes` is empty, a spacing is not finite and > 0, or an
+  // Throws InternalError (core/error.hpp) when `nodes` is empty, a spacing is not finite and > 0, or an
   // option is out of range.
   InversePowerInterpolator(std::vector<SpacingNode> nodes, InversePowerOptions options);
 

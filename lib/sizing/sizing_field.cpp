@@ -9,13 +9,14 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
+
 namespace tetfront {
 
 namespace {
 
 void check_positive(double value, const char* what) {
-  if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument(fmt::format("sizing: {} must be finite and > 0, got {}", what, value));
+  require_option(std::isfinite(value) && value > 0.0, "sizing", what, value, "(0, inf)");
 }
 
 double median_spacing(const std::vector<SpacingNode>& nodes) {
@@ -118,24 +119,25 @@ SizingField SizingField::from_nodes(std::vector<SpacingNode> nodes, std::span<co
 SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const SpacingNode> growth_sources,
                               std::span<const RefinementRegion> regions, const SizingOptions& options,
                               StageReport& report) {
-  if (options.min_spacing < 0.0 || options.max_spacing < 0.0 ||
-      (options.max_spacing > 0.0 && options.min_spacing > options.max_spacing))
-    throw std::invalid_argument("sizing: clamps must satisfy 0 <= min_spacing <= max_spacing");
-  if (options.coarse_interval < 0.0 || !std::isfinite(options.coarse_interval))
-    throw std::invalid_argument("sizing: coarse_interval must be >= 0");
-  if (options.max_lattice_points < 8) throw std::invalid_argument("sizing: max_lattice_points must be >= 8");
-  if (!(options.clustering_growth >= 0.0 && options.clustering_growth <= 10.0))
-    throw std::invalid_argument("sizing: clustering_growth must be in [0, 10]");
+  require_option(options.min_spacing >= 0.0, "sizing", "min_spacing", options.min_spacing, "[0, max_spacing]");
+  require_option(options.max_spacing >= 0.0 && (options.max_spacing == 0.0 || options.min_spacing <= options.max_spacing),
+                 "sizing", "max_spacing", options.max_spacing, "0 (none) or [min_spacing, inf)");
+  require_option(options.coarse_interval >= 0.0 && std::isfinite(options.coarse_interval), "sizing", "coarse_interval",
+                 options.coarse_interval, "[0, inf)");
+  require_option(options.max_lattice_points >= 8, "sizing", "max_lattice_points",
+                 static_cast<double>(options.max_lattice_points), "[8, inf)");
+  require_option(options.clustering_growth >= 0.0 && options.clustering_growth <= 10.0, "sizing", "clustering_growth",
+                 options.clustering_growth, "[0, 10]");
   const double growth = options.clustering_growth;
   for (const RefinementRegion& r : regions) {
     check_positive(r.spacing, "refinement region spacing");
     if (r.shape == RefinementRegion::Shape::Sphere) check_positive(r.radius, "refinement sphere radius");
   }
-  if (options.lattice_search_budget < 16 || options.lattice_search_budget > (1 << 30))
-    throw std::invalid_argument("sizing: lattice_search_budget must be in [16, 2^30]");
-  if (!(options.uniform_ratio >= 1.0)) throw std::invalid_argument("sizing: uniform_ratio must be >= 1");
-  if (options.cluster_half_cells < 1 || options.cluster_half_cells > 32)
-    throw std::invalid_argument("sizing: cluster_half_cells must be in [1, 32]");
+  require_option(options.lattice_search_budget >= 16 && options.lattice_search_budget <= (1 << 30), "sizing",
+                 "lattice_search_budget", options.lattice_search_budget, "[16, 2^30]");
+  require_option(options.uniform_ratio >= 1.0, "sizing", "uniform_ratio", options.uniform_ratio, "[1, inf)");
+  require_option(options.cluster_half_cells >= 1 && options.cluster_half_cells <= 32, "sizing", "cluster_half_cells",
+                 options.cluster_half_cells, "[1, 32]");
   const auto start = std::chrono::steady_clock::now();
   const double median = median_spacing(nodes);
   const InversePowerInterpolator interpolator(std::move(nodes), options.interpolation);

@@ -111,12 +111,12 @@ struct SizingStats {
 
 class SizingField {
  public:
-  // The same spacing everywhere. Throws std::invalid_argument unless spacing is finite, > 0.
+  // The same spacing everywhere. Throws InternalError (core/error.hpp) unless spacing is finite, > 0.
   static SizingField uniform(double spacing);
 
   // The field of the paper: surface nodes (surface_spacing_nodes) plus clustering nodes
   // (phantom; their spacing from the deck, or courant_spacing()), then the regions and the
-  // clamps. Throws std::invalid_argument on a non-positive spacing or an option out of range.
+  // clamps. Throws InternalError (core/error.hpp) on a non-positive spacing or an option out of range.
   // Adds the "size" figures to `report`.
   static SizingField build(const SurfaceMesh& surface, std::span<const SpacingNode> clustering,
                            std::span<const RefinementRegion> regions, const SizingOptions& options,

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 namespace tetfront {
 namespace {
 
@@ -14,12 +16,12 @@ bool positive_finite(double v) { return v > 0.0 && std::isfinite(v); }
 
 void limit_gradation(std::vector<double>& values, std::size_t nx, std::size_t ny, double dx, double dy,
                      double growth_per_length) {
-  if (nx == 0 || ny == 0 || values.size() != nx * ny)
-    throw std::invalid_argument("limit_gradation: values must hold nx x ny >= 1 entries");
-  if (!positive_finite(dx) || !positive_finite(dy))
-    throw std::invalid_argument("limit_gradation: dx and dy must be > 0 and finite");
-  if (!(growth_per_length >= 0.0) || !std::isfinite(growth_per_length))
-    throw std::invalid_argument("limit_gradation: the growth per length must be >= 0 and finite");
+  require_option(nx > 0 && ny > 0 && values.size() == nx * ny, "sizing", "limit_gradation value count",
+                 static_cast<double>(values.size()), "nx x ny >= 1");
+  require_option(positive_finite(dx), "sizing", "limit_gradation dx", dx, "(0, inf)");
+  require_option(positive_finite(dy), "sizing", "limit_gradation dy", dy, "(0, inf)");
+  require_option(growth_per_length >= 0.0 && std::isfinite(growth_per_length), "sizing",
+                 "limit_gradation growth per length", growth_per_length, "[0, inf)");
   // The largest rise allowed over one move along x, along y and along a diagonal.
   const double step_x = growth_per_length * dx;
   const double step_y = growth_per_length * dy;
@@ -56,12 +58,13 @@ void limit_gradation(std::vector<double>& values, std::size_t nx, std::size_t ny
 SpacingCap::SpacingCap(double x0, double y0, double dx, double dy, std::size_t nx, std::size_t ny,
                        std::vector<double> values)
     : x0_(x0), y0_(y0), dx_(dx), dy_(dy), nx_(nx), ny_(ny), values_(std::move(values)) {
-  if (nx_ == 0 || ny_ == 0 || values_.size() != nx_ * ny_)
-    throw std::invalid_argument("SpacingCap: values must hold nx x ny >= 1 entries");
-  if (!positive_finite(dx_) || !positive_finite(dy_) || !std::isfinite(x0_) || !std::isfinite(y0_))
-    throw std::invalid_argument("SpacingCap: the origin must be finite and dx, dy > 0 and finite");
-  if (!std::all_of(values_.begin(), values_.end(), positive_finite))
-    throw std::invalid_argument("SpacingCap: every value must be > 0 and finite");
+  require_option(nx_ > 0 && ny_ > 0 && values_.size() == nx_ * ny_, "sizing", "spacing cap value count",
+                 static_cast<double>(values_.size()), "nx x ny >= 1");
+  require_option(positive_finite(dx_), "sizing", "spacing cap dx", dx_, "(0, inf)");
+  require_option(positive_finite(dy_), "sizing", "spacing cap dy", dy_, "(0, inf)");
+  require_option(std::isfinite(x0_) && std::isfinite(y0_), "sizing", "spacing cap origin x", x0_, "finite x and y");
+  for (std::size_t k = 0; k < values_.size(); ++k)
+    require_option(positive_finite(values_[k]), "sizing", "spacing cap value", values_[k], "(0, inf)");
 }
 
 double SpacingCap::at(double x, double y) const {

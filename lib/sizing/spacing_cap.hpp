@@ -35,7 +35,7 @@ namespace tetfront {
 class SpacingCap {
  public:
   SpacingCap() = default;
-  // Throws std::invalid_argument unless nx, ny >= 1, dx, dy > 0 and finite, values.size() ==
+  // Throws InternalError (core/error.hpp) unless nx, ny >= 1, dx, dy > 0 and finite, values.size() ==
   // nx ny, and every value is > 0 and finite.
   SpacingCap(double x0, double y0, double dx, double dy, std::size_t nx, std::size_t ny, std::vector<double> values);
 
@@ -68,7 +68,7 @@ class SpacingCap {
 // The gradation limit of the header on a raster of nx x ny values (row-major, values[j nx + i])
 // with intervals dx, dy (> 0). growth_per_length: g >= 0 and finite (a spacing growth ratio r
 // between points one spacing apart is g = r - 1). Two passes, O(nx ny), no allocation.
-// Throws std::invalid_argument on bad sizes or g.
+// Throws InternalError (core/error.hpp) on bad sizes or g.
 void limit_gradation(std::vector<double>& values, std::size_t nx, std::size_t ny, double dx, double dy,
                             double growth_per_length);
 

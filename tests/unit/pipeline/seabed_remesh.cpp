@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "coastal/build_coastal.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/seabed_remesh.hpp"
@@ -175,9 +176,9 @@ TEST_CASE("remesh_seabed: its preconditions", "[pipeline][coastal][seabed]") {
   const SurfaceSpacing spacing = [](const Vec3&) { return 50.0; };
   CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, 0, 1, coastal::kBottomTag, *off.domain.bathymetry,
                                         spacing, options, report),
-                  std::invalid_argument);
+                  InternalError);
   options.vertical_scale = 8.0;
   CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, off.domain.surface.size(), 1, coastal::kBottomTag,
                                         *off.domain.bathymetry, spacing, options, report),
-                  std::invalid_argument);
+                  InternalError);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "seed/column_inside.hpp"
 #include "seed/facet_grid.hpp"
 #include "seed/seed_interior.hpp"
@@ -139,10 +140,13 @@ TEST_CASE("seed_interior: bad options and empty input", "[seed]") {
   StageReport report;
   SeedOptions bad;
   bad.exclusion_fraction = 0.0;
-  CHECK_THROWS_AS(seed_interior(sphere, SizingField::uniform(0.2), bad, report), std::invalid_argument);
+  CHECK_THROWS_AS(seed_interior(sphere, SizingField::uniform(0.2), bad, report), InternalError);
   bad = {};
   bad.interval = -1.0;
-  CHECK_THROWS_AS(seed_interior(sphere, SizingField::uniform(0.2), bad, report), std::invalid_argument);
+  CHECK_THROWS_AS(seed_interior(sphere, SizingField::uniform(0.2), bad, report), InternalError);
+  // The message names the stage, the option and its value and range (the CLI exits 4 with it).
+  CHECK_THROWS_WITH(seed_interior(sphere, SizingField::uniform(0.2), bad, report),
+                    Catch::Contains("seed: option interval = -1 is out of [0, inf)"));
   const SeedResult none = seed_interior(SurfaceMesh{}, SizingField::uniform(0.2), {}, report);
   CHECK(none.nodes.empty());
   CHECK(!report.notes.empty());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/error.hpp"
 #include "geom/predicates.hpp"
 #include "sizing/inverse_power.hpp"
 
@@ -218,9 +219,11 @@ TEST_CASE("PointKdTree::nearest_if: the nearest accepted point, as brute force",
 }
 
 TEST_CASE("InversePowerInterpolator: invalid input is rejected", "[sizing]") {
-  CHECK_THROWS_AS(InversePowerInterpolator({}, {}), std::invalid_argument);
-  CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 0.0}}, {}), std::invalid_argument);
+  CHECK_THROWS_AS(InversePowerInterpolator({}, {}), InternalError);
+  CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 0.0}}, {}), InternalError);
+  CHECK_THROWS_WITH(InversePowerInterpolator({{{0, 0, 0}, 0.0}}, {}),
+                    Catch::Contains("the spacing node at (0, 0, 0) has spacing 0"));
   InversePowerOptions bad;
   bad.power = 0;
-  CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 1.0}}, bad), std::invalid_argument);
+  CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 1.0}}, bad), InternalError);
 }

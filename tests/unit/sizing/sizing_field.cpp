@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "core/error.hpp"
 #include "sizing/courant.hpp"
 #include "sizing/sizing_field.hpp"
 #include "test_surfaces.hpp"
@@ -18,8 +19,8 @@ TEST_CASE("SizingField::uniform: the same spacing everywhere", "[sizing]") {
   CHECK(f.spacing_at({1e6, -3, 2}) == 0.25);
   CHECK(f.minimum() == 0.25);
   CHECK(f.maximum() == 0.25);
-  CHECK_THROWS_AS(SizingField::uniform(0.0), std::invalid_argument);
-  CHECK_THROWS_AS(SizingField::uniform(-1.0), std::invalid_argument);
+  CHECK_THROWS_AS(SizingField::uniform(0.0), InternalError);
+  CHECK_THROWS_AS(SizingField::uniform(-1.0), InternalError);
 }
 
 TEST_CASE("surface_spacing_nodes: mean length of the incident edges, each edge once", "[sizing]") {
@@ -136,7 +137,7 @@ TEST_CASE("SizingField::build: clustering_growth keeps a clustering node in char
   CHECK(graded.spacing_at(near) < 1.25 * target);
   SizingOptions bad;
   bad.clustering_growth = -1.0;
-  CHECK_THROWS_AS(SizingField::build(basin, clustering, {}, bad, report), std::invalid_argument);
+  CHECK_THROWS_AS(SizingField::build(basin, clustering, {}, bad, report), InternalError);
 }
 
 TEST_CASE("SizingField::build: a clustering node far finer than the lattice keeps its spacing and grading",
@@ -208,8 +209,8 @@ TEST_CASE("SizingField::build: a nearly uniform field uses the n nearest on the 
   CHECK(full.stats().fallbacks < full.stats().lattice_points);
   SizingOptions bad;
   bad.uniform_ratio = 0.5;
-  CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), std::invalid_argument);
+  CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), InternalError);
   bad = {};
   bad.lattice_search_budget = 4;
-  CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), std::invalid_argument);
+  CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), InternalError);
 }

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/error.hpp"
 #include "sizing/spacing_cap.hpp"
 
 using namespace tetfront;
@@ -146,10 +147,10 @@ TEST_CASE("SpacingCap: bilinear between raster points, clamped outside, checked 
   const SpacingCap single(0.0, 0.0, 1.0, 1.0, 1, 1, {7.0});
   CHECK(single.at(3.0, -4.0) == 7.0);
 
-  CHECK_THROWS_AS(SpacingCap(0.0, 0.0, 1.0, 1.0, 2, 2, {1.0, 2.0, 3.0}), std::invalid_argument);
-  CHECK_THROWS_AS(SpacingCap(0.0, 0.0, 1.0, 1.0, 2, 1, {1.0, 0.0}), std::invalid_argument);
-  CHECK_THROWS_AS(SpacingCap(0.0, 0.0, 0.0, 1.0, 1, 1, {1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(SpacingCap(0.0, 0.0, 1.0, 1.0, 2, 2, {1.0, 2.0, 3.0}), InternalError);
+  CHECK_THROWS_AS(SpacingCap(0.0, 0.0, 1.0, 1.0, 2, 1, {1.0, 0.0}), InternalError);
+  CHECK_THROWS_AS(SpacingCap(0.0, 0.0, 0.0, 1.0, 1, 1, {1.0}), InternalError);
   std::vector<double> v{1.0, 2.0};
-  CHECK_THROWS_AS(limit_gradation(v, 2, 1, 1.0, 1.0, -0.1), std::invalid_argument);
-  CHECK_THROWS_AS(limit_gradation(v, 3, 1, 1.0, 1.0, 0.1), std::invalid_argument);
+  CHECK_THROWS_AS(limit_gradation(v, 2, 1, 1.0, 1.0, -0.1), InternalError);
+  CHECK_THROWS_AS(limit_gradation(v, 3, 1, 1.0, 1.0, 0.1), InternalError);
 }
