@@ -1,37 +1,38 @@
 // Stage `front`: tetrahedrization of a closed, outward-oriented surface and a set of interior
-// nodes by the point-based advancing front of Chan & Anastasiou (section 4 of the paper), with
-// guaranteed closure by local regeneration and, as the last resort, Steiner points.
+// nodes by an advancing front (Chan & Anastasiou, section 4 of the paper) whose fourth point is
+// the Delaunay choice, with closure by local regeneration and, as the last resort, Steiner
+// points.
 //
 // Algorithm (details in the detail/ headers):
 //   1. The front starts as the input facets, each oriented so that the tetrahedron to build lies
 //      on its inner side: for a face (c1, c2, c3) whose right-hand normal points out of the
-//      material, the fourth point P must satisfy orient3d(c1, c2, c3, P) == Negative (the
-//      paper's C1C3 x C1C2 . C1P > 0).
-//   2. Faces are taken smallest area first (heap of (deferrals, area, id), lazy deletion).
-//      Candidates P are the front nodes and unused interior nodes within a ball around the
-//      face's ideal apex (uniform point grid). They are ranked by gamma = rho0 rho1 rho2 rho3
-//      (detail/shape.hpp) computed in floating point, then checked for validity in that order
-//      with exact predicates only: P strictly on the inner side, no node in the closed tet, no
-//      non-conforming contact of its new faces with nearby front faces (uniform face grid).
-//      The first valid candidate is the best valid one.
-//   3. A face whose best gamma is under `defer_gamma`, or that has no valid candidate, is
-//      re-queued behind all fresh faces, at most `max_deferrals` times.
-//   4. The front is updated by the paper's four rules through a hash table keyed by the sorted
+//      material, the fourth point P must satisfy orient3d(c1, c2, c3, P) == Negative.
+//   2. Faces are taken block by block (8 x 8 x 8 cells of the grid, blocks in Morton order),
+//      within a block by size class (area in octaves, smaller first), then creation order;
+//      deferred faces wait behind every fresh one (detail/front_state.hpp).
+//   3. Candidates P are the front nodes and unused interior nodes in a ball of radius
+//      search_radius_factor x max(e, h) (e the face's mean edge, h the spacing at its centroid)
+//      centred 0.2 L inside the face, L = (e + h) / 2. The pick is the Delaunay one (no other
+//      node in its sphere through the face, exact insphere); the ball is widened until it holds
+//      that sphere, so the choice is Delaunay among all nodes. Picks get the exact validity
+//      checks in turn (P strictly on the inner side, no node in the closed tet, no
+//      non-conforming contact with nearby front faces), at most max_candidates_checked per
+//      ball; the first valid one is taken (detail/advance.hpp).
+//   4. Its quality gamma = rho0 rho1 rho2 rho3 (detail/shape.hpp) decides deferral: below
+//      defer_gamma (halved per deferral) the face is re-queued, at most max_deferrals times;
+//      a face without a valid candidate after them is parked for closure.
+//   5. The front is updated by the paper's four rules through a hash table keyed by the sorted
 //      vertex triple: a new face that is already on the front (opposite orientation) closes it.
-//   5. Faces that still cannot advance form gaps: tets with a vertex inside a ball around the
-//      gap are dug out and the cavity is re-advanced, then a Steiner point fans the gap's
-//      pocket (star-shaped as it stands, or made so by taking in the tets behind the faces the
-//      point does not see). Digs are capped in radius (max_cavity_radius_factor x the local
-//      length) and in total (regeneration_budget), so closure's cost is bounded; a gap left
-//      comes back Unclosed. See detail/closure.hpp, also for why gaps appear.
+//   6. Parked faces form gaps: tets near a gap are dug out and re-advanced, then Steiner points
+//      fan the gap's pocket (whole, grown to a star-shaped cavity, or in part). Digs are capped
+//      in radius and in total (regeneration_budget), so closure's cost is bounded; a gap left
+//      comes back Unclosed (detail/closure.hpp).
 //
-// Cost: O(n) expected for n tets on a mesh whose interior nodes follow the spacing. Measured
-// (2-core VM, one thread, tests/perf/front_bench): ~150k tets/s on the corpus sphere (204k
-// tets), within ~10% of that at 1.6M tets. Memory: flat arrays with 32-bit ids, face slots
-// reused, so ~56-66 bytes per tet while running (the report figure `bytes_per_tet`; the tets
-// themselves are 20 of them). Limits: the uniform grids use one cell size, so a spacing
-// varying by more than ~100x over the domain costs time (not correctness); interior nodes are
-// never moved (the paper's perturbation is replaced by Steiner points).
+// Cost: O(n) expected for n tets on a mesh whose interior nodes follow the spacing; memory flat
+// arrays with 32-bit ids, face slots reused (figure bytes_per_tet). Measurements: docs/front.md.
+// Limits: the grids use one cell size, so a spacing varying by more than ~100x over the domain
+// costs time (not correctness); interior nodes are never moved (Steiner points instead of the
+// paper's perturbation).
 #pragma once
 
 #include <cstddef>
@@ -50,19 +51,18 @@ using SpacingFn = std::function<double(const Vec3&)>;
 
 struct FrontOptions {
   // Radius of the first candidate ball around the point where a regular tet on the face would
-  // have its circumcentre (0.2 L inside the face's centroid), as a multiple of the face's
-  // reference length L = max(mean edge, spacing at its centroid). Unit: 1. Default 1.0, range
-  // [0.5, 10]. The ball is widened to hold the sphere of the chosen tet, so that the choice is
-  // the Delaunay one among all nodes, not only among those gathered: this sets speed, not the
-  // result (up to the cap below). 1.0 measured fastest (0.8: 1.58 gathers per face, 1.0: 1.11;
-  // run_front on a 88k-tet icosphere: 0.8 2.56 G instructions, 0.9 2.35, 1.0 2.30, 1.1 2.43).
+  // have its circumcentre (0.2 L inside the face's centroid, L = (mean edge + spacing) / 2), as
+  // a multiple of max(mean edge, spacing at the centroid). Unit: 1. Default 1.0 (measured
+  // fastest, docs/front.md), range [0.5, 10]. The ball is widened to hold the sphere of the
+  // chosen tet, so that the choice is the Delaunay one among all nodes: this sets speed, not
+  // the result (up to the cap below).
   double search_radius_factor = 1.0;
   // The ball may grow to search_radius_factor * 2^search_radius_growths * L, for the Delaunay
   // test above and for a face with no valid candidate before it is deferred. Default 3, range
   // [0, 6].
   int search_radius_growths = 3;
-  // At most this many candidates (best gamma first) get the exact validity checks per ball.
-  // Default 64, range [1, 4096].
+  // At most this many candidates (Delaunay choice first, then the next Delaunay choice among
+  // those left) get the exact validity checks per ball. Default 64, range [1, 4096].
   int max_candidates_checked = 64;
   // A face whose best valid gamma is below this is deferred (tried again later, when the
   // front around it has moved); the threshold halves with each deferral of the face. gamma is
@@ -82,13 +82,13 @@ struct FrontOptions {
   int steiner_attempts = 6;
   // Cap of the cavity ball radius of every dig, as a multiple of the spacing h at the gap
   // (the first ball, which must hold the gap face, may exceed it). Unit: 1. Default 4, range
-  // [1, 64].
-  // Digs never grow past it: the re-advance of a bigger ball does the same Delaunay work again.
+  // [1, 64]. Digs never grow past it: the re-advance of a bigger ball does the same Delaunay
+  // work again.
   double max_cavity_radius_factor = 4.0;
   // Budget of the whole closure: at most max(4096, this x the tets of the ordinary front)
   // tets are dug out over all gaps. Past it no more digging; the gaps left get a Steiner point
   // in their pocket as it stands, or are returned Unclosed. Unit: 1. Default 0.25, range
-  // [0, 10]. Bounds closure's cost to about that many re-advanced tets (~8 us each).
+  // [0, 10]. Bounds closure's cost to about that many re-advanced tets.
   double regeneration_budget = 0.25;
   // Allow Steiner points at all; without them a gap that regeneration cannot close is
   // returned as Unclosed. Default true.

@@ -11,9 +11,13 @@
 // fails only when the true value is within about k ulps of P of zero (nearly or exactly
 // degenerate input).
 //
-// Exact path: the determinant of the exact coordinate differences (each one a two-component
-// expansion) as a full expansion (detail/expansion.hpp), non-adaptive. It is out of line and
-// marked cold so that the filtered path inlines into the caller-facing function.
+// Exact path, when the filter fails: adaptive, as Shewchuk's orient3dadapt / insphereadapt.
+// Stage B evaluates the determinant of the rounded differences exactly (expansions,
+// detail/expansion.hpp) and settles the sign when it clears its bound (always when the
+// differences were exact); stage C adds the first-order effect of the differences' roundoff;
+// stage D is the full exact evaluation on the exact differences (each a two-component
+// expansion). orient2d_projected goes straight to the exact evaluation. The exact path is out
+// of line and marked cold so that the filtered path inlines into the caller-facing function.
 //
 // Limits: finite inputs whose products neither overflow nor underflow (see predicates.hpp).
 // Compiled with -ffp-contract=off: a fused multiply-add would invalidate the bounds.

@@ -16,8 +16,7 @@ namespace {
 // checks would cost O(pocket^2)).
 constexpr std::size_t kMaxPocket = 4096;
 // Rounds of partial fans and grown cavities per gap (each adds a Steiner point and at least
-// one tet, or takes tets out within the dig budget). 64 left jagged slabs 8 and 48 unclosed
-// with budget to spare; at 160 they close, in 1.2 and 2.2 s.
+// one tet, or takes tets out within the dig budget); docs/front.md says why 160.
 constexpr int kMaxPartialFans = 160;
 
 }  // namespace

@@ -1,82 +1,42 @@
-// Closure of unclosurable gaps (paper section 4.1, made robust and bounded).
+// Closure of the gaps the ordinary front leaves (paper section 4.1, made robust and bounded).
 //
-// When the queue is empty, every face still on the front is "parked": it found no valid
-// fourth point after all its deferrals. Gaps are taken one at a time, oldest face first; the
-// gap's reference length is h = the spacing at the face (its mean edge if there is none):
-//   1. Regeneration: dig out every tet with a vertex within a ball around the gap (centre:
-//      the face's centroid; radius: cavity_growth_factor x the distance to its farthest
-//      vertex, at least h). The input facets are never removed: a dug tet's surface face
-//      simply goes back on the front. The cavity is re-advanced by the ordinary front; if
-//      faces near the gap are parked again, the ball grows by cavity_growth_factor and we
-//      retry, up to gap_regeneration_attempts times. A re-advance that parks as many faces
-//      near the gap as before is futile and stops the regeneration at once: the apex choice
-//      is the (constrained) Delaunay one, which does not depend on the order the faces come
-//      in, so the same cavity comes back with the same gap, and a bigger ball only repeats
-//      more of the same work (that is what made closure run for minutes, see below).
-//   2. Steiner point, first in the pocket as it stands (the edge-connected component of the
-//      front around the gap, no dig), then after digs of growing balls. A point P that
-//      strictly sees every face of a closed pocket from inside (orient3d Negative for all,
-//      exact) makes the pocket star-shaped, so the fan of tets (face, P) fills it exactly. P
-//      is tried at the vertex centroid, the area-weighted centroid, a relaxation towards the
-//      kernel (project onto each violated half-space, with a shrinking margin), and face
-//      centroids pushed inward. Every fan tet is also given the ordinary exact checks (which
-//      catches a pocket holding another shell). P is strictly inside the domain, so never on
-//      the boundary.
-//   3. Partial fans: a pocket that no single point sees whole (input facets bound it, so no
-//      dig can make it star-shaped) gets a Steiner point that strictly sees as many of its
-//      faces as possible (tried at the vertex centroid, its relaxations towards the kernel and
-//      points 0.5 and 0.2 of an edge inside each face); the tets (face, P) that pass the
-//      ordinary exact checks, one after another against the front as it grows, are made, and
-//      the ordinary front re-advances the rest with P as a candidate. Up to 160 rounds a gap
-//      (with step 4's; it was 64).
-//      On 60 jagged slabs (the unit test's, seeds 1-60) this took closure from 36 to 47
-//      closed, each in under 2 s.
-//   4. Grown cavities, when a partial fan finds no valid tet. Measured on the 13 slabs left:
-//      the last pockets had 10-54 faces, only 0-4 of them input facets, and an empty kernel
-//      (the Chebyshev LP's depth -1 to -24; one pocket of 10 faces had a kernel 0.05 deep that
-//      the relaxation missed); the tries' fan tets were rejected ~45% wrong side, ~45%
-//      intersection, ~10% node inside. They are not locked by input facets, so P is put at
-//      the Chebyshev centre of the pocket's planes (a 4-unknown simplex: the point deepest in
-//      the kernel, or least outside it), moved into the kernel of its input facets, and a few
-//      points inside the faces nearest it; the tets behind the faces P does not strictly see
-//      are taken in (a face of a tet already taken in looks past that tet: without this the
-//      growth stopped at its second layer), up to 512 tets within the budget, and a tet that
-//      touches another closed pocket takes that pocket in. Once P sees every face the cavity
-//      is star-shaped around P (so P is strictly inside the domain) and is fanned after the
-//      exact checks; a fan that fails them leaves the cavity to the ordinary front. When
-//      every P's growth meets an input facet P does not see (the jagged seabed's facets near
-//      a pocket often have no common kernel, so no single point can do), the first three
-//      tries grow again keeping such facets in the cavity's boundary, and the cavity is fanned
-//      in part: the faces P strictly sees get their tets if they pass the exact checks one
-//      after another, the rest goes back to the ordinary front with P as a candidate. The
-//      partial fans then go on (each round adds tets or takes a Steiner point back, within
-//      the 160 rounds and the dig budget). Jagged slabs: 47 -> 58 of 60 closed with 64 rounds
-//      (8 and 48 hit the round cap with budget left), 60 of 60 with 160; every mesh valid
-//      (check_front_output), Steiner points strictly inside, slowest run 2.1 s (Release),
-//      up to ~3900 tets dug out in all (the budget: 4096).
-//   5. Otherwise the gap is left and reported as an UnclosedRegion (the pipeline names it in
-//      a MeshingError).
+// When the queue is empty, every face still on the front is parked: it found no valid fourth
+// point after all its deferrals. Gaps are taken one at a time, oldest parked face first (the
+// seed); h = the spacing at the seed (its mean edge if there is none). close_gap tries, in turn:
+//   1. Regeneration, up to gap_regeneration_attempts times: dig out every tet with a vertex
+//      strictly within a ball around the seed (radius cavity_growth_factor x the seed's
+//      circumradius, at least h; input facets are never removed), give the parked faces near
+//      it back to the queue and re-advance. Done when no face is parked near the gap; else a
+//      Steiner point in the gap's pocket (step 2's fill) is tried. The ball then grows by
+//      cavity_growth_factor, up to max_cavity_radius_factor x h; regeneration stops early when
+//      a re-advance after the first did not at least halve the faces parked near the gap (the
+//      apex choice is the Delaunay one, so the same cavity tends to come back), or when the
+//      budget cannot pay for the dig.
+//   2. Steiner point in the pocket as it stands (the closed, edge-connected component of live
+//      faces around the gap): fill_with_steiner tries points (vertex and area centroids,
+//      relaxations towards the kernel of the face planes, points just inside faces) and fans
+//      the pocket from the first one that strictly sees every face (exact orient3d) and whose
+//      fan tets all pass the ordinary exact checks; else fill_star_cavity takes in the tets
+//      behind the faces P does not see (at most 128, no other pocket) until P sees them all,
+//      and fans that star-shaped cavity if every fan tet passes the checks. A fan that fails
+//      them leaves the cavity open, its faces given back to the queue.
+//   3. Digs of growing balls (up to steiner_attempts), each re-advanced and followed by step 2.
+//   4. Up to kMaxPartialFans rounds (closure.cpp) of partial fans: the point that strictly
+//      sees the most pocket faces gets the fan tets that pass the exact checks one after
+//      another, and the front re-advances the rest with it as a candidate. When no point makes
+//      a tet, fill_grown_cavity puts P at the Chebyshev centre of the pocket's face planes
+//      (and a few more places), grows a cavity of up to 512 tets that may take in other
+//      pockets until P sees it whole, and fans it after the exact checks (a failed fan's
+//      faces go back to the queue); when P cannot see an input facet, the cavity keeps that
+//      facet and is fanned in part.
+//   5. Otherwise the gap is reported as an UnclosedRegion (the pipeline names it in a
+//      MeshingError) and its faces are abandoned.
+// Steiner points are always strictly inside the domain (P strictly sees the faces it fans).
 // Bounds: every dig's radius is at most max_cavity_radius_factor x h, and all digs together
-// remove at most max(4096, regeneration_budget x the ordinary front's tets) tets; past the
-// budget only the no-dig Steiner fan is tried. Finding parked faces near a gap and a gap's
-// pocket are face-grid queries (no scan of all parked faces). So closure costs
-// O(tets) once (the node -> tets incidence) plus O(budget) re-advanced tets at worst.
-//
-// Why gaps appear (measured on the archipelago reproducer, 14 312 facets, z x 8, a clustering
-// node of spacing 15): after the ordinary front 74 faces are left in 5 closed pockets of
-// 10-26 faces, all within 70-200 of the clustering node and all where the depth changes fast,
-// not in the thin shore wedge and not at the grading as such: one (26 faces) at the land wall
-// y = 2980, where the seabed drops from min_depth 1.5 m to 12.2 m along 16 m of wall (wall
-// facets fanned from one vertex, edges up to 58 against a spacing of ~25), and four on the
-// channel's seabed, whose vertices 12-20 m apart differ by 6-10 m in depth, i.e. facets
-// sloping up to ~5:1 after the x8 stretch. Such a surface is far from Delaunay (facets whose
-// circumspheres hold nodes behind neighbouring facets): a constrained Delaunay
-// tetrahedrization of facets and nodes need not exist (the Schönhardt prism is the extreme
-// case), and the pocket's faces see no valid apex: of their candidates ~60% lie on the wrong
-// side and ~40% make tets that cut the front (the whole run: 67.8k intersection and 13.3k
-// node-inside rejections for 62.8k tets; the sphere: 15 and 0). 4 of the 5 pockets are
-// star-shaped as they stand. The old closure regenerated each parked face's ball, growing it
-// 1.6x up to 9 times and re-advancing it the same way each time, and never finished.
+// remove at most max(4096, regeneration_budget x the ordinary front's tets) tets. Parked faces
+// near a gap and a gap's pocket are face-grid queries. So closure costs O(tets) once (the node
+// -> tets incidence) plus O(budget) re-advanced tets at worst. Why gaps appear and what each
+// step closes (jagged slabs, the archipelago): docs/front.md.
 #pragma once
 
 #include <functional>

@@ -54,15 +54,9 @@ struct FrontFace {
 // block by block (8 x 8 x 8 grid cells, blocks in Morton order), and within a block by size
 // class (area in octaves: smaller first), then serial (older first). Deferred faces: fewer
 // deferrals first, then size class, then serial. Within a size class the front so advances
-// layer by layer (first in, first out) instead of pushing a tentacle of slightly smaller faces
-// into the interior, which is what plain smallest-area-first does on a lattice of nodes and
-// what jams an advancing front.
-// Why blocks: a global size-class FIFO sends consecutive steps all over the front, so at 10^6
-// tets and more every step missed the caches. Block by block (with the nodes in Morton
-// order), the front_bench sphere takes 8.7 s of CPU for 1.61M tets instead of 11.1 s, and
-// 5.43 us per tet against 5.34 us at 204k (flat; it was 6.9 against 6.7). The mesh is the
-// same (the chosen apex is the Delaunay one wherever it is valid), a plain FIFO per block
-// was faster still but left a jagged thin slab unclosed: size order inside the block stays.
+// layer by layer instead of pushing a tentacle of slightly smaller faces into the interior
+// (which jams an advancing front); blocks keep consecutive steps in the same part of memory
+// (docs/front.md).
 struct HeapEntry {
   std::uint32_t deferrals;
   std::int32_t size_class;

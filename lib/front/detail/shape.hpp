@@ -1,5 +1,7 @@
-// Shape measures the front ranks candidates by, in plain floating point (they order
-// candidates; validity is decided by the exact predicates elsewhere).
+// Shape measures of the front, in plain floating point: gamma of the chosen tet decides whether
+// its face is deferred (front.hpp, step 4), and the radius ratios give the report's quality
+// figures. They do not rank candidates (the Delaunay choice does, advance.hpp), and validity is
+// decided by the exact predicates elsewhere.
 //
 // rho = 3 r_in / R_circ (Liu & Joe), 1 for the regular tet. With u = b - a, v = c - a,
 // w = d - a and D = u . (v x w) = 6 V:  r_in = D / (sum of |cross products| of the four faces)
