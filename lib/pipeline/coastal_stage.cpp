@@ -13,6 +13,7 @@
 #include "coastal/shoreline.hpp"
 #include "pipeline/seabed_remesh.hpp"
 #include "pipeline/sizing_inputs.hpp"
+#include "pipeline/stage_options.hpp"
 #include "plan/arrange.hpp"
 #include "plan/mesh_plan.hpp"
 
@@ -23,11 +24,12 @@ const deck::CoastalOptions& coastal_options(const deck::Deck& deck) {
   return std::get<deck::CoastalOptions>(deck.domain.source);
 }
 
-SizingField plan_field(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale) {
-  const double z = coastal_options(deck).free_surface * vertical_scale;
-  const coastal::Box2 grid = bathymetry.box();
-  return spacing_without_surface(deck, Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, &bathymetry,
-                                 vertical_scale);
+SizingField plan_field(const deck::Deck& deck, const MeshingSpace& space) {
+  const double z = coastal_options(deck).free_surface * space.scale;
+  const coastal::Box2 grid = space.bathymetry->box();
+  // The callers' decks have sizing.default.
+  return spacing_without_surface(deck.sizing.default_spacing.value_or(0.0),
+                                 Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, space, sizing_options(deck));
 }
 
 // The smallest angle of a right triangle strip of height `height` under edges `edge` long, as
@@ -40,10 +42,11 @@ double strip_min_angle_deg(double height, double edge) {
 
 }  // namespace
 
-CoastalSpacing::CoastalSpacing(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale)
-    : bathymetry_(&bathymetry),
-      field_(plan_field(deck, bathymetry, vertical_scale)),
-      cap_(depth_spacing_cap(deck, bathymetry, vertical_scale)) {
+CoastalSpacing::CoastalSpacing(const deck::Deck& deck, const MeshingSpace& space)
+    : bathymetry_(space.bathymetry.get()),
+      field_(plan_field(deck, space)),
+      cap_(depth_spacing_cap(coastal_options(deck), deck.sizing, space)) {
+  const double vertical_scale = space.scale;
   const deck::CoastalOptions& coastal = coastal_options(deck);
   ratio_ = coastal.depth_spacing_ratio;
   scale_ = vertical_scale;
@@ -85,14 +88,15 @@ coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck) {
   return coastal::read_bathymetry(coastal.bathymetry_file, sign, coastal.soundings_cell_size);
 }
 
-SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale,
-                            StageReport& report) {
+SurfaceMesh coastal_surface(const deck::Deck& deck, const MeshingSpace& space, StageReport& report) {
   const deck::CoastalOptions& coastal = coastal_options(deck);
+  const coastal::Bathymetry& bathymetry = *space.bathymetry;
+  const double vertical_scale = space.scale;
   report.add("bathymetry_cells", static_cast<double>(bathymetry.nx * bathymetry.ny));
   report.add("bathymetry_nodata_cells", static_cast<double>(bathymetry.nodata_count()));
   // The plan's spacing: the deck's rules on the free surface (in the meshing space), depth-limited.
   const double z = coastal.free_surface * vertical_scale;
-  const CoastalSpacing sizing(deck, bathymetry, vertical_scale);
+  const CoastalSpacing sizing(deck, space);
   if (sizing.depth_limited()) {
     report.add("depth_spacing_cap_min", sizing.cap().minimum());
     report.add("depth_spacing_cap_max", sizing.cap().maximum());

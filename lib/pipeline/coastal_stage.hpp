@@ -7,6 +7,7 @@
 #include "coastal/bathymetry.hpp"
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
+#include "pipeline/meshing_space.hpp"
 #include "mesh/surface_mesh.hpp"
 #include "sizing/sizing_field.hpp"
 #include "sizing/spacing_cap.hpp"
@@ -25,7 +26,8 @@ coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck);
 // when that floor is above the depth limit at min_depth (the walls then keep thin triangles).
 class CoastalSpacing {
  public:
-  CoastalSpacing(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale);
+  // `space` holds the deck's bathymetry.
+  CoastalSpacing(const deck::Deck& deck, const MeshingSpace& space);
 
   // The spacing at p (meshing space): > 0, finite.
   double at(const Vec3& p) const;
@@ -49,7 +51,6 @@ class CoastalSpacing {
 // take h from the bathymetry) interpolated by inverse powers together with the default spacing
 // at the four corners of the bathymetry grid, then the refinement regions and the clamps, then
 // the depth limit (CoastalSpacing). The walls' layers take the same spacing.
-SurfaceMesh coastal_surface(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale,
-                            StageReport& report);
+SurfaceMesh coastal_surface(const deck::Deck& deck, const MeshingSpace& space, StageReport& report);
 
 }  // namespace tetfront::stages

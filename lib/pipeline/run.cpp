@@ -7,7 +7,9 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
+#include "pipeline/meshing_space.hpp"
 #include "pipeline/outputs.hpp"
+#include "pipeline/stage_options.hpp"
 #include "pipeline/stages.hpp"
 #include "pipeline/vertical_scale.hpp"
 #include "quality/quality_report.hpp"
@@ -87,30 +89,32 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
     spdlog::info("meshing with z stretched by {} (domain.vertical_scale {}, rounded to a power of two so that the "
                  "mapping back is exact)", scale, deck.domain.vertical_scale);
   auto in_true_z = [scale](auto stretched_value) { return stretch_z(std::move(stretched_value), 1.0 / scale); };
+  // The deck's geometry in the meshing space, once: every stage takes it from here.
+  const stages::MeshingSpace space = stages::meshing_space(deck, scale);
 
   const stages::DomainSurface domain =
-      stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, scale, r); });
+      stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, space, r); });
   const SurfaceMesh& surface = domain.surface;
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Surface, surface));
   if (stages.stop_after(Stage::Surface)) return result;
 
   const OrderedSurface ordered = stages.run(Stage::Order, [&](StageReport& r) {
-    return stages::order_stage(deck, stretched ? stretch_z(surface, scale) : surface, scale, r);
+    return stages::order_stage(deck, stretched ? stretch_z(surface, scale) : surface, space, r);
   });
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, in_true_z(ordered.mesh)));
   if (stages.stop_after(Stage::Order)) return result;
 
   const SizingField sizing =
-      stages.run(Stage::Size, [&](StageReport& r) { return stages::size_stage(deck, ordered.mesh, domain.bathymetry ? &*domain.bathymetry : nullptr, scale, r); });
+      stages.run(Stage::Size, [&](StageReport& r) { return stages::size_stage(stages::sizing_options(deck), ordered.mesh, space, r); });
   if (stages.stop_after(Stage::Size)) return result;
 
   const std::vector<Vec3> nodes =
-      stages.run(Stage::Seed, [&](StageReport& r) { return stages::seed_stage(deck, ordered.mesh, sizing, r); });
+      stages.run(Stage::Seed, [&](StageReport& r) { return stages::seed_stage(stages::seed_options(deck), ordered.mesh, sizing, r); });
   if (options.dump_stages) result.written.push_back(outputs.dump_points(Stage::Seed, nodes, sizing, scale));
   if (stages.stop_after(Stage::Seed)) return result;
 
   TetMesh mesh = stages.run(Stage::Front, [&](StageReport& r) {
-    return stages::front_stage(deck, ordered.mesh, nodes, sizing, r);
+    return stages::front_stage(stages::front_options(deck), ordered.mesh, nodes, sizing, r);
   });
   check_mesh(Stage::Front, mesh, ordered.mesh, options.check);
   if (stretched) {

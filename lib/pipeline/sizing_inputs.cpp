@@ -1,86 +1,34 @@
 #include "pipeline/sizing_inputs.hpp"
 
-#include "pipeline/stage_options.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <spdlog/spdlog.h>
-
 #include "coastal/build_coastal.hpp"
-#include "core/error.hpp"
-#include "pipeline/vertical_scale.hpp"
-#include "sizing/courant.hpp"
 
 namespace tetfront::stages {
 
 Vec3 deck_point(const deck::DeckPoint& p) { return {p[0], p[1], p[2]}; }
 
-std::vector<SpacingNode> clustering_nodes(const deck::Deck& deck, const coastal::Bathymetry* bathymetry,
-                                          double vertical_scale) {
-  std::vector<SpacingNode> nodes;
-  for (const deck::ClusterNode& node : deck.sizing.clustering) {
-    double spacing = 0.0;
-    if (const auto* given = std::get_if<double>(&node.control)) {
-      spacing = *given;
-    } else {
-      const auto& courant = std::get<deck::CourantSpec>(node.control);
-      double depth = 0.0;
-      if (courant.depth) {
-        depth = *courant.depth;
-      } else if (bathymetry) {
-        const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
-        depth = coastal::water_depth(*bathymetry, node.at[0], node.at[1], coastal.free_surface, coastal.min_depth);
-      } else {
-        throw InputError(deck.locate(node.where), "this Courant clustering node needs its depth h",
-                         "give courant.h: only a coastal domain has a bathymetry to take it from");
-      }
-      spacing = courant_spacing(courant.courant_number, courant.gravity, depth, courant.time_step_s);
-      spdlog::debug("size: Courant node at ({}, {}, {}): h = {:.6g}{}, dl = sqrt(g h) dt / C = {:.6g}", node.at[0],
-                    node.at[1], node.at[2], depth, courant.depth ? "" : " from the bathymetry", spacing);
-    }
-    nodes.push_back({stretch_z(deck_point(node.at), vertical_scale), spacing});
-  }
-  return nodes;
-}
-
-std::vector<RefinementRegion> refinement_regions(const deck::Deck& deck, double vertical_scale) {
-  std::vector<RefinementRegion> regions;
-  for (const deck::RefineRegion& refine : deck.sizing.refine) {
-    if (const auto* box = std::get_if<deck::RefineBox>(&refine.region)) {
-      regions.push_back(RefinementRegion::box(stretch_z(deck_point(box->min), vertical_scale),
-                                              stretch_z(deck_point(box->max), vertical_scale), refine.spacing));
-    } else {
-      const auto& sphere = std::get<deck::SphereShape>(refine.region);
-      regions.push_back(RefinementRegion::sphere(stretch_z(deck_point(sphere.center), vertical_scale),
-                                                 sphere.radius, refine.spacing));
-    }
-  }
-  return regions;
-}
-
-SizingField spacing_without_surface(const deck::Deck& deck, const Box3& box, const coastal::Bathymetry* bathymetry,
-                                    double vertical_scale) {
-  const std::vector<SpacingNode> clustering = clustering_nodes(deck, bathymetry, vertical_scale);
-  const double spacing = deck.sizing.default_spacing.value_or(0.0);  // the callers' decks have one
+SizingField spacing_without_surface(double default_spacing, const Box3& box, const MeshingSpace& space,
+                                    const SizingOptions& options) {
   std::vector<SpacingNode> corners;
   for (int k = 0; k < 8; ++k) {
     const Vec3 corner{(k & 1) ? box.hi.x : box.lo.x, (k & 2) ? box.hi.y : box.lo.y, (k & 4) ? box.hi.z : box.lo.z};
     const bool repeated = std::any_of(corners.begin(), corners.end(), [&](const SpacingNode& n) { return n.position == corner; });
-    if (!repeated) corners.push_back({corner, spacing});  // a flat box has 4 corners
+    if (!repeated) corners.push_back({corner, default_spacing});  // a flat box has 4 corners
   }
   StageReport ignored;  // the size stage reports the volume's field
-  return SizingField::from_nodes(std::move(corners), refinement_regions(deck, vertical_scale), sizing_options(deck),
-                                 ignored, clustering);
+  return SizingField::from_nodes(std::move(corners), space.regions, options, ignored, space.clustering);
 }
 
-SpacingCap depth_spacing_cap(const deck::Deck& deck, const coastal::Bathymetry& bathymetry, double vertical_scale,
-                             std::size_t max_cells) {
-  const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
+SpacingCap depth_spacing_cap(const deck::CoastalOptions& coastal, const deck::SizingSection& sizing,
+                             const MeshingSpace& space, std::size_t max_cells) {
+  const coastal::Bathymetry& bathymetry = *space.bathymetry;
+  const double vertical_scale = space.scale;
   const double ratio = coastal.depth_spacing_ratio;
   if (ratio <= 0.0 || bathymetry.nx == 0 || bathymetry.ny == 0) return {};
-  const double floor = deck.sizing.min_spacing.value_or(0.0);
+  const double floor = sizing.min_spacing.value_or(0.0);
   // Square blocks of `block` x `block` cells keep the raster under max_cells (1 for every
   // example grid: a block of cells keeps its shallowest cell, so the cap stays a cap).
   const double cells = static_cast<double>(bathymetry.nx) * static_cast<double>(bathymetry.ny);
@@ -100,7 +48,7 @@ SpacingCap depth_spacing_cap(const deck::Deck& deck, const coastal::Bathymetry& 
   const double x0 = bathymetry.x0 + 0.5 * (std::min(step, static_cast<double>(bathymetry.nx)) - 1.0) * bathymetry.dx;
   const double y0 = bathymetry.y0 + 0.5 * (std::min(step, static_cast<double>(bathymetry.ny)) - 1.0) * bathymetry.dy;
   SpacingCap cap(x0, y0, step * bathymetry.dx, step * bathymetry.dy, nx, ny, std::move(values));
-  cap.limit_gradation(deck.sizing.growth - 1.0);
+  cap.limit_gradation(sizing.growth - 1.0);
   return cap;
 }
 

@@ -90,27 +90,21 @@ Box3 shape_bounds(const ShapeSpec& s) {
 // upper bound on its surface), nodes on the exact surface (surface/shapes_sized.hpp). Without
 // sizing.default every shape has its own spacing (the deck check above), and the largest of them
 // stands in for the default of the field.
-SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& shapes, double vertical_scale,
+SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& shapes, const MeshingSpace& space,
                          StageReport& report) {
   Box3 box;
   double largest_own = 0.0;
   for (const ShapeSpec& s : shapes) {
     const Box3 b = shape_bounds(s);
-    box.add(stretch_z(b.lo, vertical_scale));
-    box.add(stretch_z(b.hi, vertical_scale));
+    box.add(space.stretched(b.lo));
+    box.add(space.stretched(b.hi));
     largest_own = std::max(largest_own, s.spacing);
   }
-  const SizingField field = [&] {
-    if (!deck.sizing.from_surface()) return spacing_without_surface(deck, box, nullptr, vertical_scale);
-    deck::Deck with_default = deck;
-    with_default.sizing.default_spacing = largest_own;
-    return spacing_without_surface(with_default, box, nullptr, vertical_scale);
-  }();
+  const SizingField field =
+      spacing_without_surface(deck.sizing.default_spacing.value_or(largest_own), box, space, sizing_options(deck));
   // The field lives in the (possibly stretched) meshing space; the shapes are meshed in true
   // coordinates, isotropic there.
-  const SurfaceSpacing spacing = [&field, vertical_scale](const Vec3& p) {
-    return field.spacing_at(stretch_z(p, vertical_scale));
-  };
+  const SurfaceSpacing spacing = [&field, &space](const Vec3& p) { return field.spacing_at(space.stretched(p)); };
   ShapeMeshReport figures;
   SurfaceMesh all = mesh_shapes_sized(shapes, spacing, ShapeMeshOptions{}, figures);
   report.add("shapes_facets_start", static_cast<double>(figures.facets_start));
@@ -133,10 +127,10 @@ SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& s
 
 }  // namespace
 
-DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, StageReport& report) {
+DomainSurface surface_stage(const deck::Deck& deck, const MeshingSpace& space, StageReport& report) {
   if (deck.domain.is_coastal()) {
-    DomainSurface built{{}, read_deck_bathymetry(deck)};
-    built.surface = coastal_surface(deck, *built.bathymetry, vertical_scale, report);
+    DomainSurface built{{}, space.bathymetry};
+    built.surface = coastal_surface(deck, space, report);
     add_surface_figures(built.surface, report);
     return built;
   }
@@ -177,11 +171,11 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
       shape.name = spec.tag;
       shapes.push_back(shape);
     }
-    all = sized_shapes(deck, shapes, vertical_scale, report);
+    all = sized_shapes(deck, shapes, space, report);
   }
   all.tag_names = tags.names();
   add_surface_figures(all, report);
-  return {std::move(all), std::nullopt};
+  return {std::move(all), nullptr};
 }
 
 namespace {
@@ -189,24 +183,22 @@ namespace {
 // domain.remesh: the ordered surface remeshed at the deck's spacing (its facets' own sizes when
 // sizing.default is from_surface, with the clustering nodes and regions), then checked and
 // ordered again like any input.
-OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, double vertical_scale,
+OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, const MeshingSpace& space,
                         StageReport& report) {
   const SizingField sizing = [&] {
     if (deck.sizing.from_surface()) {
       StageReport ignored;  // the size stage reports the volume's field
-      return SizingField::build(ordered.mesh, clustering_nodes(deck, nullptr, vertical_scale),
-                                refinement_regions(deck, vertical_scale), sizing_options(deck), ignored);
+      return SizingField::build(ordered.mesh, space.clustering, space.regions, sizing_options(deck), ignored);
     }
     Box3 box;
     for (const Vec3& p : ordered.mesh.points) box.add(p);
-    return spacing_without_surface(deck, box, nullptr, vertical_scale);
+    return spacing_without_surface(*deck.sizing.default_spacing, box, space, sizing_options(deck));
   }();
   const RemeshOptions options = remesh_options(deck);
   std::optional<RemeshRegion> region;
-  if (deck.domain.remesh.within) {
+  if (space.remesh_within) {
     region.emplace();
-    region->box.add(stretch_z(deck_point(deck.domain.remesh.within->min), vertical_scale));
-    region->box.add(stretch_z(deck_point(deck.domain.remesh.within->max), vertical_scale));
+    region->box = *space.remesh_within;
   }
   RemeshReport figures;
   const SurfaceSpacing spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
@@ -242,7 +234,7 @@ OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, d
 
 }  // namespace
 
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, double vertical_scale,
+OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, const MeshingSpace& space,
                            StageReport& report) {
   SurfaceOptions options = surface_options(deck);
   // A coastal surface is sized by the plan's field, not by the default: the surface stage
@@ -262,24 +254,22 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, d
     }
   }();
   prepared.ordered.mesh.tag_names = surface.tag_names;
-  if (deck.domain.remesh.enabled) return remeshed(deck, prepared.ordered, vertical_scale, report);
+  if (deck.domain.remesh.enabled) return remeshed(deck, prepared.ordered, space, report);
   return std::move(prepared.ordered);
 }
 
-SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const coastal::Bathymetry* bathymetry,
-                       double vertical_scale, StageReport& report) {
-  return SizingField::build(ordered, clustering_nodes(deck, bathymetry, vertical_scale),
-                            refinement_regions(deck, vertical_scale), sizing_options(deck), report);
+SizingField size_stage(const SizingOptions& options, const SurfaceMesh& ordered, const MeshingSpace& space,
+                       StageReport& report) {
+  return SizingField::build(ordered, space.clustering, space.regions, options, report);
 }
 
-std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,
+std::vector<Vec3> seed_stage(const SeedOptions& options, const SurfaceMesh& ordered, const SizingField& sizing,
                              StageReport& report) {
-  return seed_interior(ordered, sizing, seed_options(deck), report).nodes;
+  return seed_interior(ordered, sizing, options, report).nodes;
 }
 
-TetMesh front_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
+TetMesh front_stage(const FrontOptions& options, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
                     const SizingField& sizing, StageReport& report) {
-  const FrontOptions options = front_options(deck);
   const SpacingFn spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
   FrontResult result = run_front(ordered, nodes, spacing, options, report);
   if (result.status != FrontStatus::Closed) {

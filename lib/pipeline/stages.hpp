@@ -1,17 +1,23 @@
-// The stages as functions of plain data, in pipeline order. Each maps the deck's options to its
-// module's own options, calls the module, and fills its StageReport; none of them writes files
-// (run.cpp does, after checking) or keeps state between calls.
+// The stages as functions of plain data, in pipeline order. Each calls its module with the
+// module's own options (pipeline/stage_options.hpp maps the deck onto them) and the meshing
+// space (pipeline/meshing_space.hpp: the deck's geometry with z stretched, built once by
+// run_deck), and fills its StageReport; none of them writes files (run.cpp does, after checking)
+// or keeps state between calls. surface and order still read their sections from the deck
+// (domain sources, tags, remesh, the deck file for error locations).
 #pragma once
 
-#include <optional>
+#include <memory>
 #include <vector>
 
 #include "coastal/bathymetry.hpp"
 
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
+#include "front/front.hpp"
 #include "mesh/surface_mesh.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "pipeline/meshing_space.hpp"
+#include "seed/seed_interior.hpp"
 #include "sizing/sizing_field.hpp"
 #include "surface/orient.hpp"
 
@@ -20,33 +26,33 @@ namespace tetfront::stages {
 // The bounding surfaces as built, and what the later stages need from their source.
 struct DomainSurface {
   SurfaceMesh surface;                            // true coordinates
-  std::optional<coastal::Bathymetry> bathymetry;  // coastal domains: the depth for Courant nodes
+  std::shared_ptr<const coastal::Bathymetry> bathymetry;  // coastal domains: the meshing space's
 };
 
 // surface: the deck's domain as triangulated bounding surfaces, each facet tagged with the
 // deck's tag (tag ids 1, 2, ... in order of first appearance in the deck; coastal domains:
-// coastal/build_coastal.hpp). `vertical_scale` is the meshing space's z stretch, which sizes
-// the coastal walls; the surface itself is in true coordinates.
-DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, StageReport& report);
+// coastal/build_coastal.hpp). The space's z stretch sizes the coastal walls and the shapes'
+// facets; the surface itself is in true coordinates.
+DomainSurface surface_stage(const deck::Deck& deck, const MeshingSpace& space, StageReport& report);
 
 // order: welded, duplicate facets gone, checked (closed, manifold, no zero-area facet, no
 // self-intersection), every shell oriented out of the material.
 // With domain.remesh, the ordered surface is then remeshed at the deck's spacing
 // (surface/remesh.hpp) and checked and ordered again. `surface` is in the meshing space.
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, double vertical_scale,
+OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, const MeshingSpace& space,
                            StageReport& report);
 
-// size: the spacing field from the facet sizes, the clustering nodes and the regions, in the
-// space stretched by `vertical_scale` (the deck's positions have their z multiplied by it).
-SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const coastal::Bathymetry* bathymetry,
-                       double vertical_scale, StageReport& report);
+// size: the spacing field from the facet sizes and the space's clustering nodes and regions,
+// in the meshing space.
+SizingField size_stage(const SizingOptions& options, const SurfaceMesh& ordered, const MeshingSpace& space,
+                       StageReport& report);
 
 // seed: the interior nodes.
-std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,
+std::vector<Vec3> seed_stage(const SeedOptions& options, const SurfaceMesh& ordered, const SizingField& sizing,
                              StageReport& report);
 
 // front: the tetrahedrization. Throws MeshingError naming the unclosed regions.
-TetMesh front_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
-                      const SizingField& sizing, StageReport& report);
+TetMesh front_stage(const FrontOptions& options, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
+                    const SizingField& sizing, StageReport& report);
 
 }  // namespace tetfront::stages

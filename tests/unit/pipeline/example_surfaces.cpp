@@ -12,6 +12,7 @@
 
 #include "deck/deck.hpp"
 #include "core/error.hpp"
+#include "pipeline/meshing_space.hpp"
 #include "pipeline/stages.hpp"
 
 using namespace tetfront;
@@ -19,8 +20,8 @@ using namespace tetfront;
 TEST_CASE("deck flume: patches in several files weld into one shell with a cavity", "[pipeline]") {
   const deck::Deck deck = deck::load_deck(TETFRONT_SOURCE_DIR "/decks/flume.yaml");
   StageReport surface_report, order_report;
-  const stages::DomainSurface domain = stages::surface_stage(deck, 1.0, surface_report);
-  const OrderedSurface ordered = stages::order_stage(deck, domain.surface, 1.0, order_report);
+  const stages::DomainSurface domain = stages::surface_stage(deck, stages::meshing_space(deck, 1.0), surface_report);
+  const OrderedSurface ordered = stages::order_stage(deck, domain.surface, stages::meshing_space(deck, 1.0), order_report);
   REQUIRE(ordered.shells.size() == 2);
   CHECK(ordered.shells[0].kind == ShellKind::Outer);
   CHECK(ordered.shells[1].kind == ShellKind::Inner);
@@ -70,7 +71,7 @@ sizing:
     - {at: [1.0, 0.0, 0.0], spacing: 0.05}
 )");
   StageReport report;
-  const stages::DomainSurface domain = stages::surface_stage(deck, 1.0, report);
+  const stages::DomainSurface domain = stages::surface_stage(deck, stages::meshing_space(deck, 1.0), report);
   const SurfaceMesh& m = domain.surface;
   for (const Vec3& p : m.points) REQUIRE(std::abs(norm(p) - 1.0) <= 1e-12);
   const double near = mean_edge(m, {1, 0, 0}, 0.15, true), far = mean_edge(m, {1, 0, 0}, 1.2, false);
@@ -82,7 +83,7 @@ sizing:
   CHECK(report.figure("shapes_max_distance_to_surface", 1.0) <= 1e-12);
   CHECK(report.figure("facets", 0.0) == static_cast<double>(m.size()));
   StageReport order_report;
-  const OrderedSurface ordered = stages::order_stage(deck, m, 1.0, order_report);
+  const OrderedSurface ordered = stages::order_stage(deck, m, stages::meshing_space(deck, 1.0), order_report);
   CHECK(ordered.shells.size() == 1);
   CHECK(ordered.facets_flipped == 0);
 }
@@ -96,7 +97,8 @@ TEST_CASE("shapes deck: own spacings bound the field, also without sizing.defaul
   for (const std::string& sizing : {std::string("sizing: {default: 0.3}\n"), std::string("")}) {
     INFO("sizing block '" << sizing << "'");
     StageReport report;
-    const SurfaceMesh m = stages::surface_stage(shapes_deck("bounded", shapes + sizing), 1.0, report).surface;
+    const deck::Deck bounded = shapes_deck("bounded", shapes + sizing);
+    const SurfaceMesh m = stages::surface_stage(bounded, stages::meshing_space(bounded, 1.0), report).surface;
     const double sphere_edge = mean_edge(m, {0, 0, 0}, 0.5, true), box_edge = mean_edge(m, {0, 0, 0}, 0.9, false);
     INFO("mean edge on the sphere " << sphere_edge << ", on the box " << box_edge);
     CHECK(sphere_edge > 0.08 / 1.3);
@@ -104,12 +106,16 @@ TEST_CASE("shapes deck: own spacings bound the field, also without sizing.defaul
     CHECK(box_edge > 0.25 / 1.3);
     CHECK(box_edge < 0.25 * 1.3);
     StageReport order_report;
-    const OrderedSurface ordered = stages::order_stage(deck::Deck{}, m, 1.0, order_report);
+    const OrderedSurface ordered = stages::order_stage(deck::Deck{}, m, stages::MeshingSpace{}, order_report);
     CHECK(ordered.shells.size() == 2);
   }
   StageReport report;
-  CHECK_THROWS_AS(stages::surface_stage(shapes_deck("unsized", R"(domain:
+  const auto unsized = [&] {
+    const deck::Deck deck = shapes_deck("unsized", R"(domain:
   shapes:
     - {sphere: {center: [0, 0, 0], radius: 0.4}, tag: obstacle}
-)"), 1.0, report), InputError);
+)");
+    return stages::surface_stage(deck, stages::meshing_space(deck, 1.0), report);
+  };
+  CHECK_THROWS_AS(unsized(), InputError);
 }
