@@ -20,7 +20,7 @@ double courant_spacing(const CourantSpec& courant, double depth) {
   return std::sqrt(courant.gravity * depth) * courant.time_step_s / courant.courant_number;
 }
 
-InputLocation Deck::locate(DeckMark mark) const {
+InputLocation locate_in(const std::filesystem::path& deck_file, DeckMark mark) {
   InputLocation where = location_in(deck_file.string());
   if (mark.line > 0) {
     where.line = mark.line;
@@ -28,5 +28,7 @@ InputLocation Deck::locate(DeckMark mark) const {
   }
   return where;
 }
+
+InputLocation Deck::locate(DeckMark mark) const { return locate_in(deck_file, mark); }
 
 }  // namespace tetfront::deck

@@ -247,6 +247,9 @@ struct Deck {
   InputLocation locate(DeckMark mark) const;
 };
 
+// An InputLocation at `mark` in `deck_file` (what Deck::locate gives).
+InputLocation locate_in(const std::filesystem::path& deck_file, DeckMark mark);
+
 inline constexpr int kDeckFormatVersion = 1;
 
 // Metres per deck length unit ("m" -> 1, "ft" -> 0.3048); throws InternalError for other units.

@@ -20,16 +20,16 @@
 namespace tetfront::stages {
 namespace {
 
-const deck::CoastalOptions& coastal_options(const deck::Deck& deck) {
-  return std::get<deck::CoastalOptions>(deck.domain.source);
+const deck::CoastalOptions& coastal_options(const DomainInputs& inputs) {
+  return std::get<deck::CoastalOptions>(inputs.domain.source);
 }
 
-SizingField plan_field(const deck::Deck& deck, const MeshingSpace& space) {
-  const double z = coastal_options(deck).free_surface * space.scale;
+SizingField plan_field(const DomainInputs& inputs, const MeshingSpace& space) {
+  const double z = coastal_options(inputs).free_surface * space.scale;
   const coastal::Box2 grid = space.bathymetry->box();
   // The callers' decks have sizing.default.
-  return spacing_without_surface(deck.sizing.default_spacing.value_or(0.0),
-                                 Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, space, sizing_options(deck));
+  return spacing_without_surface(inputs.sizing.default_spacing.value_or(0.0),
+                                 Box3{{grid.lo.x, grid.lo.y, z}, {grid.hi.x, grid.hi.y, z}}, space, inputs.sizing_options);
 }
 
 // The smallest angle of a right triangle strip of height `height` under edges `edge` long, as
@@ -42,15 +42,15 @@ double strip_min_angle_deg(double height, double edge) {
 
 }  // namespace
 
-CoastalSpacing::CoastalSpacing(const deck::Deck& deck, const MeshingSpace& space)
+CoastalSpacing::CoastalSpacing(const DomainInputs& inputs, const MeshingSpace& space)
     : bathymetry_(space.bathymetry.get()),
-      field_(plan_field(deck, space)),
-      cap_(depth_spacing_cap(coastal_options(deck), deck.sizing, space)) {
+      field_(plan_field(inputs, space)),
+      cap_(depth_spacing_cap(coastal_options(inputs), inputs.sizing, space)) {
   const double vertical_scale = space.scale;
-  const deck::CoastalOptions& coastal = coastal_options(deck);
+  const deck::CoastalOptions& coastal = coastal_options(inputs);
   ratio_ = coastal.depth_spacing_ratio;
   scale_ = vertical_scale;
-  floor_ = deck.sizing.min_spacing.value_or(0.0);
+  floor_ = inputs.sizing.min_spacing.value_or(0.0);
   free_surface_ = coastal.free_surface;
   min_depth_ = coastal.min_depth;
   const double wall = coastal.min_depth * vertical_scale;  // the shore's wall, stretched
@@ -81,22 +81,21 @@ double CoastalSpacing::minimum() const {
   return std::min(field_.minimum(), std::max(floor_, std::min(cap_.minimum(), ratio_ * min_depth_ * scale_)));
 }
 
-coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck) {
-  const deck::CoastalOptions& coastal = coastal_options(deck);
+coastal::Bathymetry read_deck_bathymetry(const deck::CoastalOptions& coastal) {
   const auto sign = coastal.bathymetry_values == deck::BathymetryValues::Depth ? coastal::BathymetrySign::Depth
                                                                               : coastal::BathymetrySign::Elevation;
   return coastal::read_bathymetry(coastal.bathymetry_file, sign, coastal.soundings_cell_size);
 }
 
-SurfaceMesh coastal_surface(const deck::Deck& deck, const MeshingSpace& space, StageReport& report) {
-  const deck::CoastalOptions& coastal = coastal_options(deck);
+SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
+  const deck::CoastalOptions& coastal = coastal_options(inputs);
   const coastal::Bathymetry& bathymetry = *space.bathymetry;
   const double vertical_scale = space.scale;
   report.add("bathymetry_cells", static_cast<double>(bathymetry.nx * bathymetry.ny));
   report.add("bathymetry_nodata_cells", static_cast<double>(bathymetry.nodata_count()));
   // The plan's spacing: the deck's rules on the free surface (in the meshing space), depth-limited.
   const double z = coastal.free_surface * vertical_scale;
-  const CoastalSpacing sizing(deck, space);
+  const CoastalSpacing sizing(inputs, space);
   if (sizing.depth_limited()) {
     report.add("depth_spacing_cap_min", sizing.cap().minimum());
     report.add("depth_spacing_cap_max", sizing.cap().maximum());

@@ -8,6 +8,7 @@
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/meshing_space.hpp"
+#include "pipeline/stage_options.hpp"
 #include "mesh/surface_mesh.hpp"
 #include "sizing/sizing_field.hpp"
 #include "sizing/spacing_cap.hpp"
@@ -15,7 +16,7 @@
 namespace tetfront::stages {
 
 // The deck's bathymetry, read with its sign convention.
-coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck);
+coastal::Bathymetry read_deck_bathymetry(const deck::CoastalOptions& coastal);
 
 // The spacing of a coastal surface (the plan, and the layers of its walls), in the meshing space
 // (z x vertical_scale): the deck's field on the free surface (spacing_without_surface), capped
@@ -27,7 +28,7 @@ coastal::Bathymetry read_deck_bathymetry(const deck::Deck& deck);
 class CoastalSpacing {
  public:
   // `space` holds the deck's bathymetry.
-  CoastalSpacing(const deck::Deck& deck, const MeshingSpace& space);
+  CoastalSpacing(const DomainInputs& inputs, const MeshingSpace& space);
 
   // The spacing at p (meshing space): > 0, finite.
   double at(const Vec3& p) const;
@@ -51,6 +52,6 @@ class CoastalSpacing {
 // take h from the bathymetry) interpolated by inverse powers together with the default spacing
 // at the four corners of the bathymetry grid, then the refinement regions and the clamps, then
 // the depth limit (CoastalSpacing). The walls' layers take the same spacing.
-SurfaceMesh coastal_surface(const deck::Deck& deck, const MeshingSpace& space, StageReport& report);
+SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report);
 
 }  // namespace tetfront::stages

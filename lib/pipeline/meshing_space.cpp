@@ -67,7 +67,8 @@ Vec3 MeshingSpace::stretched(const Vec3& p) const { return stretch_z(p, scale); 
 MeshingSpace meshing_space(const deck::Deck& deck, double scale) {
   MeshingSpace space;
   space.scale = scale;
-  if (deck.domain.is_coastal()) space.bathymetry = std::make_shared<const coastal::Bathymetry>(read_deck_bathymetry(deck));
+  if (deck.domain.is_coastal()) space.bathymetry = std::make_shared<const coastal::Bathymetry>(
+        read_deck_bathymetry(std::get<deck::CoastalOptions>(deck.domain.source)));
   space.clustering = clustering_nodes(deck, space.bathymetry.get(), scale);
   space.regions = refinement_regions(deck, scale);
   if (deck.domain.remesh.within) {

@@ -91,15 +91,16 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   auto in_true_z = [scale](auto stretched_value) { return stretch_z(std::move(stretched_value), 1.0 / scale); };
   // The deck's geometry in the meshing space, once: every stage takes it from here.
   const stages::MeshingSpace space = stages::meshing_space(deck, scale);
+  const stages::DomainInputs domain_inputs = stages::domain_inputs(deck);
 
   const stages::DomainSurface domain =
-      stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(deck, space, r); });
+      stages.run(Stage::Surface, [&](StageReport& r) { return stages::surface_stage(domain_inputs, space, r); });
   const SurfaceMesh& surface = domain.surface;
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Surface, surface));
   if (stages.stop_after(Stage::Surface)) return result;
 
   const OrderedSurface ordered = stages.run(Stage::Order, [&](StageReport& r) {
-    return stages::order_stage(deck, stretched ? stretch_z(surface, scale) : surface, space, r);
+    return stages::order_stage(domain_inputs, stretched ? stretch_z(surface, scale) : surface, space, r);
   });
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, in_true_z(ordered.mesh)));
   if (stages.stop_after(Stage::Order)) return result;

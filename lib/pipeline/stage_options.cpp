@@ -13,6 +13,12 @@ void override_with(T& option, const std::optional<D>& given) {
 
 }  // namespace
 
+InputLocation DomainInputs::locate(deck::DeckMark mark) const { return deck::locate_in(deck_file, mark); }
+
+DomainInputs domain_inputs(const deck::Deck& deck) {
+  return {deck.domain, deck.sizing, sizing_options(deck), surface_options(deck), remesh_options(deck), deck.deck_file};
+}
+
 SurfaceOptions surface_options(const deck::Deck& deck) {
   SurfaceOptions options;
   override_with(options.weld_tolerance_rel, deck.domain.weld_tolerance_rel);

@@ -10,6 +10,9 @@
 // defaults and that every key the deck gives reaches the stage.
 #pragma once
 
+#include <filesystem>
+
+#include "core/error.hpp"
 #include "deck/deck.hpp"
 #include "front/front.hpp"
 #include "seed/seed_interior.hpp"
@@ -18,6 +21,23 @@
 #include "surface/remesh.hpp"
 
 namespace tetfront::stages {
+
+// What the surface and order stages take from the deck: its domain section (sources, tags,
+// repair, remesh), its sizing section (the default spacing and the rules a surface without
+// sizes of its own is meshed by), the options mapped from them below, and the deck file that
+// error messages point at.
+struct DomainInputs {
+  deck::DomainOptions domain;
+  deck::SizingSection sizing;
+  SizingOptions sizing_options;
+  SurfaceOptions surface_options;
+  RemeshOptions remesh_options;
+  std::filesystem::path deck_file;
+
+  // An InputLocation in the deck file (Deck::locate).
+  InputLocation locate(deck::DeckMark mark) const;
+};
+DomainInputs domain_inputs(const deck::Deck& deck);
 
 // domain.weld_tolerance, domain.repair.*; target_spacing is left 0 (the order stage sets it).
 SurfaceOptions surface_options(const deck::Deck& deck);

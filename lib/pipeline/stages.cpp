@@ -90,7 +90,7 @@ Box3 shape_bounds(const ShapeSpec& s) {
 // upper bound on its surface), nodes on the exact surface (surface/shapes_sized.hpp). Without
 // sizing.default every shape has its own spacing (the deck check above), and the largest of them
 // stands in for the default of the field.
-SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& shapes, const MeshingSpace& space,
+SurfaceMesh sized_shapes(const DomainInputs& inputs, const std::vector<ShapeSpec>& shapes, const MeshingSpace& space,
                          StageReport& report) {
   Box3 box;
   double largest_own = 0.0;
@@ -101,7 +101,7 @@ SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& s
     largest_own = std::max(largest_own, s.spacing);
   }
   const SizingField field =
-      spacing_without_surface(deck.sizing.default_spacing.value_or(largest_own), box, space, sizing_options(deck));
+      spacing_without_surface(inputs.sizing.default_spacing.value_or(largest_own), box, space, inputs.sizing_options);
   // The field lives in the (possibly stretched) meshing space; the shapes are meshed in true
   // coordinates, isotropic there.
   const SurfaceSpacing spacing = [&field, &space](const Vec3& p) { return field.spacing_at(space.stretched(p)); };
@@ -127,29 +127,29 @@ SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& s
 
 }  // namespace
 
-DomainSurface surface_stage(const deck::Deck& deck, const MeshingSpace& space, StageReport& report) {
-  if (deck.domain.is_coastal()) {
+DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
+  if (inputs.domain.is_coastal()) {
     DomainSurface built{{}, space.bathymetry};
-    built.surface = coastal_surface(deck, space, report);
+    built.surface = coastal_surface(inputs, space, report);
     add_surface_figures(built.surface, report);
     return built;
   }
   SurfaceMesh all;
   TagTable tags;
-  if (deck.domain.is_surfaces()) {
-    for (const deck::SurfaceSpec& spec : std::get<std::vector<deck::SurfaceSpec>>(deck.domain.source)) {
+  if (inputs.domain.is_surfaces()) {
+    for (const deck::SurfaceSpec& spec : std::get<std::vector<deck::SurfaceSpec>>(inputs.domain.source)) {
       const SurfaceMesh piece = read_surface(spec.file);
       spdlog::debug("surface: {} has {} facets, tag '{}'", spec.file.string(), piece.triangles.size(), spec.tag);
       append_surface(all, piece, tags.id_of(spec.tag));
     }
   } else {
     std::vector<ShapeSpec> shapes;
-    for (const deck::ShapeItem& spec : std::get<std::vector<deck::ShapeItem>>(deck.domain.source)) {
+    for (const deck::ShapeItem& spec : std::get<std::vector<deck::ShapeItem>>(inputs.domain.source)) {
       ShapeSpec shape;
       // The shape's own spacing bounds the deck's field on its surface (0: the field alone).
       shape.spacing = spec.spacing.value_or(0.0);
-      if (!spec.spacing && deck.sizing.from_surface()) {
-        throw InputError(deck.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
+      if (!spec.spacing && inputs.sizing.from_surface()) {
+        throw InputError(inputs.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
                          "give sizing.default or the shape's own `spacing`");
       }
       if (const auto* box = std::get_if<deck::BoxShape>(&spec.geometry)) {
@@ -171,7 +171,7 @@ DomainSurface surface_stage(const deck::Deck& deck, const MeshingSpace& space, S
       shape.name = spec.tag;
       shapes.push_back(shape);
     }
-    all = sized_shapes(deck, shapes, space, report);
+    all = sized_shapes(inputs, shapes, space, report);
   }
   all.tag_names = tags.names();
   add_surface_figures(all, report);
@@ -183,18 +183,18 @@ namespace {
 // domain.remesh: the ordered surface remeshed at the deck's spacing (its facets' own sizes when
 // sizing.default is from_surface, with the clustering nodes and regions), then checked and
 // ordered again like any input.
-OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, const MeshingSpace& space,
+OrderedSurface remeshed(const DomainInputs& inputs, const OrderedSurface& ordered, const MeshingSpace& space,
                         StageReport& report) {
   const SizingField sizing = [&] {
-    if (deck.sizing.from_surface()) {
+    if (inputs.sizing.from_surface()) {
       StageReport ignored;  // the size stage reports the volume's field
-      return SizingField::build(ordered.mesh, space.clustering, space.regions, sizing_options(deck), ignored);
+      return SizingField::build(ordered.mesh, space.clustering, space.regions, inputs.sizing_options, ignored);
     }
     Box3 box;
     for (const Vec3& p : ordered.mesh.points) box.add(p);
-    return spacing_without_surface(*deck.sizing.default_spacing, box, space, sizing_options(deck));
+    return spacing_without_surface(*inputs.sizing.default_spacing, box, space, inputs.sizing_options);
   }();
-  const RemeshOptions options = remesh_options(deck);
+  const RemeshOptions options = inputs.remesh_options;
   std::optional<RemeshRegion> region;
   if (space.remesh_within) {
     region.emplace();
@@ -234,12 +234,12 @@ OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, c
 
 }  // namespace
 
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, const MeshingSpace& space,
+OrderedSurface order_stage(const DomainInputs& inputs, const SurfaceMesh& surface, const MeshingSpace& space,
                            StageReport& report) {
-  SurfaceOptions options = surface_options(deck);
+  SurfaceOptions options = inputs.surface_options;
   // A coastal surface is sized by the plan's field, not by the default: the surface stage
   // reports its edges against the local spacing.
-  options.target_spacing = deck.domain.is_coastal() ? 0.0 : deck.sizing.default_spacing.value_or(0.0);
+  options.target_spacing = inputs.domain.is_coastal() ? 0.0 : inputs.sizing.default_spacing.value_or(0.0);
   PreparedSurface prepared = [&] {
     try {
       return prepare_surface(surface, options, report);
@@ -248,13 +248,13 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, c
       // the deck, so that the user knows where to look.
       if (!error.where().file.empty()) throw;
       InputLocation where = error.where();
-      const auto* files = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source);
-      where.file = files && files->size() == 1 ? files->front().file.string() : deck.deck_file.string();
+      const auto* files = std::get_if<std::vector<deck::SurfaceSpec>>(&inputs.domain.source);
+      where.file = files && files->size() == 1 ? files->front().file.string() : inputs.deck_file.string();
       throw InputError(where, error.message(), error.hint());
     }
   }();
   prepared.ordered.mesh.tag_names = surface.tag_names;
-  if (deck.domain.remesh.enabled) return remeshed(deck, prepared.ordered, space, report);
+  if (inputs.domain.remesh.enabled) return remeshed(inputs, prepared.ordered, space, report);
   return std::move(prepared.ordered);
 }
 

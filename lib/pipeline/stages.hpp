@@ -2,8 +2,8 @@
 // module's own options (pipeline/stage_options.hpp maps the deck onto them) and the meshing
 // space (pipeline/meshing_space.hpp: the deck's geometry with z stretched, built once by
 // run_deck), and fills its StageReport; none of them writes files (run.cpp does, after checking)
-// or keeps state between calls. surface and order still read their sections from the deck
-// (domain sources, tags, remesh, the deck file for error locations).
+// or keeps state between calls. None takes the deck: surface and order take DomainInputs
+// (stage_options.hpp), the others their module's options.
 #pragma once
 
 #include <memory>
@@ -17,6 +17,7 @@
 #include "mesh/surface_mesh.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "pipeline/meshing_space.hpp"
+#include "pipeline/stage_options.hpp"
 #include "seed/seed_interior.hpp"
 #include "sizing/sizing_field.hpp"
 #include "surface/orient.hpp"
@@ -33,13 +34,13 @@ struct DomainSurface {
 // deck's tag (tag ids 1, 2, ... in order of first appearance in the deck; coastal domains:
 // coastal/build_coastal.hpp). The space's z stretch sizes the coastal walls and the shapes'
 // facets; the surface itself is in true coordinates.
-DomainSurface surface_stage(const deck::Deck& deck, const MeshingSpace& space, StageReport& report);
+DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report);
 
 // order: welded, duplicate facets gone, checked (closed, manifold, no zero-area facet, no
 // self-intersection), every shell oriented out of the material.
 // With domain.remesh, the ordered surface is then remeshed at the deck's spacing
 // (surface/remesh.hpp) and checked and ordered again. `surface` is in the meshing space.
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, const MeshingSpace& space,
+OrderedSurface order_stage(const DomainInputs& inputs, const SurfaceMesh& surface, const MeshingSpace& space,
                            StageReport& report);
 
 // size: the spacing field from the facet sizes and the space's clustering nodes and regions,

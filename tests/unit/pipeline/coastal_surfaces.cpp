@@ -37,9 +37,9 @@ Built build(const std::string& deck_path, bool lifted_seabed = false) {
   if (lifted_seabed) std::get<deck::CoastalOptions>(deck.domain.source).remesh_seabed = false;
   StageReport surface_report, order_report;
   const double scale = exact_vertical_scale(deck.domain.vertical_scale);
-  Built built{stages::surface_stage(deck, stages::meshing_space(deck, scale), surface_report), {},
+  Built built{stages::surface_stage(stages::domain_inputs(deck), stages::meshing_space(deck, scale), surface_report), {},
               std::get<deck::CoastalOptions>(deck.domain.source).min_depth};
-  built.ordered = stages::order_stage(deck, built.domain.surface, stages::meshing_space(deck, 1.0), order_report);  // true coordinates
+  built.ordered = stages::order_stage(stages::domain_inputs(deck), built.domain.surface, stages::meshing_space(deck, 1.0), order_report);  // true coordinates
   return built;
 }
 
@@ -208,8 +208,8 @@ TEST_CASE("coastal shelf: the depth limit gives the shore's walls >= 25 deg; rat
   StageReport capped_report, plain_report;
   const deck::Deck capped = deck::load_deck(shelf_deck("capped", ""));
   const deck::Deck plain = deck::load_deck(shelf_deck("plain", "    depth_spacing_ratio: 0\n"));
-  const stages::DomainSurface with = stages::surface_stage(capped, stages::meshing_space(capped, 8.0), capped_report);
-  const stages::DomainSurface without = stages::surface_stage(plain, stages::meshing_space(plain, 8.0), plain_report);
+  const stages::DomainSurface with = stages::surface_stage(stages::domain_inputs(capped), stages::meshing_space(capped, 8.0), capped_report);
+  const stages::DomainSurface without = stages::surface_stage(stages::domain_inputs(plain), stages::meshing_space(plain, 8.0), plain_report);
   const WallFigures on = walls_of(with.surface, 8.0), off = walls_of(without.surface, 8.0);
   INFO("walls " << on.min_angle_deg << " deg with the limit, " << off.min_angle_deg << " without; shore edges up to "
                 << on.longest_shore_edge << " / " << off.longest_shore_edge);
@@ -254,7 +254,7 @@ TEST_CASE("coastal shelf: sizing.min above the depth limit wins, with a warning"
   const auto previous = spdlog::default_logger();
   spdlog::set_default_logger(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
   const deck::Deck floor_deck = deck::load_deck(file);
-  const stages::DomainSurface floor = stages::surface_stage(floor_deck, stages::meshing_space(floor_deck, 8.0), report);
+  const stages::DomainSurface floor = stages::surface_stage(stages::domain_inputs(floor_deck), stages::meshing_space(floor_deck, 8.0), report);
   spdlog::set_default_logger(previous);
   INFO(log.str());
   CHECK(log.str().find("[warning]") != std::string::npos);

@@ -20,8 +20,8 @@ using namespace tetfront;
 TEST_CASE("deck flume: patches in several files weld into one shell with a cavity", "[pipeline]") {
   const deck::Deck deck = deck::load_deck(TETFRONT_SOURCE_DIR "/decks/flume.yaml");
   StageReport surface_report, order_report;
-  const stages::DomainSurface domain = stages::surface_stage(deck, stages::meshing_space(deck, 1.0), surface_report);
-  const OrderedSurface ordered = stages::order_stage(deck, domain.surface, stages::meshing_space(deck, 1.0), order_report);
+  const stages::DomainSurface domain = stages::surface_stage(stages::domain_inputs(deck), stages::meshing_space(deck, 1.0), surface_report);
+  const OrderedSurface ordered = stages::order_stage(stages::domain_inputs(deck), domain.surface, stages::meshing_space(deck, 1.0), order_report);
   REQUIRE(ordered.shells.size() == 2);
   CHECK(ordered.shells[0].kind == ShellKind::Outer);
   CHECK(ordered.shells[1].kind == ShellKind::Inner);
@@ -71,7 +71,7 @@ sizing:
     - {at: [1.0, 0.0, 0.0], spacing: 0.05}
 )");
   StageReport report;
-  const stages::DomainSurface domain = stages::surface_stage(deck, stages::meshing_space(deck, 1.0), report);
+  const stages::DomainSurface domain = stages::surface_stage(stages::domain_inputs(deck), stages::meshing_space(deck, 1.0), report);
   const SurfaceMesh& m = domain.surface;
   for (const Vec3& p : m.points) REQUIRE(std::abs(norm(p) - 1.0) <= 1e-12);
   const double near = mean_edge(m, {1, 0, 0}, 0.15, true), far = mean_edge(m, {1, 0, 0}, 1.2, false);
@@ -83,7 +83,7 @@ sizing:
   CHECK(report.figure("shapes_max_distance_to_surface", 1.0) <= 1e-12);
   CHECK(report.figure("facets", 0.0) == static_cast<double>(m.size()));
   StageReport order_report;
-  const OrderedSurface ordered = stages::order_stage(deck, m, stages::meshing_space(deck, 1.0), order_report);
+  const OrderedSurface ordered = stages::order_stage(stages::domain_inputs(deck), m, stages::meshing_space(deck, 1.0), order_report);
   CHECK(ordered.shells.size() == 1);
   CHECK(ordered.facets_flipped == 0);
 }
@@ -98,7 +98,7 @@ TEST_CASE("shapes deck: own spacings bound the field, also without sizing.defaul
     INFO("sizing block '" << sizing << "'");
     StageReport report;
     const deck::Deck bounded = shapes_deck("bounded", shapes + sizing);
-    const SurfaceMesh m = stages::surface_stage(bounded, stages::meshing_space(bounded, 1.0), report).surface;
+    const SurfaceMesh m = stages::surface_stage(stages::domain_inputs(bounded), stages::meshing_space(bounded, 1.0), report).surface;
     const double sphere_edge = mean_edge(m, {0, 0, 0}, 0.5, true), box_edge = mean_edge(m, {0, 0, 0}, 0.9, false);
     INFO("mean edge on the sphere " << sphere_edge << ", on the box " << box_edge);
     CHECK(sphere_edge > 0.08 / 1.3);
@@ -106,7 +106,7 @@ TEST_CASE("shapes deck: own spacings bound the field, also without sizing.defaul
     CHECK(box_edge > 0.25 / 1.3);
     CHECK(box_edge < 0.25 * 1.3);
     StageReport order_report;
-    const OrderedSurface ordered = stages::order_stage(deck::Deck{}, m, stages::MeshingSpace{}, order_report);
+    const OrderedSurface ordered = stages::order_stage(stages::domain_inputs(deck::Deck{}), m, stages::MeshingSpace{}, order_report);
     CHECK(ordered.shells.size() == 2);
   }
   StageReport report;
@@ -115,7 +115,7 @@ TEST_CASE("shapes deck: own spacings bound the field, also without sizing.defaul
   shapes:
     - {sphere: {center: [0, 0, 0], radius: 0.4}, tag: obstacle}
 )");
-    return stages::surface_stage(deck, stages::meshing_space(deck, 1.0), report);
+    return stages::surface_stage(stages::domain_inputs(deck), stages::meshing_space(deck, 1.0), report);
   };
   CHECK_THROWS_AS(unsized(), InputError);
 }

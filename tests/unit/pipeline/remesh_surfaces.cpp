@@ -26,8 +26,8 @@ OrderedSurface ordered_tank(const std::string& remesh_block) {
                            << remesh_block << "sizing: {default: 0.1}\n";
   const deck::Deck deck = deck::load_deck(deck_file);
   StageReport surface_report, order_report;
-  const stages::DomainSurface domain = stages::surface_stage(deck, stages::meshing_space(deck, 1.0), surface_report);
-  return stages::order_stage(deck, domain.surface, stages::meshing_space(deck, 1.0), order_report);
+  const stages::DomainSurface domain = stages::surface_stage(stages::domain_inputs(deck), stages::meshing_space(deck, 1.0), surface_report);
+  return stages::order_stage(stages::domain_inputs(deck), domain.surface, stages::meshing_space(deck, 1.0), order_report);
 }
 
 }  // namespace

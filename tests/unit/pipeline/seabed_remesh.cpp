@@ -54,7 +54,7 @@ struct Built {
 
 Built build(const std::string& name, const std::string& option_line) {
   Built b{deck::load_deck(cliff_deck(name, option_line)), {}, {}};
-  b.domain = stages::surface_stage(b.deck, stages::meshing_space(b.deck, kScale), b.report);
+  b.domain = stages::surface_stage(stages::domain_inputs(b.deck), stages::meshing_space(b.deck, kScale), b.report);
   return b;
 }
 
@@ -152,7 +152,7 @@ TEST_CASE("remesh_seabed: every seabed node lies exactly on the build's bed; wal
 TEST_CASE("remesh_seabed: the surface is closed and outward, and the same every run", "[pipeline][coastal][seabed]") {
   const Built first = build("closed", "");
   StageReport order_report;
-  const OrderedSurface ordered = stages::order_stage(first.deck, first.domain.surface, stages::meshing_space(first.deck, 1.0), order_report);
+  const OrderedSurface ordered = stages::order_stage(stages::domain_inputs(first.deck), first.domain.surface, stages::meshing_space(first.deck, 1.0), order_report);
   REQUIRE(ordered.shells.size() == 1);
   CHECK(ordered.shells[0].genus == 0);
   CHECK(ordered.facets_flipped == 0);  // the remesher kept the build's orientation
