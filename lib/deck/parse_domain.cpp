@@ -25,8 +25,8 @@ void check_box_corners(const Reader& reader, const Entry& max_entry, const DeckP
   }
 }
 
-ShapeSpec parse_shape(const Reader& reader, const Section& item) {
-  ShapeSpec shape;
+ShapeItem parse_shape(const Reader& reader, const Section& item) {
+  ShapeItem shape;
   shape.where = item.deck_mark();
   const std::string kind = item.exactly_one_of({"box", "sphere", "cylinder"});
   const Section body = reader.section(item.require(kind));
@@ -58,8 +58,8 @@ ShapeSpec parse_shape(const Reader& reader, const Section& item) {
   return shape;
 }
 
-std::vector<ShapeSpec> parse_shapes(const Reader& reader, const Entry& entry) {
-  std::vector<ShapeSpec> shapes;
+std::vector<ShapeItem> parse_shapes(const Reader& reader, const Entry& entry) {
+  std::vector<ShapeItem> shapes;
   for (const Section& item : reader.list_of_maps(entry)) shapes.push_back(parse_shape(reader, item));
   if (shapes.empty())
     reader.fail(entry, "domain.shapes is empty", "list at least one box, sphere or cylinder");
@@ -158,7 +158,7 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain) {
 
 // Largest |coordinate| a shape's points take and its smallest size (sphere: diameter; box: the
 // shortest side; cylinder: the smaller of diameter and length).
-std::pair<double, double> shape_reach_and_size(const ShapeSpec& shape) {
+std::pair<double, double> shape_reach_and_size(const ShapeItem& shape) {
   auto reach = [](const DeckPoint& p, double pad) {
     return std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])}) + pad;
   };
@@ -176,10 +176,10 @@ std::pair<double, double> shape_reach_and_size(const ShapeSpec& shape) {
           std::min(2.0 * cylinder.radius, length)};
 }
 
-void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, const SizingOptions& sizing) {
-  const auto* shapes = std::get_if<std::vector<ShapeSpec>>(&domain.source);
+void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, const SizingSection& sizing) {
+  const auto* shapes = std::get_if<std::vector<ShapeItem>>(&domain.source);
   if (shapes == nullptr) return;
-  for (const ShapeSpec& shape : *shapes) {
+  for (const ShapeItem& shape : *shapes) {
     const auto [reach, size] = shape_reach_and_size(shape);
     const std::string name = fmt::format("shape '{}'", shape.tag);
     if (!(reach <= kMaxShapeCoordinate))

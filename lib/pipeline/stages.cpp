@@ -13,6 +13,7 @@
 #include "pipeline/surface_files.hpp"
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/sizing_inputs.hpp"
+#include "pipeline/stage_options.hpp"
 #include "pipeline/vertical_scale.hpp"
 #include "seed/seed_interior.hpp"
 #include "surface/prepare.hpp"
@@ -90,27 +91,21 @@ Box3 shape_bounds(const ShapeSpec& s) {
 // upper bound on its surface), nodes on the exact surface (surface/shapes_sized.hpp). Without
 // sizing.default every shape has its own spacing (the deck check above), and the largest of them
 // stands in for the default of the field.
-SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& shapes, double vertical_scale,
+SurfaceMesh sized_shapes(const DomainInputs& inputs, const std::vector<ShapeSpec>& shapes, const MeshingSpace& space,
                          StageReport& report) {
   Box3 box;
   double largest_own = 0.0;
   for (const ShapeSpec& s : shapes) {
     const Box3 b = shape_bounds(s);
-    box.add(stretch_z(b.lo, vertical_scale));
-    box.add(stretch_z(b.hi, vertical_scale));
+    box.add(space.stretched(b.lo));
+    box.add(space.stretched(b.hi));
     largest_own = std::max(largest_own, s.spacing);
   }
-  const SizingField field = [&] {
-    if (!deck.sizing.from_surface()) return spacing_without_surface(deck, box, nullptr, vertical_scale);
-    deck::Deck with_default = deck;
-    with_default.sizing.default_spacing = largest_own;
-    return spacing_without_surface(with_default, box, nullptr, vertical_scale);
-  }();
+  const SizingField field =
+      spacing_without_surface(inputs.sizing.default_spacing.value_or(largest_own), box, space, inputs.sizing_options);
   // The field lives in the (possibly stretched) meshing space; the shapes are meshed in true
   // coordinates, isotropic there.
-  const SurfaceSpacing spacing = [&field, vertical_scale](const Vec3& p) {
-    return field.spacing_at(stretch_z(p, vertical_scale));
-  };
+  const SurfaceSpacing spacing = [&field, &space](const Vec3& p) { return field.spacing_at(space.stretched(p)); };
   ShapeMeshReport figures;
   SurfaceMesh all = mesh_shapes_sized(shapes, spacing, ShapeMeshOptions{}, figures);
   report.add("shapes_facets_start", static_cast<double>(figures.facets_start));
@@ -133,18 +128,18 @@ SurfaceMesh sized_shapes(const deck::Deck& deck, const std::vector<ShapeSpec>& s
 
 }  // namespace
 
-DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, StageReport& report) {
-  if (deck.domain.is_coastal()) {
-    DomainSurface built{{}, read_deck_bathymetry(deck)};
-    built.surface = coastal_surface(deck, *built.bathymetry, vertical_scale, report);
+DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
+  if (inputs.domain.is_coastal()) {
+    DomainSurface built{{}, space.bathymetry};
+    built.surface = coastal_surface(inputs, space, report);
     add_surface_figures(built.surface, report);
     return built;
   }
   SurfaceMesh all;
   TagTable tags;
-  if (deck.domain.is_surfaces()) {
+  if (inputs.domain.is_surfaces()) {
     SharedFacetCheck shared_facets;
-    for (const deck::SurfaceSpec& spec : std::get<std::vector<deck::SurfaceSpec>>(deck.domain.source)) {
+    for (const deck::SurfaceSpec& spec : std::get<std::vector<deck::SurfaceSpec>>(inputs.domain.source)) {
       const SurfaceMesh piece = read_surface(spec.file);
       shared_facets.add(piece, spec);
       spdlog::debug("surface: {} has {} facets, tag '{}'", spec.file.string(), piece.triangles.size(), spec.tag);
@@ -152,12 +147,12 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
     }
   } else {
     std::vector<ShapeSpec> shapes;
-    for (const deck::ShapeSpec& spec : std::get<std::vector<deck::ShapeSpec>>(deck.domain.source)) {
+    for (const deck::ShapeItem& spec : std::get<std::vector<deck::ShapeItem>>(inputs.domain.source)) {
       ShapeSpec shape;
       // The shape's own spacing bounds the deck's field on its surface (0: the field alone).
       shape.spacing = spec.spacing.value_or(0.0);
-      if (!spec.spacing && deck.sizing.from_surface()) {
-        throw InputError(deck.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
+      if (!spec.spacing && inputs.sizing.from_surface()) {
+        throw InputError(inputs.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
                          "give sizing.default or the shape's own `spacing`");
       }
       if (const auto* box = std::get_if<deck::BoxShape>(&spec.geometry)) {
@@ -179,11 +174,11 @@ DomainSurface surface_stage(const deck::Deck& deck, double vertical_scale, Stage
       shape.name = spec.tag;
       shapes.push_back(shape);
     }
-    all = sized_shapes(deck, shapes, vertical_scale, report);
+    all = sized_shapes(inputs, shapes, space, report);
   }
   all.tag_names = tags.names();
   add_surface_figures(all, report);
-  return {std::move(all), std::nullopt};
+  return {std::move(all), nullptr};
 }
 
 namespace {
@@ -191,25 +186,22 @@ namespace {
 // domain.remesh: the ordered surface remeshed at the deck's spacing (its facets' own sizes when
 // sizing.default is from_surface, with the clustering nodes and regions), then checked and
 // ordered again like any input.
-OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, double vertical_scale,
+OrderedSurface remeshed(const DomainInputs& inputs, const OrderedSurface& ordered, const MeshingSpace& space,
                         StageReport& report) {
   const SizingField sizing = [&] {
-    if (deck.sizing.from_surface()) {
+    if (inputs.sizing.from_surface()) {
       StageReport ignored;  // the size stage reports the volume's field
-      return SizingField::build(ordered.mesh, clustering_nodes(deck, nullptr, vertical_scale),
-                                refinement_regions(deck, vertical_scale), sizing_options(deck), ignored);
+      return SizingField::build(ordered.mesh, space.clustering, space.regions, inputs.sizing_options, ignored);
     }
     Box3 box;
     for (const Vec3& p : ordered.mesh.points) box.add(p);
-    return spacing_without_surface(deck, box, nullptr, vertical_scale);
+    return spacing_without_surface(*inputs.sizing.default_spacing, box, space, inputs.sizing_options);
   }();
-  RemeshOptions options;
-  options.feature_angle_deg = deck.domain.remesh.feature_angle_deg;
+  const RemeshOptions options = inputs.remesh_options;
   std::optional<RemeshRegion> region;
-  if (deck.domain.remesh.within) {
+  if (space.remesh_within) {
     region.emplace();
-    region->box.add(stretch_z(deck_point(deck.domain.remesh.within->min), vertical_scale));
-    region->box.add(stretch_z(deck_point(deck.domain.remesh.within->max), vertical_scale));
+    region->box = *space.remesh_within;
   }
   RemeshReport figures;
   const SurfaceSpacing spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
@@ -245,15 +237,12 @@ OrderedSurface remeshed(const deck::Deck& deck, const OrderedSurface& ordered, d
 
 }  // namespace
 
-OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, double vertical_scale,
+OrderedSurface order_stage(const DomainInputs& inputs, const SurfaceMesh& surface, const MeshingSpace& space,
                            StageReport& report) {
-  SurfaceOptions options;
-  options.weld_tolerance_rel = deck.domain.weld_tolerance_rel;
-  options.repair.drop_zero_area_facets = deck.domain.drop_zero_area_facets;
-  options.repair.max_hole_edges = static_cast<std::size_t>(deck.domain.max_hole_edges);
+  SurfaceOptions options = inputs.surface_options;
   // A coastal surface is sized by the plan's field, not by the default: the surface stage
   // reports its edges against the local spacing.
-  options.target_spacing = deck.domain.is_coastal() ? 0.0 : deck.sizing.default_spacing.value_or(0.0);
+  options.target_spacing = inputs.domain.is_coastal() ? 0.0 : inputs.sizing.default_spacing.value_or(0.0);
   PreparedSurface prepared = [&] {
     try {
       return prepare_surface(surface, options, report);
@@ -262,39 +251,28 @@ OrderedSurface order_stage(const deck::Deck& deck, const SurfaceMesh& surface, d
       // the deck, so that the user knows where to look.
       if (!error.where().file.empty()) throw;
       InputLocation where = error.where();
-      const auto* files = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source);
-      where.file = files && files->size() == 1 ? files->front().file.string() : deck.deck_file.string();
+      const auto* files = std::get_if<std::vector<deck::SurfaceSpec>>(&inputs.domain.source);
+      where.file = files && files->size() == 1 ? files->front().file.string() : inputs.deck_file.string();
       throw InputError(where, error.message(), error.hint());
     }
   }();
   prepared.ordered.mesh.tag_names = surface.tag_names;
-  if (deck.domain.remesh.enabled) return remeshed(deck, prepared.ordered, vertical_scale, report);
+  if (inputs.domain.remesh.enabled) return remeshed(inputs, prepared.ordered, space, report);
   return std::move(prepared.ordered);
 }
 
-SizingField size_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const coastal::Bathymetry* bathymetry,
-                       double vertical_scale, StageReport& report) {
-  return SizingField::build(ordered, clustering_nodes(deck, bathymetry, vertical_scale),
-                            refinement_regions(deck, vertical_scale), sizing_options(deck), report);
+SizingField size_stage(const SizingOptions& options, const SurfaceMesh& ordered, const MeshingSpace& space,
+                       StageReport& report) {
+  return SizingField::build(ordered, space.clustering, space.regions, options, report);
 }
 
-std::vector<Vec3> seed_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const SizingField& sizing,
+std::vector<Vec3> seed_stage(const SeedOptions& options, const SurfaceMesh& ordered, const SizingField& sizing,
                              StageReport& report) {
-  SeedOptions options;
-  options.interval = deck.seeding.interval.value_or(0.0);
-  options.boundary_clearance = deck.seeding.boundary_clearance;
-  options.random_seed = deck.seed;
   return seed_interior(ordered, sizing, options, report).nodes;
 }
 
-TetMesh front_stage(const deck::Deck& deck, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
+TetMesh front_stage(const FrontOptions& options, const SurfaceMesh& ordered, const std::vector<Vec3>& nodes,
                     const SizingField& sizing, StageReport& report) {
-  FrontOptions options;
-  options.max_candidates_checked = deck.front.max_candidates;
-  options.max_deferrals = deck.front.max_deferrals;
-  options.defer_gamma = deck.front.defer_below_quality;
-  options.gap_regeneration_attempts = deck.front.regeneration_attempts;
-  options.allow_steiner = deck.front.allow_steiner;
   const SpacingFn spacing = [&sizing](const Vec3& p) { return sizing.spacing_at(p); };
   FrontResult result = run_front(ordered, nodes, spacing, options, report);
   if (result.status != FrontStatus::Closed) {

@@ -15,10 +15,10 @@ DomainOptions parse_domain(const Reader& reader, const Section& domain);
 // A box given as [[xmin, ymin, zmin], [xmax, ymax, zmax]], max > min in every coordinate.
 RefineBox parse_box(const Reader& reader, const Entry& box_entry);
 // `units` sets the default g of Courant clustering nodes.
-SizingOptions parse_sizing(const Reader& reader, const Section& sizing,
+SizingSection parse_sizing(const Reader& reader, const Section& sizing,
                            const DomainOptions& domain, const std::string& units);
-SeedOptions parse_seeding(const Reader& reader, const Section& seeding);
-FrontOptions parse_front(const Reader& reader, const Section& front);
+SeedingSection parse_seeding(const Reader& reader, const Section& seeding);
+FrontSection parse_front(const Reader& reader, const Section& front);
 RepairOptions parse_repair(const Reader& reader, const Section& repair);
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
 // Shapes whose coordinates a double cannot hold with the spacing, or that the spacing cannot
@@ -26,7 +26,7 @@ SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
 // fails at the shape, naming it, the spacing and the numbers.
 inline constexpr double kMaxShapeCoordinate = 1e100;  // cubes of coordinates stay finite
 inline constexpr double kMinSpacingInUlps = 1 << 24;  // a spacing spans 2^24 representable steps
-void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, const SizingOptions& sizing);
+void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, const SizingSection& sizing);
 
 // `output` absent: <name>.msh and <name>.vtu.
 std::vector<OutputSpec> parse_output(const Reader& reader, const std::optional<Entry>& output,

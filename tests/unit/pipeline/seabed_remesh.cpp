@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "coastal/build_coastal.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/seabed_remesh.hpp"
+#include "pipeline/meshing_space.hpp"
 #include "pipeline/stages.hpp"
 #include "depth_profile_grid.hpp"
 
@@ -52,7 +54,7 @@ struct Built {
 
 Built build(const std::string& name, const std::string& option_line) {
   Built b{deck::load_deck(cliff_deck(name, option_line)), {}, {}};
-  b.domain = stages::surface_stage(b.deck, kScale, b.report);
+  b.domain = stages::surface_stage(stages::domain_inputs(b.deck), stages::meshing_space(b.deck, kScale), b.report);
   return b;
 }
 
@@ -150,7 +152,7 @@ TEST_CASE("remesh_seabed: every seabed node lies exactly on the build's bed; wal
 TEST_CASE("remesh_seabed: the surface is closed and outward, and the same every run", "[pipeline][coastal][seabed]") {
   const Built first = build("closed", "");
   StageReport order_report;
-  const OrderedSurface ordered = stages::order_stage(first.deck, first.domain.surface, 1.0, order_report);
+  const OrderedSurface ordered = stages::order_stage(stages::domain_inputs(first.deck), first.domain.surface, stages::meshing_space(first.deck, 1.0), order_report);
   REQUIRE(ordered.shells.size() == 1);
   CHECK(ordered.shells[0].genus == 0);
   CHECK(ordered.facets_flipped == 0);  // the remesher kept the build's orientation
@@ -175,9 +177,9 @@ TEST_CASE("remesh_seabed: its preconditions", "[pipeline][coastal][seabed]") {
   const SurfaceSpacing spacing = [](const Vec3&) { return 50.0; };
   CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, 0, 1, coastal::kBottomTag, *off.domain.bathymetry,
                                         spacing, options, report),
-                  std::invalid_argument);
+                  InternalError);
   options.vertical_scale = 8.0;
   CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, off.domain.surface.size(), 1, coastal::kBottomTag,
                                         *off.domain.bathymetry, spacing, options, report),
-                  std::invalid_argument);
+                  InternalError);
 }
