@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "geom/tet_measures.hpp"
 #include "repair/repair.hpp"
@@ -9,31 +10,33 @@
 namespace tetfront::smooth {
 namespace {
 
-double geometric_mean_rho(const repair::TetComplex& complex) {
+// prod rho_i^(1/n) over the corners `tet_corners(k)` of n tets (0 when a tet is flat).
+template <typename Corners>
+double geometric_mean_of(std::size_t n, Corners&& tet_corners) {
   double log_sum = 0.0;
-  std::size_t n = 0;
-  for (Index t = 0; t < complex.slot_count(); ++t) {
-    if (!complex.alive(t)) continue;
-    const auto c = complex.corners(t);
-    const double rho = tet_radius_ratio(c[0], c[1], c[2], c[3]);
+  std::size_t counted = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto c = tet_corners(k);
+    if (!c) continue;
+    const double rho = tet_radius_ratio((*c)[0], (*c)[1], (*c)[2], (*c)[3]);
     if (!(rho > 0.0)) return 0.0;
     log_sum += std::log(rho);
-    ++n;
+    ++counted;
   }
-  return n == 0 ? 0.0 : std::exp(log_sum / static_cast<double>(n));
+  return counted == 0 ? 0.0 : std::exp(log_sum / static_cast<double>(counted));
+}
+
+double geometric_mean_rho(const repair::TetComplex& complex) {
+  return geometric_mean_of(complex.slot_count(), [&](std::size_t t) {
+    return complex.alive(static_cast<Index>(t)) ? std::optional(complex.corners(static_cast<Index>(t))) : std::nullopt;
+  });
 }
 
 }  // namespace
 
 double geometric_mean_radius_ratio(const TetMesh& mesh) {
-  double log_sum = 0.0;
-  for (Index t = 0; t < mesh.tets.size(); ++t) {
-    const auto c = mesh.corners(t);
-    const double rho = tet_radius_ratio(c[0], c[1], c[2], c[3]);
-    if (!(rho > 0.0)) return 0.0;
-    log_sum += std::log(rho);
-  }
-  return mesh.tets.empty() ? 0.0 : std::exp(log_sum / static_cast<double>(mesh.tets.size()));
+  return geometric_mean_of(mesh.tets.size(),
+                           [&](std::size_t t) { return std::optional(mesh.corners(static_cast<Index>(t))); });
 }
 
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,

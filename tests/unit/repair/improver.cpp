@@ -10,21 +10,8 @@ using namespace tetfront;
 
 namespace {
 
-// The validator against the mesh's own input surface (boundary faces and their points).
-void require_valid(const TetMesh& mesh, const SurfaceMesh& surface) {
-  const ValidationReport report = validate_mesh(mesh, &surface);
-  INFO(report.summary());
-  REQUIRE(report.valid());
-}
-
-// The same boundary faces, in the same order with the same tags and the same point positions
-// bit for bit (the point ids may shift down when a free vertex was removed).
-void require_same_boundary(const TetMesh& output, const TetMesh& input) {
-  REQUIRE(output.boundary.size() == input.boundary.size());
-  CHECK(output.boundary_tags == input.boundary_tags);
-  for (std::size_t k = 0; k < input.boundary.size(); ++k)
-    for (int i = 0; i < 3; ++i) REQUIRE(output.points[output.boundary[k][i]] == input.points[input.boundary[k][i]]);
-}
+using test::require_same_boundary;
+using test::require_valid;
 
 double worst_quality(const TetMesh& mesh) {
   double worst = 2.0;

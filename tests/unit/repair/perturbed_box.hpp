@@ -1,4 +1,4 @@
-// Test helper: the Kuhn box mesh of tests/unit/quality/box_mesh.hpp with its interior points
+// Test helpers for the improvers: the validator and boundary checks, and the Kuhn box mesh of tests/unit/quality/box_mesh.hpp with its interior points
 // moved by a fixed pseudo-random field (each move halved until every tet around the point stays
 // positive by exact orient3d), which leaves slivers and other bad tets for the improvers. The
 // boundary points stay where they are.
@@ -6,10 +6,30 @@
 
 #include <cstdint>
 
+#include <catch2/catch.hpp>
+
 #include "../quality/box_mesh.hpp"
 #include "geom/predicates.hpp"
+#include "quality/validate.hpp"
 
 namespace tetfront::test {
+
+// The independent validator against `surface` (positive tets, conforming faces, boundary =
+// its facets, volume); fails the test with the validator's summary.
+inline void require_valid(const TetMesh& mesh, const SurfaceMesh& surface) {
+  const ValidationReport report = validate_mesh(mesh, &surface);
+  INFO(report.summary());
+  REQUIRE(report.valid());
+}
+
+// The same boundary faces, in the same order with the same tags and the same point positions
+// bit for bit (the point ids may shift down when a free vertex was removed).
+inline void require_same_boundary(const TetMesh& output, const TetMesh& input) {
+  REQUIRE(output.boundary.size() == input.boundary.size());
+  CHECK(output.boundary_tags == input.boundary_tags);
+  for (std::size_t k = 0; k < input.boundary.size(); ++k)
+    for (int i = 0; i < 3; ++i) REQUIRE(output.points[output.boundary[k][i]] == input.points[input.boundary[k][i]]);
+}
 
 inline TetMesh perturbed_box_mesh(int n, double amplitude, std::uint64_t seed) {
   TetMesh mesh = box_mesh(n);

@@ -7,15 +7,8 @@
 
 using namespace tetfront;
 
-namespace {
-
-void require_valid(const TetMesh& mesh, const SurfaceMesh& surface) {
-  const ValidationReport report = validate_mesh(mesh, &surface);
-  INFO(report.summary());
-  REQUIRE(report.valid());
-}
-
-}  // namespace
+using test::require_same_boundary;
+using test::require_valid;
 
 TEST_CASE("smooth_mesh: both methods raise the geometric mean, keep the boundary and stay valid", "[smooth]") {
   const TetMesh input = test::perturbed_box_mesh(6, 0.4, 5);
@@ -27,10 +20,7 @@ TEST_CASE("smooth_mesh: both methods raise the geometric mean, keep the boundary
     smooth::SmoothReport report;
     const TetMesh output = smooth::smooth_mesh(input, options, deck::RepairOptions{}, report);
     require_valid(output, surface);
-    REQUIRE(output.boundary.size() == input.boundary.size());
-    for (std::size_t k = 0; k < input.boundary.size(); ++k)
-      for (int i = 0; i < 3; ++i)
-        REQUIRE(output.points[output.boundary[k][i]] == input.points[input.boundary[k][i]]);
+    require_same_boundary(output, input);
     const double after = smooth::geometric_mean_radius_ratio(output);
     INFO("method " << static_cast<int>(method) << ": geometric mean rho " << before << " -> " << after << " in "
                    << report.passes.size() << " passes");
