@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <cstdio>
+#include <fmt/format.h>
 #include <filesystem>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "pipeline/commands.hpp"
+#include "pipeline/estimate.hpp"
 #include "pipeline/run.hpp"
 
 namespace fs = std::filesystem;
@@ -118,6 +121,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"surface", "order", "size", "seed", "front", "repair", "smooth", "write"}));
   run->add_flag("--dump-stages", run_options.dump_stages, "Write each stage's result into OUTDIR/stages/");
   run->add_flag("--check", run_options.check, "Run the full mesh validator after every mesh stage");
+  const std::uint64_t machine_memory = default_memory_limit_bytes();
+  double max_memory_gib = static_cast<double>(machine_memory) / (1024.0 * 1024.0 * 1024.0);
+  run->add_option("--max-memory", max_memory_gib,
+                  "Refuse a deck whose estimated memory exceeds this many GiB (0: no limit); default: this machine's")
+      ->check(CLI::Range(0.0, 1e9))
+      ->default_str(fmt::format("{:.3g}", max_memory_gib));
   run->add_option("--threads", run_options.threads, "Threads (the stages are serial in this version)")
       ->check(CLI::Range(1, 1024));
   run->footer("With several decks, each runs in turn; their output names come from their decks.");
@@ -182,6 +191,7 @@ int main(int argc, char** argv) {
     if (*run) {
       ProgressDisplay progress(!quiet);
       run_options.output_dir = output_dir;
+      run_options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_gib * 1024.0 * 1024.0 * 1024.0);
       if (!until.empty()) run_options.until = stage_from_name(until);
       run_options.progress = [&](Stage stage, double fraction) { progress.update(stage, fraction); };
       for (const std::string& deck_file : decks) {

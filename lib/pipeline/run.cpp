@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
+#include "pipeline/estimate.hpp"
 #include "pipeline/outputs.hpp"
 #include "pipeline/stages.hpp"
 #include "pipeline/vertical_scale.hpp"
@@ -78,6 +79,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   spdlog::info("deck {} ({}), seed {}", deck.name, deck.deck_file.string(), deck.seed);
   spdlog::debug("{}", deck::describe_deck(deck));
   for (const std::string& warning : deck::deck_warnings(deck)) spdlog::warn("{}", warning);
+  check_memory(deck, estimate_from_deck(deck), options.max_memory_bytes, "estimated from the shapes and the spacing");
   if (options.threads > 1) spdlog::info("--threads {}: the stages are serial in this version; running on one", options.threads);
 
   // Thin domains are meshed stretched in z (vertical_scale.hpp): every stage after the surface
@@ -103,6 +105,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
 
   const SizingField sizing =
       stages.run(Stage::Size, [&](StageReport& r) { return stages::size_stage(deck, ordered.mesh, domain.bathymetry ? &*domain.bathymetry : nullptr, scale, r); });
+  check_memory(deck, estimate_from_field(ordered, sizing), options.max_memory_bytes, "estimated from the sizing field");
   if (stages.stop_after(Stage::Size)) return result;
 
   const std::vector<Vec3> nodes =

@@ -4,6 +4,7 @@
 // validator's essential checks; every file goes through a temporary file and a rename.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -23,6 +24,9 @@ struct RunOptions {
   bool dump_stages = false;                // write each stage's result into output_dir/stages/
   bool check = false;                      // run the full validator after every mesh stage
   int threads = 1;                         // >= 1; the stages are serial for now
+  // Refuse (InputError) a run whose estimated memory exceeds this (pipeline/estimate.hpp);
+  // 0 = no limit. The CLI's default is the machine's memory (default_memory_limit_bytes).
+  std::uint64_t max_memory_bytes = 0;
   // Progress of long stages: (stage, fraction done in [0, 1]). May be empty.
   std::function<void(Stage, double)> progress;
 };

@@ -251,6 +251,23 @@ PY
       "$T" run d.yaml -o out
     nothing_in out ;;
 
+  # D3: a deck far beyond the memory is refused at once, naming the estimate, the limit, the key.
+  d3_beyond_memory)
+    sphere_deck d.yaml 1e-4
+    start=$(date +%s)
+    expect 2 "d.yaml: the deck asks for about 1.7[0-9]*e\+13 tets .* GiB, more than the memory limit of .*sizing.default 0.0001.*--max-memory" \
+      "$T" run d.yaml -o out
+    (( $(date +%s) - start < 10 )) || fail "took more than 10 s"
+    nothing_in out
+    # From the sizing field (a surface deck): a refine region far finer than the facets.
+    tet_stl t.stl
+    printf 'tetfront: 1\ndomain:\n  surfaces:\n    - {file: t.stl, tag: wall}\nsizing:\n  refine:\n    - {box: [[0,0,0], [1,1,1]], spacing: 1e-4}\n' > f.yaml
+    expect 2 "estimated from the sizing field.*more than the memory limit of 1 GiB" "$T" run f.yaml -o out --max-memory 1
+    nothing_in out
+    # A small deck under a small limit runs.
+    sphere_deck s.yaml 0.3
+    expect 0 "wrote" "$T" run s.yaml -o out --max-memory 0.5 ;;
+
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok"
