@@ -11,6 +11,7 @@ endif()
 
 option(TETFRONT_WERROR "Treat warnings as errors" OFF)
 option(TETFRONT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TETFRONT_FUZZ "Also build the libFuzzer targets (clang only; scripts/fuzz)" OFF)
 option(TETFRONT_BUILD_TESTS "Build the tests" ON)
 option(TETFRONT_BUILD_BENCH "Build the micro-benchmarks (Google Benchmark)" ON)
 

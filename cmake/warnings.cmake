@@ -4,6 +4,12 @@ target_compile_options(tetfront_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(TETFRONT_WERROR)
   target_compile_options(tetfront_warnings INTERFACE -Werror)
 endif()
+if(TETFRONT_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets add -fsanitize=fuzzer at link.
+  target_compile_options(tetfront_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=all)
+  target_link_options(tetfront_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 if(TETFRONT_SANITIZE)
   target_compile_options(tetfront_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(tetfront_warnings INTERFACE -fsanitize=address,undefined)

@@ -4,10 +4,13 @@
 // then each section in deck order, with cross-key rules where the second key is read.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "deck/detail/parse_sections.hpp"
 
@@ -18,10 +21,49 @@ using detail::Entry;
 using detail::Reader;
 using detail::Section;
 
+// Counts the documents' starts, to find where yaml-cpp 0.7's LoadAll would loop for ever: on a
+// stray ',' (or the like) at block level every call starts a new empty document at the same
+// place, allocating without end (found by fuzzing). Only the starts matter here.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> marks;
+};
+
+// Throws InputError where a document would start twice at one place (see DocumentStarts);
+// yaml-cpp's own syntax errors pass through.
+void check_documents_advance(const std::string& text, const std::string& label) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (parser.HandleNextDocument(starts)) {
+    const std::size_t n = starts.marks.size();
+    if (n < 2 || starts.marks[n - 1].pos != starts.marks[n - 2].pos) continue;
+    const YAML::Mark& mark = starts.marks.back();
+    InputLocation where = location_in(label);
+    where.line = mark.line + 1;
+    where.column = mark.column + 1;
+    const auto at = static_cast<std::size_t>(std::max(mark.pos, 0));
+    throw InputError(std::move(where),
+                     at < text.size() ? fmt::format("YAML syntax error: unexpected '{}' here", text.substr(at, 1))
+                                      : std::string("YAML syntax error: unexpected end of the deck"),
+                     "a ',' separates items only inside [ ] or { }");
+  }
+}
+
 // Loads exactly one YAML document; syntax errors become InputErrors at yaml-cpp's mark.
 YAML::Node load_single_document(std::string_view text, const std::string& label) {
   std::vector<YAML::Node> documents;
   try {
+    check_documents_advance(std::string(text), label);
     documents = YAML::LoadAll(std::string(text));
   } catch (const YAML::DeepRecursion& error) {
     // yaml-cpp's own message for this is "bad file".

@@ -65,6 +65,10 @@ Bathymetry read_esri_ascii(const std::filesystem::path& file) {
   if (!(ncols >= 2 && nrows >= 2 && ncols == std::floor(ncols) && nrows == std::floor(nrows)))
     throw error_at(name, 1, 1, fmt::format("ncols {} and nrows {} must be whole numbers >= 2", ncols, nrows),
              "a grid needs at least 2 x 2 cells to interpolate");
+  // Each below the cell limit before the conversion (a double beyond size_t is undefined).
+  if (ncols > static_cast<double>(kMaxCells) || nrows > static_cast<double>(kMaxCells))
+    throw error_at(name, 1, 1, fmt::format("{} x {} cells is more than {}", ncols, nrows, kMaxCells),
+             "coarsen the grid; the mesh cannot use detail finer than its spacing");
   Bathymetry grid;
   grid.source = name;
   grid.nx = static_cast<std::size_t>(ncols);

@@ -135,7 +135,8 @@ void TextCursor::skip_bytes(std::size_t count) {
 }
 
 void TextCursor::check_count(std::uint64_t count, std::size_t min_bytes, std::string_view what) const {
-  const std::size_t remaining = text_.size() - pos_;
+  // The last record may lack its newline: one byte fewer than min_bytes.
+  const std::size_t remaining = text_.size() - pos_ + 1;
   if (count > remaining / std::max<std::size_t>(min_bytes, 1))
     fail(fmt::format("the file declares {} {} but is too short to hold them (truncated?)", count, what));
 }

@@ -1,0 +1,3 @@
+tetfront: 1
+name: x
+domain: {}
