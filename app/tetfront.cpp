@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/estimate.hpp"
+#include "pipeline/outputs.hpp"
 #include "pipeline/run.hpp"
 
 namespace fs = std::filesystem;
@@ -194,10 +195,14 @@ int main(int argc, char** argv) {
       run_options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_gib * 1024.0 * 1024.0 * 1024.0);
       if (!until.empty()) run_options.until = stage_from_name(until);
       run_options.progress = [&](Stage stage, double fraction) { progress.update(stage, fraction); };
+      // Every deck is loaded and its outputs checked before the first is meshed: a bad second
+      // deck fails at once, not after the first has run.
+      std::vector<deck::Deck> loaded;
       for (const std::string& deck_file : decks) {
-        const deck::Deck deck = deck::load_deck(deck_file);
-        run_deck(deck, run_options);
+        loaded.push_back(deck::load_deck(deck_file));
+        check_output_targets(loaded.back(), run_options.output_dir, true);
       }
+      for (const deck::Deck& deck : loaded) run_deck(deck, run_options);
       return 0;
     }
     if (*validate) {

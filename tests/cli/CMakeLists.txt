@@ -69,7 +69,7 @@ foreach(case IN ITEMS d1_empty_ascii_stl d1_empty_binary_stl d1_empty_obj d1_obj
                       d5_zero_byte_mesh d5_msh_no_elements d5_tetgen_no_tets
                       d6_missing_output_folder d6_missing_report_folder d6_previous_files_kept d6_file_size_limit
                       d7_signal_removes_temporaries
-                      d9_unknown_surface_format d9_output_subfolder_missing d9_unwritable_folder d9_long_name
+                      d9_unknown_surface_format d9_output_subfolder_missing d9_unwritable_folder d9_long_name d9_second_deck_checked_first
                       d10_deep_yaml d10_control_bytes_escaped d10_binary_stl_named_solid d10_proc_sys_exists
                       d10_far_sphere d10_huge_sphere d10_unknown_command d8_spacing_cannot_resolve_shape
                       d8_default_on_unremeshed_surface d8_duplicate_facets_two_tags d3_beyond_memory)

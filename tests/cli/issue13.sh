@@ -180,6 +180,11 @@ case $case_name in
       expect 2 "no file can be created in folder 'locked'.*(Permission denied)" "$T" run d.yaml -o locked
       nothing_in locked
     fi ;;
+  d9_second_deck_checked_first)
+    sphere_deck a.yaml 0.3
+    sphere_deck b.yaml 0.3 'output: [sub/b.msh]'
+    expect 2 "b.yaml:6:[0-9]+: cannot write .*sub/b.msh" "$T" run a.yaml b.yaml -o out
+    nothing_in out ;;
   d9_long_name)
     name=$(printf 'x%.0s' $(seq 300))
     sphere_deck d.yaml 0.3 "output: [$name.msh]"
