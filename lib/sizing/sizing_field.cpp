@@ -8,6 +8,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 namespace tetfront {
 
@@ -94,16 +95,68 @@ SizingField SizingField::build(const SurfaceMesh& surface, std::span<const Spaci
                                StageReport& report) {
   std::vector<SpacingNode> nodes = surface_spacing_nodes(surface);
   const std::size_t surface_count = nodes.size();
-  for (const SpacingNode& c : clustering) {
-    check_positive(c.spacing, "clustering node spacing");
-    nodes.push_back(c);
-  }
-  SizingField field = make(std::move(nodes), clustering, regions, options, report);
+  for (const SpacingNode& c : clustering) check_positive(c.spacing, "clustering node spacing");
+  const std::vector<SpacingNode> kept = clustering_in_reach(nodes, clustering, options, report);
+  nodes.insert(nodes.end(), kept.begin(), kept.end());
+  SizingField field = make(std::move(nodes), kept, regions, options, report);
   field.stats_.surface_nodes = surface_count;
-  field.stats_.clustering_nodes = clustering.size();
+  field.stats_.clustering_nodes = kept.size();
   report.add("surface nodes", static_cast<double>(surface_count));
-  report.add("clustering nodes", static_cast<double>(clustering.size()));
+  report.add("clustering nodes", static_cast<double>(kept.size()));
   return field;
+}
+
+std::vector<SpacingNode> clustering_in_reach(std::span<const SpacingNode> surface_nodes,
+                                             std::span<const SpacingNode> clustering, const SizingOptions& options,
+                                             StageReport& report) {
+  const std::size_t needed = static_cast<std::size_t>(
+      std::max(options.interpolation.points, options.interpolation.search_budget));
+  if (clustering.empty() || surface_nodes.size() < needed) return {clustering.begin(), clustering.end()};
+  Box3 box;
+  double largest = 0.0;
+  for (const SpacingNode& n : surface_nodes) {
+    box.add(n.position);
+    largest = std::max(largest, n.spacing);
+  }
+  for (const SpacingNode& c : clustering) largest = std::max(largest, c.spacing);
+  if (options.max_spacing > 0.0) largest = std::min(largest, options.max_spacing);
+  const double diagonal = box.diagonal();
+  std::vector<SpacingNode> kept;
+  std::size_t dropped = 0;
+  const SpacingNode* first = nullptr;
+  double first_distance = 0.0;
+  for (const SpacingNode& c : clustering) {
+    const Vec3& p = c.position;
+    const double dx = std::max({box.lo.x - p.x, 0.0, p.x - box.hi.x});
+    const double dy = std::max({box.lo.y - p.y, 0.0, p.y - box.hi.y});
+    const double dz = std::max({box.lo.z - p.z, 0.0, p.z - box.hi.z});
+    const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+    // Out of reach: farther from every point of the box than all surface nodes (so never among
+    // the nodes an interpolation there uses, with a lattice cell to spare), and its growth cap
+    // s + g d above every spacing the field can take there.
+    const bool beyond_interpolation = distance > 2.0 * diagonal;
+    const bool beyond_growth = options.clustering_growth > 0.0 && c.spacing + options.clustering_growth * distance > largest;
+    if (beyond_interpolation && beyond_growth) {
+      if (dropped++ == 0) {
+        first = &c;
+        first_distance = distance;
+      }
+      continue;
+    }
+    kept.push_back(c);
+  }
+  if (dropped > 0) {
+    report.add("clustering nodes dropped", static_cast<double>(dropped));
+    const std::string note = fmt::format(
+        "size: {} clustering node(s) dropped: their influence cannot reach the domain (first: at ({:.6g}, {:.6g}, "
+        "{:.6g}), spacing {:.3g}, {:.6g} from the surface's box, beyond twice its diagonal {:.6g} and where growth "
+        "has brought it above the largest spacing {:.3g})",
+        dropped, first->position.x, first->position.y, first->position.z, first->spacing, first_distance, diagonal,
+        largest);
+    report.note(note);
+    spdlog::warn("{}", note);
+  }
+  return kept;
 }
 
 SizingField SizingField::from_nodes(std::vector<SpacingNode> nodes, std::span<const RefinementRegion> regions,

@@ -109,6 +109,17 @@ struct SizingStats {
   double coarse_pass_seconds = 0.0;
 };
 
+// The clustering nodes that can change the field of a domain whose surface nodes are
+// `surface_nodes`; the others are dropped (counted in `report`, a note and a warning naming the
+// first). A node is out of reach when it is farther than twice the surface's bounding-box
+// diagonal from the box (so that every point near the domain has all surface nodes nearer:
+// it is never among the nodes an interpolation uses, given at least max(points, search_budget)
+// surface nodes) and clustering_growth (> 0) has raised its cap s + g d above the largest
+// spacing of any node there. With growth off, or too few surface nodes, all are kept. O(#nodes).
+std::vector<SpacingNode> clustering_in_reach(std::span<const SpacingNode> surface_nodes,
+                                             std::span<const SpacingNode> clustering, const SizingOptions& options,
+                                             StageReport& report);
+
 class SizingField {
  public:
   // The same spacing everywhere. Throws std::invalid_argument unless spacing is finite, > 0.

@@ -213,3 +213,36 @@ TEST_CASE("SizingField::build: a nearly uniform field uses the n nearest on the 
   bad.lattice_search_budget = 4;
   CHECK_THROWS_AS(SizingField::build(box, {}, {}, bad, report), std::invalid_argument);
 }
+
+TEST_CASE("clustering_in_reach: issue 13 D4, a node whose influence cannot reach the domain is dropped",
+          "[sizing]") {
+  // 11^3 = 1331 surface-like nodes of spacing 0.1 in the unit cube (more than search_budget).
+  std::vector<SpacingNode> surface;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j)
+      for (int k = 0; k <= 10; ++k) surface.push_back({{0.1 * i, 0.1 * j, 0.1 * k}, 0.1});
+  SizingOptions options;
+  options.clustering_growth = 0.3;
+  const std::vector<SpacingNode> clustering{{{50.0, 0.0, 0.0}, 1e-6},   // far: dropped
+                                            {{0.5, 0.5, 0.5}, 1e-3},    // inside: kept
+                                            {{3.0, 0.0, 0.0}, 1e-6}};   // within 2 diagonals: kept
+  StageReport report;
+  const std::vector<SpacingNode> kept = clustering_in_reach(surface, clustering, options, report);
+  REQUIRE(kept.size() == 2);
+  CHECK(kept[0].position.x == 0.5);
+  CHECK(kept[1].position.x == 3.0);
+  CHECK(report.figures.size() == 1);
+  REQUIRE(report.notes.size() == 1);
+  CHECK(report.notes[0].find("(50, 0, 0)") != std::string::npos);
+
+  SECTION("growth off: every node is kept (its influence is not bounded)") {
+    options.clustering_growth = 0.0;
+    StageReport none;
+    CHECK(clustering_in_reach(surface, clustering, options, none).size() == 3);
+    CHECK(none.notes.empty());
+  }
+  SECTION("too few surface nodes to be sure: every node is kept") {
+    StageReport none;
+    CHECK(clustering_in_reach(std::span(surface).first(100), clustering, options, none).size() == 3);
+  }
+}
