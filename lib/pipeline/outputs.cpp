@@ -97,8 +97,15 @@ void check_output_targets(const deck::Deck& deck, const fs::path& output_dir, bo
     throw InputError(location_in(output_dir.string()), "the output folder is a file, not a folder",
                      "choose another folder with -o");
   }
-  for (const OutputTarget& target : output_targets(deck, output_dir)) {
+  std::map<fs::path, const OutputTarget*> seen;  // the resolved targets: two may not meet
+  const std::vector<OutputTarget> targets = output_targets(deck, output_dir);
+  for (const OutputTarget& target : targets) {
     const InputLocation where = target_location(deck, target);
+    const fs::path resolved = fs::absolute(target.file, ec).lexically_normal();
+    if (const auto [at, added] = seen.try_emplace(resolved, &target); !added)
+      throw InputError(where, fmt::format("'{}' would be written twice (also as '{}')", target.file.string(),
+                                          at->second->file.string()),
+                       "give each output and the report its own file");
     const std::string name = target.file.filename().string();
     if (name.size() + kTemporaryExtra > kNameMax)
       throw InputError(where, fmt::format("the output file name is {} bytes long; at most {} fit the file system "

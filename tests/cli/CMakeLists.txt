@@ -65,7 +65,7 @@ cli_test(run_surface_hole_repaired ${expect} 0 "repair: .*closed" -- ${exe} run 
 # Issue 13: bad input and output faults (tests/cli/issue13.sh holds each case's inputs).
 foreach(case IN ITEMS d1_empty_ascii_stl d1_empty_binary_stl d1_empty_obj d1_obj_vertices_only d1_off_no_faces
                       d1_ply_face_0 d1_stl_all_degenerate
-                      d2_report_is_output d2_report_is_default_output d2_report_is_tetgen_face
+                      d2_report_is_output d2_report_is_default_output d2_report_is_tetgen_face d2_report_absolute_is_output d6_output_folder_is_a_file
                       d5_zero_byte_mesh d5_msh_no_elements d5_tetgen_no_tets
                       d6_missing_output_folder d6_missing_report_folder d6_previous_files_kept d6_file_size_limit
                       d7_signal_removes_temporaries

@@ -91,6 +91,16 @@ case $case_name in
     expect 2 "report 'a.face' would overwrite the mesh output 'a.face'" "$T" run d.yaml -o out
     nothing_in out ;;
 
+  d2_report_absolute_is_output)
+    sphere_deck d.yaml 0.2 'output: [m.msh]' "report: $R/out/m.msh"
+    expect 2 "d.yaml:7:[0-9]+: .*out/m.msh' would be written twice" "$T" run d.yaml -o out
+    nothing_in out
+    expect 2 "would be written twice" "$T" validate d.yaml -o out ;;
+  d6_output_folder_is_a_file)
+    sphere_deck d.yaml 0.3; touch afile
+    expect 2 "afile: the output folder is a file" "$T" run d.yaml -o afile
+    expect 2 "is not a folder" "$T" run d.yaml -o afile/sub ;;
+
   # D5: an empty mesh is no valid mesh; an empty file is a read error.
   d5_zero_byte_mesh)
     : > e.mesh
