@@ -91,6 +91,16 @@ case $case_name in
     expect 2 "report 'a.face' would overwrite the mesh output 'a.face'" "$T" run d.yaml -o out
     nothing_in out ;;
 
+  d2_report_absolute_is_output)
+    sphere_deck d.yaml 0.2 'output: [m.msh]' "report: $R/out/m.msh"
+    expect 2 "d.yaml:7:[0-9]+: .*out/m.msh' would be written twice" "$T" run d.yaml -o out
+    nothing_in out
+    expect 2 "would be written twice" "$T" validate d.yaml -o out ;;
+  d6_output_folder_is_a_file)
+    sphere_deck d.yaml 0.3; touch afile
+    expect 2 "afile: the output folder is a file" "$T" run d.yaml -o afile
+    expect 2 "is not a folder" "$T" run d.yaml -o afile/sub ;;
+
   # D5: an empty mesh is no valid mesh; an empty file is a read error.
   d5_zero_byte_mesh)
     : > e.mesh
@@ -180,6 +190,11 @@ case $case_name in
       expect 2 "no file can be created in folder 'locked'.*(Permission denied)" "$T" run d.yaml -o locked
       nothing_in locked
     fi ;;
+  d9_second_deck_checked_first)
+    sphere_deck a.yaml 0.3
+    sphere_deck b.yaml 0.3 'output: [sub/b.msh]'
+    expect 2 "b.yaml:6:[0-9]+: cannot write .*sub/b.msh" "$T" run a.yaml b.yaml -o out
+    nothing_in out ;;
   d9_long_name)
     name=$(printf 'x%.0s' $(seq 300))
     sphere_deck d.yaml 0.3 "output: [$name.msh]"
@@ -250,6 +265,23 @@ PY
     expect 2 "b.stl: element 0: facet 0 .* is also facet 0 of .*a.stl, tagged 'wall' there and 'inner' here" \
       "$T" run d.yaml -o out
     nothing_in out ;;
+
+  # D3: a deck far beyond the memory is refused at once, naming the estimate, the limit, the key.
+  d3_beyond_memory)
+    sphere_deck d.yaml 1e-4
+    start=$(date +%s)
+    expect 2 "d.yaml: the deck asks for about 1.7[0-9]*e\+13 tets .* GiB, more than the memory limit of .*sizing.default 0.0001.*--max-memory" \
+      "$T" run d.yaml -o out
+    (( $(date +%s) - start < 10 )) || fail "took more than 10 s"
+    nothing_in out
+    # From the sizing field (a surface deck): a refine region far finer than the facets.
+    tet_stl t.stl
+    printf 'tetfront: 1\ndomain:\n  surfaces:\n    - {file: t.stl, tag: wall}\nsizing:\n  refine:\n    - {box: [[0,0,0], [1,1,1]], spacing: 1e-4}\n' > f.yaml
+    expect 2 "estimated from the sizing field.*more than the memory limit of 1 GiB" "$T" run f.yaml -o out --max-memory 1
+    nothing_in out
+    # A small deck under a small limit runs.
+    sphere_deck s.yaml 0.3
+    expect 0 "wrote" "$T" run s.yaml -o out --max-memory 0.5 ;;
 
   *) fail "unknown case $case_name" ;;
 esac
