@@ -27,7 +27,10 @@ foreach(reader IN LISTS fuzz_readers)
   file(GLOB_RECURSE seeds ${PROJECT_SOURCE_DIR}/tests/data/*.${ext_${reader}} ${PROJECT_SOURCE_DIR}/decks/*.${ext_${reader}})
   add_test(NAME fuzz.replay_${reader}
            COMMAND fuzz_replay ${reader} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${reader} ${seeds})
-  set_tests_properties(fuzz.replay_${reader} PROPERTIES LABELS fuzz TIMEOUT 300)
+  # GDAL keeps expat parser state for the process when it probes XML-like inputs: suppress
+  # those leaks (only GDAL's and expat's) as scripts/fuzz does, so the sanitizer build passes.
+  set_tests_properties(fuzz.replay_${reader} PROPERTIES LABELS fuzz TIMEOUT 300
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   if(TETFRONT_FUZZ)
     add_executable(fuzz_${reader} fuzz_main.cpp fuzz_readers.cpp)
     target_compile_definitions(fuzz_${reader} PRIVATE TETFRONT_FUZZ_READER="${reader}")
