@@ -11,5 +11,7 @@ domain:
 sizing:
   default: 0.08            # the facets' edge length
 
-repair: {min_dihedral_deg: 10}
+# Repair works on every tet whose quality min(rho, sin of its smallest dihedral / sin 70.5 deg)
+# is under target_quality (0.45 is about 25 deg); slivers are the tets under min_dihedral_deg.
+repair: {min_dihedral_deg: 10, target_quality: 0.45, max_rounds: 6, insert_vertices: true}
 output: [boxcav.msh, {file: boxcav.mesh, format: medit}]

@@ -9,4 +9,6 @@ domain:
 sizing:
   default: 0.05          # the facets' edge length
 
-smooth: {iterations: 20}
+# The paper's Laplacian smoothing (each free node to the centre of its surrounding polyhedron,
+# kept only where no tet inverts and the star's worst does not drop); the default is `optimize`.
+smooth: {method: laplacian, iterations: 20, tolerance: 0.001, flip_below_quality: 0.7}
