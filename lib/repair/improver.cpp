@@ -68,21 +68,28 @@ void Improver::touch_tet(Index t) {
   for (Index v : complex_.tet(t)) move_settled_[v] = 0;
 }
 
+// A tet next to a changed one may now flip or take a point: its tries are open again.
+void Improver::touch_neighbours(Index t) {
+  for (int i = 0; i < 4; ++i) {
+    const Index across = complex_.neighbor(4 * t + i);
+    if (across == kNoIndex) continue;
+    flips_failed_[across / 4] = 0;
+    insertion_failed_[across / 4] = 0;
+    removal_failed_[across / 4] = 0;
+  }
+}
+
 // v's star changed shape: its tets and their neighbours may now flip, its link vertices move.
 void Improver::touch_star_of(Index v) {
   for (Index t : star_) {
     touch_tet(t);
-    for (int i = 0; i < 4; ++i) {
-      const Index across = complex_.neighbor(4 * t + i);
-      if (across != kNoIndex) flips_failed_[across / 4] = 0, insertion_failed_[across / 4] = 0;
-    }
+    touch_neighbours(t);
   }
   move_settled_[v] = 1;
 }
 
 std::size_t Improver::count_slivers(double sine, double below) const {
-  constexpr double kRegularSine = 0.94280904158206336587;
-  const double bar = std::max(below, sine / kRegularSine);
+  const double bar = std::max(below, sine / kRegularTetSine);
   std::size_t count = 0;
   for (Index t = 0; t < complex_.slot_count(); ++t) {
     if (!complex_.alive(t) || !(quality_[t] < bar)) continue;
@@ -103,10 +110,7 @@ void Improver::commit(const std::vector<Index>& removed, const std::vector<TetId
   for (Index s : last_flips_) {
     measure(s);
     touch_tet(s);
-    for (int i = 0; i < 4; ++i) {
-      const Index across = complex_.neighbor(4 * s + i);
-      if (across != kNoIndex) flips_failed_[across / 4] = 0, insertion_failed_[across / 4] = 0;
-    }
+    touch_neighbours(s);
   }
 }
 

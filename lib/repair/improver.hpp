@@ -106,6 +106,7 @@ class Improver {
 
   void measure(Index t);  // quality_ and rho_ of slot t from its corners
   void touch_tet(Index t);
+  void touch_neighbours(Index t);
   void touch_star_of(Index v);
 
   TetComplex complex_;

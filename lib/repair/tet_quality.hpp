@@ -21,6 +21,7 @@
 namespace tetfront::repair {
 
 inline constexpr double kInvertedQuality = -2.0;
+inline constexpr double kRegularTetSine = 0.94280904158206336587;  // sin 70.53 deg = 2 sqrt(2) / 3
 
 struct TetShape {
   double quality = kInvertedQuality;  // min(rho, s)
@@ -45,11 +46,10 @@ inline TetShape tet_shape(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   const Vec3 o = (lab2 * m1 + lac2 * cross(ad, ab) + lad2 * m3) / (2.0 * v6);
   const double inradius = v6 / (std::sqrt(q0) + std::sqrt(q1) + std::sqrt(q2) + std::sqrt(q3));
   const double rho = 3.0 * inradius / std::sqrt(dot(o, o));
-  constexpr double kRegularSine = 0.94280904158206336587;  // 2 sqrt(2) / 3
   TetShape shape;
   shape.radius_ratio = rho;
   shape.min_sine = min_sine;
-  shape.quality = std::min(rho, min_sine / kRegularSine);
+  shape.quality = std::min(rho, min_sine / kRegularTetSine);
   return shape;
 }
 
