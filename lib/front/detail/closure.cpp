@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include <spdlog/spdlog.h>
+
 #include "core/assert.hpp"
 #include "front/detail/chebyshev.hpp"
 #include "front/detail/shape.hpp"
@@ -18,6 +20,8 @@ constexpr std::size_t kMaxPocket = 4096;
 // Rounds of partial fans and grown cavities per gap (each adds a Steiner point and at least
 // one tet, or takes tets out within the dig budget); docs/front.md says why 160.
 constexpr int kMaxPartialFans = 160;
+// Closure logs where it stands this often (a user watching a long closure must see it move).
+constexpr std::chrono::seconds kProgressInterval{10};
 
 }  // namespace
 
@@ -93,13 +97,19 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
   dig_budget_ = std::max<std::size_t>(
       4096, static_cast<std::size_t>(s_.options.regeneration_budget * static_cast<double>(s_.tets.size())));
   std::size_t rounds_left = 4 * s_.live_parked().size() + 64;
+  last_progress_ = std::chrono::steady_clock::now();
   for (;;) {
+    gaps_given_up_ = unclosed.size();
+    log_progress();
     const std::vector<Index> live = s_.live_parked();
     if (live.empty()) return;
     const Index seed = live.front();
     const bool closed = rounds_left-- > 0 && close_gap(seed);
     TETFRONT_PARANOID_ASSERT("front", (s_.check_invariants(), true), "after a gap");
-    if (closed) continue;
+    if (closed) {
+      ++gaps_closed_;
+      continue;
+    }
     // Give up on this gap: report the faces edge-connected to the parked face nearest it.
     const Vec3 centre = centroid(seed);
     const Index near = s_.is_parked(seed) ? seed : nearest_parked(centre, HUGE_VAL);
@@ -117,6 +127,15 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
     if (s_.face(seed).alive) s_.abandon(seed);
     unclosed.push_back(region);
   }
+}
+
+void Closer::log_progress() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_progress_ < kProgressInterval) return;
+  last_progress_ = now;
+  spdlog::info("front: closing gaps: {} faces parked, {} gap(s) closed, {} given up, {} tets dug out, {} Steiner point(s)",
+               s_.live_parked().size(), gaps_closed_, gaps_given_up_, s_.counters.regeneration_tets_removed,
+               s_.counters.steiner_points);
 }
 
 bool Closer::close_gap(Index seed) {
@@ -180,6 +199,7 @@ bool Closer::close_gap(Index seed) {
   // a point finds nothing to fill.
   advance_queue_();
   for (int fan = 0; fan < kMaxPartialFans; ++fan) {
+    log_progress();
     const Index near = nearest_parked(centre, max_radius + h);
     if (near == kNoIndex) return true;
     pocket_of(near, pocket);
@@ -191,25 +211,32 @@ bool Closer::close_gap(Index seed) {
   return false;
 }
 
-void Closer::build_incidence() {
-  const std::size_t n = s_.points.size();
-  incidence_offsets_.assign(n + 1, 0);
-  for (std::size_t t = 0; t < s_.tets.size(); ++t)
-    if (s_.tet_alive(static_cast<Index>(t)))
-      for (Index v : s_.tets[t]) ++incidence_offsets_[v + 1];
-  for (std::size_t i = 0; i < n; ++i) incidence_offsets_[i + 1] += incidence_offsets_[i];
-  incidence_.resize(incidence_offsets_[n]);
-  std::vector<Index> fill(incidence_offsets_.begin(), incidence_offsets_.end() - 1);
-  for (std::size_t t = 0; t < s_.tets.size(); ++t)
-    if (s_.tet_alive(static_cast<Index>(t)))
-      for (Index v : s_.tets[t]) incidence_[fill[v]++] = static_cast<Index>(t);
-  incidence_tets_ = s_.tets.size();
+void Closer::index_new_tets() {
+  if (first_use_.size() < s_.points.size()) {
+    first_use_.resize(s_.points.size(), kNoIndex);
+    last_use_.resize(s_.points.size(), kNoIndex);
+  }
+  next_use_.resize(4 * s_.tets.size(), kNoIndex);
+  for (std::size_t t = indexed_tets_; t < s_.tets.size(); ++t) {
+    if (!s_.tet_alive(static_cast<Index>(t))) continue;  // dug out already: never alive again
+    for (int i = 0; i < 4; ++i) {
+      const Index v = s_.tets[t][i], use = static_cast<Index>(4 * t + i);
+      if (last_use_[v] == kNoIndex) first_use_[v] = use;
+      else next_use_[last_use_[v]] = use;
+      last_use_[v] = use;
+    }
+  }
+  indexed_tets_ = s_.tets.size();
+}
+
+template <class F>
+void Closer::for_each_tet_of(Index v, F&& f) {
+  index_new_tets();
+  if (v >= first_use_.size()) return;
+  for (Index use = first_use_[v]; use != kNoIndex; use = next_use_[use]) f(use / 4);
 }
 
 bool Closer::dig(const Vec3& centre, double radius) {
-  // Rebuild the incidence when the tets made since the last build would make the scan long.
-  if (incidence_offsets_.empty() || s_.tets.size() - incidence_tets_ > 1024 + incidence_tets_ / 4)
-    build_incidence();
   scratch_nodes_.clear();
   scratch_tets_.clear();
   const Vec3 reach{radius, radius, radius};
@@ -218,22 +245,14 @@ bool Closer::dig(const Vec3& centre, double radius) {
     if (squared_distance(s_.points[q], centre) < radius2) scratch_nodes_.push_back(q);
   });
   for (Index q : scratch_nodes_)
-    if (q + 1 < incidence_offsets_.size())
-      for (Index k = incidence_offsets_[q]; k < incidence_offsets_[q + 1]; ++k) scratch_tets_.push_back(incidence_[k]);
-  for (std::size_t t = incidence_tets_; t < s_.tets.size(); ++t) {
-    if (!s_.tet_alive(static_cast<Index>(t))) continue;
-    for (Index v : s_.tets[t])
-      if (squared_distance(s_.points[v], centre) < radius2) {
-        scratch_tets_.push_back(static_cast<Index>(t));
-        break;
-      }
-  }
+    for_each_tet_of(q, [&](Index t) { scratch_tets_.push_back(t); });
   std::sort(scratch_tets_.begin(), scratch_tets_.end());
   scratch_tets_.erase(std::unique(scratch_tets_.begin(), scratch_tets_.end()), scratch_tets_.end());
   std::size_t live = 0;
   for (Index t : scratch_tets_) live += s_.tet_alive(t);
   if (live > dig_budget_) return false;  // smaller digs of later gaps may still be paid
   dig_budget_ -= live;
+  log_progress();
   for (Index t : scratch_tets_)
     if (s_.tet_alive(t)) s_.remove_tet(t);
   count_regeneration(live);
@@ -300,10 +319,7 @@ bool Closer::pocket_of(Index seed, std::vector<Index>& pocket) {
 }
 
 Index Closer::tet_behind(const TriangleIds& face, const std::vector<Index>* skip) {
-  // The live tet with the face's three vertices: among the tets of its first vertex (the
-  // incidence, then the tets made since it was built).
-  if (incidence_offsets_.empty() || s_.tets.size() - incidence_tets_ > 1024 + incidence_tets_ / 4)
-    build_incidence();
+  // The live tet with the face's three vertices: the first among the tets of its first vertex.
   const auto has_all = [&](Index t) {
     if (!s_.tet_alive(t)) return false;
     if (skip && std::find(skip->begin(), skip->end(), t) != skip->end()) return false;
@@ -312,13 +328,11 @@ Index Closer::tet_behind(const TriangleIds& face, const std::vector<Index>* skip
       if (x[0] != v && x[1] != v && x[2] != v && x[3] != v) return false;
     return true;
   };
-  const Index a = face[0];
-  if (a + 1 < incidence_offsets_.size())
-    for (Index k = incidence_offsets_[a]; k < incidence_offsets_[a + 1]; ++k)
-      if (has_all(incidence_[k])) return incidence_[k];
-  for (std::size_t t = incidence_tets_; t < s_.tets.size(); ++t)
-    if (has_all(static_cast<Index>(t))) return static_cast<Index>(t);
-  return kNoIndex;
+  Index found = kNoIndex;
+  for_each_tet_of(face[0], [&](Index t) {
+    if (found == kNoIndex && has_all(t)) found = t;
+  });
+  return found;
 }
 
 bool Closer::grow_star_cavity(const Vec3& p, const std::vector<Index>& pocket, std::size_t max_tets, bool merge_fronts,

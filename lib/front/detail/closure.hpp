@@ -34,11 +34,13 @@
 // Steiner points are always strictly inside the domain (P strictly sees the faces it fans).
 // Bounds: every dig's radius is at most max_cavity_radius_factor x h, and all digs together
 // remove at most max(4096, regeneration_budget x the ordinary front's tets) tets. Parked faces
-// near a gap and a gap's pocket are face-grid queries. So closure costs O(tets) once (the node
-// -> tets incidence) plus O(budget) re-advanced tets at worst. Why gaps appear and what each
+// near a gap and a gap's pocket are face-grid queries; the tets of a node come from a node ->
+// tets list that takes in each new tet once. So closure costs O(tets) once plus O(budget)
+// re-advanced tets at worst, and logs its progress every 10 seconds. Why gaps appear and what each
 // step closes (jagged slabs, the archipelago): docs/front.md.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <vector>
 
@@ -102,7 +104,13 @@ class Closer {
   std::vector<Index> open_cavity(const std::vector<TriangleIds>& boundary, const std::vector<Index>& removed);
   // Every face of the cavity is on the front and its tet with `apex` passes the exact checks.
   bool fan_is_valid(const std::vector<Index>& cavity, Index apex);
-  void build_incidence();
+  // Appends the tets made since the last call to their nodes' lists (tet order).
+  void index_new_tets();
+  // Calls f(t) for every tet, live or dead, that has node v, in tet order.
+  template <class F>
+  void for_each_tet_of(Index v, F&& f);
+  // An info line every 10 s: faces parked, gaps closed and given up, tets dug, Steiner points.
+  void log_progress();
   Vec3 centroid(Index face) const;
   // A point moved from `start` towards the kernel of the faces: onto the side of each face
   // plane its normal points away from, `margin` beyond each plane it had to cross.
@@ -118,10 +126,15 @@ class Closer {
   FrontState& s_;
   Advancer& advancer_;
   std::function<void()> advance_queue_;
-  // node -> tets, compressed, for tets [0, incidence_tets_); later tets are scanned.
-  std::vector<Index> incidence_offsets_;
-  std::vector<Index> incidence_;
-  std::size_t incidence_tets_ = 0;
+  // node -> tets, as one singly linked list per node over the tets' corners: first_use_[v] and
+  // last_use_[v] are corner ids 4 t + i (kNoIndex: none), next_use_[4 t + i] the next corner of
+  // the same node. Tets [0, indexed_tets_) are in the lists. Kept current instead of rebuilt,
+  // so that no query scans the tets made since a rebuild (a real sea's closure spent 21
+  // minutes in that scan).
+  std::vector<Index> first_use_, last_use_, next_use_;
+  std::size_t indexed_tets_ = 0;
+  std::chrono::steady_clock::time_point last_progress_{};
+  std::size_t gaps_closed_ = 0, gaps_given_up_ = 0;
   std::size_t dig_budget_ = 0;  // tets that digs may still remove
   std::vector<Index> scratch_nodes_;
   std::vector<Index> scratch_tets_;
