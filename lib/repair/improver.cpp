@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "geom/predicates.hpp"
 #include "repair/tet_quality.hpp"
@@ -42,6 +43,18 @@ std::pair<double, Index> Improver::worst() const {
   for (Index t = 0; t < complex_.slot_count(); ++t)
     if (complex_.alive(t) && quality_[t] < result.first) result = {quality_[t], t};
   return result;
+}
+
+double Improver::geometric_mean_rho() const {
+  double log_sum = 0.0;
+  std::size_t counted = 0;
+  for (Index t = 0; t < complex_.slot_count(); ++t) {
+    if (!complex_.alive(t)) continue;
+    if (!(rho_[t] > 0.0)) return 0.0;
+    log_sum += std::log(rho_[t]);
+    ++counted;
+  }
+  return counted == 0 ? 0.0 : std::exp(log_sum / static_cast<double>(counted));
 }
 
 std::vector<Index> Improver::tets_below(double threshold) const {

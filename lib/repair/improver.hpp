@@ -69,6 +69,8 @@ class Improver {
   double quality(Index t) const { return quality_[t]; }
   // The smallest cached quality over the live tets, and the slot that has it.
   std::pair<double, Index> worst() const;
+  // prod rho_i^(1/n) over the live tets, from the cached radius ratios (0 when a tet is flat).
+  double geometric_mean_rho() const;
   // The live tets below `threshold`, worst first (ties by slot).
   std::vector<Index> tets_below(double threshold) const;
   // The live tets whose smallest dihedral sine is below `sine` (a sliver: a dihedral under

@@ -2,47 +2,27 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 
 #include "geom/tet_measures.hpp"
 #include "repair/repair.hpp"
 
 namespace tetfront::smooth {
-namespace {
-
-// prod rho_i^(1/n) over the corners `tet_corners(k)` of n tets (0 when a tet is flat).
-template <typename Corners>
-double geometric_mean_of(std::size_t n, Corners&& tet_corners) {
-  double log_sum = 0.0;
-  std::size_t counted = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto c = tet_corners(k);
-    if (!c) continue;
-    const double rho = tet_radius_ratio((*c)[0], (*c)[1], (*c)[2], (*c)[3]);
-    if (!(rho > 0.0)) return 0.0;
-    log_sum += std::log(rho);
-    ++counted;
-  }
-  return counted == 0 ? 0.0 : std::exp(log_sum / static_cast<double>(counted));
-}
-
-double geometric_mean_rho(const repair::TetComplex& complex) {
-  return geometric_mean_of(complex.slot_count(), [&](std::size_t t) {
-    return complex.alive(static_cast<Index>(t)) ? std::optional(complex.corners(static_cast<Index>(t))) : std::nullopt;
-  });
-}
-
-}  // namespace
 
 double geometric_mean_radius_ratio(const TetMesh& mesh) {
-  return geometric_mean_of(mesh.tets.size(),
-                           [&](std::size_t t) { return std::optional(mesh.corners(static_cast<Index>(t))); });
+  double log_sum = 0.0;
+  for (Index t = 0; t < mesh.tets.size(); ++t) {
+    const auto c = mesh.corners(t);
+    const double rho = tet_radius_ratio(c[0], c[1], c[2], c[3]);
+    if (!(rho > 0.0)) return 0.0;
+    log_sum += std::log(rho);
+  }
+  return mesh.tets.empty() ? 0.0 : std::exp(log_sum / static_cast<double>(mesh.tets.size()));
 }
 
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
                     SmoothReport& report, const std::function<void(double)>& progress) {
   repair::Improver improver(std::move(mesh), repair_options.target_quality);
-  double measure = geometric_mean_rho(improver.complex());
+  double measure = improver.geometric_mean_rho();
   report.geometric_mean_rho_before = measure;
   const repair::MoveRule rule =
       options.method == deck::SmoothMethod::Laplacian ? repair::MoveRule::Laplacian : repair::MoveRule::Optimize;
@@ -63,7 +43,7 @@ TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck
     record.flip_seconds = lap();
     if (repair_options.enabled) repair::repair_rounds(improver, one_round, record.repair);
     record.repair_seconds = lap();
-    record.geometric_mean_rho = geometric_mean_rho(improver.complex());
+    record.geometric_mean_rho = improver.geometric_mean_rho();
     record.worst_quality = improver.worst().first;
     const double gain = record.geometric_mean_rho - measure;
     measure = record.geometric_mean_rho;
