@@ -46,6 +46,10 @@ cli_test(check_passes_gmsh_and_tetgen_meshes
          ${work}/anchors)
 set_tests_properties(cli.check_passes_gmsh_and_tetgen_meshes PROPERTIES LABELS "cli;interop")
 
+# Every program a test calls is installed by the plain scripts/setup (scripts/test restricts PATH).
+cli_test(fresh_machine ${CMAKE_CURRENT_SOURCE_DIR}/fresh_machine.sh ${PROJECT_SOURCE_DIR}/tests)
+set_tests_properties(cli.fresh_machine PROPERTIES SKIP_RETURN_CODE 77)
+
 # Every example deck runs in CI: meshed twice, byte-identical, valid in every format it writes.
 file(GLOB example_decks ${PROJECT_SOURCE_DIR}/decks/*.yaml)
 foreach(deck IN LISTS example_decks)
