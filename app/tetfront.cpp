@@ -149,11 +149,15 @@ int main(int argc, char** argv) {
   bool skip_overlaps = false;
   check->add_flag("--no-overlaps", skip_overlaps, "Skip the pairwise overlap test (implied by the others)");
 
-  std::string json_file, svg_file;
+  std::string json_file, svg_file, before_file;
   auto* quality = app.add_subcommand("quality", "Quality statistics (radius ratio, dihedral angles) and a histogram");
   quality->add_option("mesh", mesh_file, "Mesh file")->required();
   quality->add_option("--json", json_file, "Write the statistics as JSON to this file");
   quality->add_option("--svg", svg_file, "Write the histogram of the radius ratio as SVG to this file");
+  quality->add_option("--before", before_file,
+                      "A mesh to compare with (e.g. OUTDIR/stages/ front mesh of --dump-stages): its table too, "
+                      "and its histogram drawn in the SVG")
+      ->check(CLI::ExistingFile);
 
   std::string in_file, out_file, format;
   auto* convert = app.add_subcommand("convert", "Convert a tet mesh between formats, tags kept");
@@ -218,7 +222,7 @@ int main(int argc, char** argv) {
       return outcome.valid ? 0 : static_cast<int>(ExitCode::CheckFailed);
     }
     if (*quality) {
-      std::fputs(quality_of_mesh_file(mesh_file, json_file, svg_file).c_str(), stdout);
+      std::fputs(quality_of_mesh_file(mesh_file, json_file, svg_file, before_file).c_str(), stdout);
       return 0;
     }
     if (*convert) {

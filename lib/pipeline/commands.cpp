@@ -1,5 +1,7 @@
 #include "pipeline/commands.hpp"
 
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "core/hash.hpp"
@@ -71,16 +73,22 @@ CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_
   return outcome;
 }
 
-std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json_file, const fs::path& svg_file) {
-  const TetMesh mesh = read_mesh_with_tets(mesh_file);
-  const QualityStats stats = compute_quality(mesh);
+std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json_file, const fs::path& svg_file,
+                                 const fs::path& before_file) {
+  const QualityStats stats = compute_quality(read_mesh_with_tets(mesh_file));
   std::string text = fmt::format("{}:\n{}", mesh_file.string(), format_quality_table(stats));
+  std::optional<QualityStats> before;
+  if (!before_file.empty()) {
+    before = compute_quality(read_mesh_with_tets(before_file));
+    text += fmt::format("before: {}:\n{}", before_file.string(), format_quality_table(*before));
+  }
   if (!json_file.empty()) {
     write_text_file(json_file, quality_json(stats));
     text += fmt::format("wrote {}\n", json_file.string());
   }
   if (!svg_file.empty()) {
-    write_text_file(svg_file, quality_svg(stats, mesh_file.filename().string()));
+    write_text_file(svg_file, quality_svg(stats, mesh_file.filename().string(), before ? &*before : nullptr,
+                                          before_file.filename().string()));
     text += fmt::format("wrote {}\n", svg_file.string());
   }
   return text;

@@ -28,9 +28,12 @@ void remove_temporaries_on_signals_for_program();
 CheckOutcome check_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& surface_file,
                              bool check_overlaps, double match_tolerance_rel = 0.0);
 
-// Quality statistics of a mesh file as a table; writes JSON and SVG where paths are given.
+// Quality statistics of a mesh file as a table; writes JSON and SVG where paths are given. With
+// `before_file` (the same domain's mesh before repair and smoothing, say), its table follows and
+// the SVG draws both histograms.
 std::string quality_of_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& json_file,
-                                 const std::filesystem::path& svg_file);
+                                 const std::filesystem::path& svg_file,
+                                 const std::filesystem::path& before_file = {});
 
 // Converts between mesh formats; `format` empty = from the output's extension. Returns a line
 // saying what was written.

@@ -67,47 +67,74 @@ std::string quality_json(const QualityStats& stats) {
   return json.str();
 }
 
-std::string quality_svg(const QualityStats& s, const std::string& title) {
-  constexpr double kWidth = 640, kHeight = 360, kLeft = 60, kRight = 20, kTop = 50, kBottom = 50;
-  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
-  const std::size_t bins = std::max<std::size_t>(1, s.histogram.size());
-  const std::size_t peak = s.histogram.empty() ? 0 : *std::max_element(s.histogram.begin(), s.histogram.end());
-  const double bar_w = plot_w / static_cast<double>(bins);
-  std::string svg;
-  svg += fmt::format(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}">)svg", kWidth,
-                     kHeight, kWidth, kHeight);
-  svg += "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+namespace {
+
+std::string xml_escaped(const std::string& text) {
   std::string escaped;
-  for (char ch : title) {
+  for (char ch : text) {
     if (ch == '<') escaped += "&lt;";
     else if (ch == '>') escaped += "&gt;";
     else if (ch == '&') escaped += "&amp;";
     else escaped += ch;
   }
-  svg += fmt::format(
-      R"svg(<text x="{}" y="22" font-family="sans-serif" font-size="15">{}: {} tets, mean rho {:.3f}, min {:.3f}, {} slivers</text>)svg",
-      kLeft, escaped, s.tet_count, s.rho_mean, s.rho_min, s.sliver_count);
-  svg += "\n";
-  for (std::size_t b = 0; b < s.histogram.size(); ++b) {
-    const double h = peak == 0 ? 0.0 : plot_h * static_cast<double>(s.histogram[b]) / static_cast<double>(peak);
-    svg += fmt::format(R"svg(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" fill="#3b7dd8"><title>{}</title></rect>)svg",
-                       kLeft + bar_w * static_cast<double>(b) + 1, kTop + plot_h - h, bar_w - 2, h, s.histogram[b]);
+  return escaped;
+}
+
+std::size_t histogram_peak(const QualityStats& s) {
+  return s.histogram.empty() ? 0 : *std::max_element(s.histogram.begin(), s.histogram.end());
+}
+
+}  // namespace
+
+std::string quality_svg(const QualityStats& s, const std::string& title, const QualityStats* before,
+                        const std::string& before_title) {
+  constexpr double kWidth = 640, kHeight = 360, kLeft = 60, kRight = 20, kBottom = 50;
+  const double top = before ? 70 : 50;  // room for the legend's second line
+  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - top - kBottom;
+  const std::size_t bins = std::max<std::size_t>(1, s.histogram.size());
+  const std::size_t peak = std::max(histogram_peak(s), before ? histogram_peak(*before) : 0);
+  const double bar_w = plot_w / static_cast<double>(bins);
+  std::string svg;
+  svg += fmt::format(R"svg(<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}">)svg", kWidth,
+                     kHeight, kWidth, kHeight);
+  svg += "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  const auto legend = [&](double y, const std::string& name, const QualityStats& q, const char* fill, const char* stroke) {
+    svg += fmt::format(R"svg(<rect x="{}" y="{}" width="12" height="12" fill="{}" stroke="{}"/>)svg", kLeft, y - 11, fill,
+                       stroke);
+    svg += fmt::format(
+        R"svg(<text x="{}" y="{}" font-family="sans-serif" font-size="14">{}: {} tets, mean rho {:.3f}, min {:.3f}, min dihedral {:.1f} deg, {} slivers</text>)svg",
+        kLeft + 18, y, xml_escaped(name), q.tet_count, q.rho_mean, q.rho_min, q.dihedral_min_deg, q.sliver_count);
     svg += "\n";
+  };
+  // Bars of the mesh, then the outlines of the one before on top, so that both stay visible.
+  const auto bars = [&](const QualityStats& q, const char* style) {
+    for (std::size_t b = 0; b < q.histogram.size() && b < bins; ++b) {
+      const double h = peak == 0 ? 0.0 : plot_h * static_cast<double>(q.histogram[b]) / static_cast<double>(peak);
+      svg += fmt::format(R"svg(<rect x="{:.2f}" y="{:.2f}" width="{:.2f}" height="{:.2f}" {}><title>{}</title></rect>)svg",
+                         kLeft + bar_w * static_cast<double>(b) + 1, top + plot_h - h, bar_w - 2, h, style, q.histogram[b]);
+      svg += "\n";
+    }
+  };
+  legend(22, title, s, "#3b7dd8", "#3b7dd8");
+  bars(s, R"svg(fill="#3b7dd8")svg");
+  if (before) {
+    legend(44, before_title, *before, "white", "#606060");
+    bars(*before, R"svg(fill="none" stroke="#606060" stroke-width="1.5")svg");
   }
-  svg += fmt::format(R"svg(<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="black"/>)svg", kLeft, kTop + plot_h, kLeft + plot_w,
-                     kTop + plot_h);
+  svg += fmt::format(R"svg(<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="black"/>)svg", kLeft, top + plot_h, kLeft + plot_w,
+                     top + plot_h);
   svg += "\n";
   for (int tick = 0; tick <= 10; tick += 2) {
     const double x = kLeft + plot_w * tick / 10.0;
     svg += fmt::format(R"svg(<text x="{:.1f}" y="{}" font-family="sans-serif" font-size="12" text-anchor="middle">{:.1f}</text>)svg",
-                       x, kTop + plot_h + 18, tick / 10.0);
+                       x, top + plot_h + 18, tick / 10.0);
     svg += "\n";
   }
   svg += fmt::format(
       R"svg(<text x="{}" y="{}" font-family="sans-serif" font-size="12" text-anchor="middle">radius ratio 3 r_in / R_circ (1 = regular)</text>)svg",
       kLeft + plot_w / 2, kHeight - 10);
   svg += fmt::format(R"svg(<text x="14" y="{}" font-family="sans-serif" font-size="12" transform="rotate(-90 14 {})" text-anchor="middle">tets (peak {})</text>)svg",
-                     kTop + plot_h / 2, kTop + plot_h / 2, peak);
+                     top + plot_h / 2, top + plot_h / 2, peak);
   svg += "\n</svg>\n";
   return svg;
 }

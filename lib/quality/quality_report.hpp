@@ -20,6 +20,10 @@ void write_quality_json(JsonWriter& json, const QualityStats& stats);
 std::string quality_json(const QualityStats& stats);
 
 // A standalone SVG document: the histogram of rho, with the mean and the sliver count in the title.
-std::string quality_svg(const QualityStats& stats, const std::string& title);
+// With `before` (e.g. the front's raw mesh, from --dump-stages), its histogram is drawn as grey
+// outlines behind, on the same scale, and a legend gives both meshes' mean rho, minimum
+// dihedral angle and slivers: what repair and smoothing changed, at a glance.
+std::string quality_svg(const QualityStats& stats, const std::string& title, const QualityStats* before = nullptr,
+                        const std::string& before_title = "");
 
 }  // namespace tetfront

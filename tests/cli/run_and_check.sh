@@ -20,7 +20,8 @@ done
 first=$(cd "$work/a" && ls *.msh | head -n 1)
 "$tetfront" convert "$work/a/$first" "$work/converted.vtu"
 "$tetfront" check "$work/converted.vtu"
-"$tetfront" quality "$work/converted.vtu" --json "$work/q.json" --svg "$work/q.svg"
+"$tetfront" quality "$work/converted.vtu" --json "$work/q.json" --svg "$work/q.svg" --before "$work/a/$first"
 grep -q '"radius_ratio"' "$work/q.json"
 grep -q '<svg' "$work/q.svg"
+grep -q "$first: [0-9]* tets" "$work/q.svg" || { echo "FAIL: the SVG has no legend for --before $first"; exit 1; }
 echo "ok"

@@ -1,8 +1,11 @@
 #include "quality/quality_stats.hpp"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+
+#include <fmt/format.h>
 
 #include "box_mesh.hpp"
 #include "quality/quality_report.hpp"
@@ -79,4 +82,28 @@ TEST_CASE("quality report: JSON, SVG and table carry the figures", "[quality]") 
   CHECK(svg.find("</svg>") != std::string::npos);
   const std::string table = format_quality_table(s);
   CHECK(table.find("tets 48") != std::string::npos);
+}
+
+TEST_CASE("quality SVG with a mesh before: both legends and both histograms on one scale", "[quality]") {
+  const QualityStats after = compute_quality(test::box_mesh(2));
+  QualityStats before = after;
+  before.tet_count = 96;
+  before.sliver_count = 7;
+  for (std::size_t& count : before.histogram) count *= 2;  // the taller: it sets the scale
+  const std::string svg = quality_svg(after, "after.msh", &before, "front & raw.vtu");
+  CHECK(svg.find("after.msh: 48 tets") != std::string::npos);
+  CHECK(svg.find("front &amp; raw.vtu: 96 tets") != std::string::npos);
+  CHECK(svg.find("7 slivers") != std::string::npos);
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
+    return n;
+  };
+  // One outline per bin of the mesh before, one filled bar per bin of the mesh after.
+  CHECK(count(R"(fill="none" stroke="#606060")") == before.histogram.size());
+  CHECK(count(R"(fill="#3b7dd8">)") == after.histogram.size());
+  // The peak on the axis is the larger of the two.
+  const std::size_t peak = *std::max_element(before.histogram.begin(), before.histogram.end());
+  CHECK(svg.find(fmt::format("tets (peak {})", peak)) != std::string::npos);
+  CHECK(quality_svg(after, "after.msh").find("#606060") == std::string::npos);
 }
