@@ -182,21 +182,97 @@ bool Improver::remove_edge(Index a, Index b, Index tet) {
 
 bool Improver::remove_face(Index tet, int face) {
   if (complex_.constrained(tet, face)) return false;
+  // Multi-face removal (Shewchuk 2002): a = tet's vertex off the face, b = the vertex across it.
+  // The faces "sandwiched" between a and b (each the shared face of a tet with a and one with b)
+  // that form a disk S are taken out with their 2|S| tets, and the edge ab goes in with one tet
+  // (a, b, u, v) per edge uv of S's boundary: |S| + 2 tets. One face is the 2-3 flip. The faces
+  // around the first grow as a tree (a face's neighbour across edge uv is sandwiched when the
+  // edge has exactly the four tets a, w, b, c around it), and a dynamic program over the tree
+  // picks the disk whose new tets have the best worst quality.
+  struct Node {
+    Index ta, tb;     // the tets (a, face) and (b, face)
+    TriangleIds f;    // counter-clockwise seen from b: (a, b, f[k], f[k+1]) is positive
+    int parent_edge;  // the edge shared with the parent, -1 at the root
+    std::array<int, 3> child{-1, -1, -1};
+    std::array<double, 3> edge_quality{};
+    double value = 0.0;  // best worst quality of the new tets of this face's subtree
+  };
+  constexpr std::size_t kMaxFaces = 12;
+  std::array<Node, kMaxFaces> nodes;
+  std::size_t count = 1;
+  const Index a = complex_.tet(tet)[face];
   const Index across = complex_.neighbor(4 * tet + face);
-  const Index other = across / 4;
-  const Index d = complex_.tet(tet)[face];
-  const Index e = complex_.tet(other)[across % 4];
-  const TriangleIds f = tet_face(complex_.tet(tet), face);
-  // f's normal points out of `tet`, from d towards e: the ring f0 f1 f2 runs counter-clockwise
-  // seen from e, so (d, e, f_k, f_k+1) is positive when the segment de crosses the face.
-  const std::vector<TetIds> added = {{d, e, f[0], f[1]}, {d, e, f[1], f[2]}, {d, e, f[2], f[0]}};
-  const double old_min = std::min(quality_[tet], quality_[other]);
-  for (const TetIds& t : added) {
-    const double q = tet_quality(complex_.point(t[0]), complex_.point(t[1]), complex_.point(t[2]), complex_.point(t[3]));
-    if (!(q > old_min + kGain)) return false;
+  const Index b = complex_.tet(across / 4)[across % 4];
+  nodes[0] = Node{tet, across / 4, tet_face(complex_.tet(tet), face), -1};
+  const Vec3 pa = complex_.point(a), pb = complex_.point(b);
+  // The tet across the face of t opposite its vertex w, when that face is not constrained.
+  auto across_from = [&](Index t, Index w) -> Index {
+    const int i = complex_.local_index(t, w);
+    return complex_.constrained(t, i) ? kNoTet : complex_.neighbor(4 * t + i) / 4;
+  };
+  auto fourth = [&](Index t, Index x, Index y, Index z) {
+    for (Index v : complex_.tet(t))
+      if (v != x && v != y && v != z) return v;
+    return kNoPoint;
+  };
+  for (std::size_t n = 0; n < count; ++n) {
+    for (int k = 0; k < 3; ++k) {
+      const Index u = nodes[n].f[k], v = nodes[n].f[(k + 1) % 3], w = nodes[n].f[(k + 2) % 3];
+      nodes[n].edge_quality[k] = tet_quality(pa, pb, complex_.point(u), complex_.point(v));
+      if (k == nodes[n].parent_edge || count == kMaxFaces) continue;
+      const Index ta = across_from(nodes[n].ta, w), tb = across_from(nodes[n].tb, w);
+      if (ta == kNoTet || tb == kNoTet) continue;
+      const Index c = fourth(ta, a, u, v);
+      if (c != fourth(tb, b, u, v) || c == a || c == b) continue;
+      // ta = (a, u, v, c) and tb = (b, u, v, c) must share their face (u, v, c), unconstrained.
+      const int ia = complex_.local_index(ta, a);
+      if (complex_.constrained(ta, ia) || complex_.neighbor(4 * ta + ia) / 4 != tb) continue;
+      bool seen = false;
+      for (std::size_t m = 0; m < count; ++m) seen = seen || nodes[m].ta == ta;
+      if (seen) continue;
+      nodes[n].child[k] = static_cast<int>(count);
+      nodes[count] = Node{ta, tb, TriangleIds{v, u, c}, 0};  // edge 0 = (v, u), the shared one
+      ++count;
+    }
   }
+  // Children come after their parents: evaluate from the last.
+  for (std::size_t n = count; n-- > 0;) {
+    double worst = 2.0;
+    for (int k = 0; k < 3; ++k) {
+      if (k == nodes[n].parent_edge) continue;
+      const int c = nodes[n].child[k];
+      worst = std::min(worst, c < 0 ? nodes[n].edge_quality[k] : std::max(nodes[n].edge_quality[k], nodes[c].value));
+    }
+    nodes[n].value = worst;
+  }
+  // The chosen disk: its tets out, one new tet per boundary edge in.
+  std::vector<Index> removed;
+  std::vector<TetIds> added;
+  double old_min = 2.0;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const Node& node = nodes[static_cast<std::size_t>(stack.back())];
+    stack.pop_back();
+    removed.push_back(node.ta);
+    removed.push_back(node.tb);
+    old_min = std::min({old_min, quality_[node.ta], quality_[node.tb]});
+    for (int k = 0; k < 3; ++k) {
+      if (k == node.parent_edge) continue;
+      const int c = node.child[k];
+      if (c >= 0 && nodes[static_cast<std::size_t>(c)].value > node.edge_quality[k]) {
+        stack.push_back(c);
+      } else {
+        added.push_back({a, b, node.f[k], node.f[(k + 1) % 3]});
+      }
+    }
+  }
+  if (!(nodes[0].value > old_min + kGain)) return false;
+  // Exact positivity is also what makes the disk a disk: the new tets are wedges around the
+  // axis ab whose outer edges run once around it, so a face set closing around a vertex (an
+  // edge met from both sides, one wedge negative) or touching itself at a vertex (a direction
+  // met twice in one turn) cannot pass.
   if (!all_positive(added, complex_)) return false;
-  commit({tet, other}, added, complex_.region(tet));
+  commit(removed, added, complex_.region(tet));
   ++counts_.face_removals;
   return true;
 }

@@ -12,7 +12,10 @@
 //     triangulation of their ring, 2n - 4 tets (Shewchuk's dynamic program, O(n^3)); n = 3 is
 //     the 3-2 flip and n = 4 the 4-4 flip; the paper's type (a) repair is the 2-3 flip read
 //     backwards;
-//   - face removal: the 2-3 flip of an interior face;
+//   - multi-face removal (the inverse of edge removal): the faces sandwiched between two
+//     vertices a and b, a disk of up to 12 faces chosen by a dynamic program over the tree of
+//     sandwiched faces around a first one, replaced with their 2m tets by the edge ab and its
+//     m + 2 tets; one face is the 2-3 flip;
 //   - vertex move: one free vertex to the position that maximises its star's worst quality
 //     (vertex_move.hpp) - the paper's repairs of types (b) and (c);
 //   - vertex insertion: a new vertex in a bad tet, its cavity the tets whose circumspheres hold
@@ -92,6 +95,7 @@ class Improver {
 
   // Operations that act where the caller points (the passes use them; tests call them too).
   bool remove_edge(Index a, Index b, Index tet);
+  // Multi-face removal from face `face` of `tet` (see above); false when nothing better is found.
   bool remove_face(Index tet, int face);
   bool move_vertex(Index v, MoveRule rule);
   bool insert_vertex(Index tet);

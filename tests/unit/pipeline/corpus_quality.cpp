@@ -29,8 +29,11 @@ struct Expected {
 }  // namespace
 
 TEST_CASE("corpus through tetfront run: valid, surface kept, no slivers, quality past the anchors", "[pipeline][slow]") {
-  const Expected expected = GENERATE(Expected{"sphere", 22.0, 0.85, 0.30}, Expected{"torus", 22.0, 0.85, 0.30},
-                                     Expected{"boxcav", 15.0, 0.85, 0.30}, Expected{"basin", 9.0, 0.79, 0.10});
+  // What the stages reach (docs/quality.md), a little under: sphere 28.8 deg / 0.886 / 0.51,
+  // torus 25.9 / 0.880 / 0.48, boxcav 20.6 / 0.880 / 0.41, basin 11.3 / 0.8005 / 0.22 (its
+  // shallow rim, where every tet has four surface points, sets its minimum).
+  const Expected expected = GENERATE(Expected{"sphere", 25.0, 0.88, 0.45}, Expected{"torus", 25.0, 0.875, 0.45},
+                                     Expected{"boxcav", 20.0, 0.875, 0.40}, Expected{"basin", 11.0, 0.80, 0.20});
   INFO(expected.surface);
   const auto dir = std::filesystem::temp_directory_path() / "tetfront_test_corpus" / expected.surface;
   std::filesystem::remove_all(dir);
@@ -51,7 +54,7 @@ TEST_CASE("corpus through tetfront run: valid, surface kept, no slivers, quality
   REQUIRE(report.valid());
 
   const QualityStats stats = compute_quality(mesh);
-  CHECK(stats.sliver_count == (expected.min_dihedral_deg >= 10.0 ? 0u : stats.sliver_count));
+  CHECK(stats.sliver_count == 0);
   CHECK(stats.dihedral_min_deg >= expected.min_dihedral_deg);
   CHECK(stats.rho_mean >= expected.mean_rho);
   CHECK(stats.rho_min >= expected.min_rho);

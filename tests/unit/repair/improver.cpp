@@ -1,4 +1,7 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <map>
 
 #include "perturbed_box.hpp"
 #include "quality/quality_stats.hpp"
@@ -164,4 +167,78 @@ TEST_CASE("remove_face: two flat tets on a triangle become three around their ap
   CHECK(output.tets.size() == 3);
   require_valid(output, surface);
   CHECK(worst_quality(output) > worst_quality(mesh));
+}
+
+TEST_CASE("remove_face: the fan of a hexagon between two apexes becomes six tets around their axis", "[repair]") {
+  // Multi-face removal: four faces sandwiched between a and b (a fan of skinny triangles from
+  // ring point 0) and their eight tets give way to the edge ab and one tet per hexagon edge.
+  TetMesh mesh;
+  for (int k = 0; k < 6; ++k) mesh.points.push_back({std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0.0});
+  const Index a = 6, b = 7;
+  mesh.points.push_back({0.0, 0.0, 0.8});
+  mesh.points.push_back({0.0, 0.0, -0.8});
+  for (Index k = 1; k + 1 < 6; ++k) {
+    mesh.tets.push_back({0, k, k + 1, a});
+    mesh.tets.push_back({0, k + 1, k, b});
+  }
+  for (const TetIds& t : mesh.tets)
+    REQUIRE(orient3d(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) ==
+            Orientation::Positive);
+  mesh.tet_regions.assign(mesh.tets.size(), 1);
+  std::map<FaceKey, int> uses;
+  for (const TetIds& t : mesh.tets)
+    for (int f = 0; f < 4; ++f) ++uses[face_key(tet_face(t, f))];
+  for (const TetIds& t : mesh.tets)
+    for (int f = 0; f < 4; ++f)
+      if (uses[face_key(tet_face(t, f))] == 1) mesh.boundary.push_back(tet_face(t, f));
+  REQUIRE(mesh.boundary.size() == 12);
+  mesh.boundary_tags.assign(mesh.boundary.size(), 1);
+  const SurfaceMesh surface = boundary_surface(mesh);
+  require_valid(mesh, surface);
+
+  repair::Improver improver(mesh, 0.45);
+  REQUIRE(improver.remove_face(0, 3));  // tet (0, 1, 2, a), its face (0, 1, 2)
+  const TetMesh output = std::move(improver).finish();
+  CHECK(output.tets.size() == 6);
+  for (const TetIds& t : output.tets) {
+    CHECK(std::count(t.begin(), t.end(), a) == 1);
+    CHECK(std::count(t.begin(), t.end(), b) == 1);
+  }
+  require_valid(output, surface);
+  CHECK(worst_quality(output) > worst_quality(mesh));
+}
+
+TEST_CASE("remove_face: the faces around a vertex are never all taken (it would be orphaned)", "[repair]") {
+  // The same hexagon with a vertex c near its centre: the six faces around c are all sandwiched
+  // between a and b. Taking all six would leave c in no tet; a subset may go (c stays on the
+  // new tets' outer edges). Every face of every live tet is tried: the mesh stays valid and c
+  // stays in use.
+  TetMesh mesh;
+  for (int k = 0; k < 6; ++k) mesh.points.push_back({std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0.0});
+  const Index c = 6, a = 7, b = 8;
+  mesh.points.push_back({0.05, 0.02, 0.0});
+  mesh.points.push_back({0.0, 0.0, 0.8});
+  mesh.points.push_back({0.0, 0.0, -0.8});
+  for (Index k = 0; k < 6; ++k) {
+    mesh.tets.push_back({c, k, (k + 1) % 6, a});
+    mesh.tets.push_back({c, (k + 1) % 6, k, b});
+  }
+  mesh.tet_regions.assign(mesh.tets.size(), 1);
+  std::map<FaceKey, int> uses;
+  for (const TetIds& t : mesh.tets)
+    for (int f = 0; f < 4; ++f) ++uses[face_key(tet_face(t, f))];
+  for (const TetIds& t : mesh.tets)
+    for (int f = 0; f < 4; ++f)
+      if (uses[face_key(tet_face(t, f))] == 1) mesh.boundary.push_back(tet_face(t, f));
+  mesh.boundary_tags.assign(mesh.boundary.size(), 1);
+  const SurfaceMesh surface = boundary_surface(mesh);
+  require_valid(mesh, surface);
+  repair::Improver improver(mesh, 0.45);
+  for (int sweep = 0; sweep < 3; ++sweep)
+    for (Index t = 0; t < improver.complex().slot_count(); ++t)
+      for (int f = 0; f < 4; ++f)
+        if (improver.complex().alive(t)) improver.remove_face(t, f);
+  const TetMesh output = std::move(improver).finish();
+  require_valid(output, surface);
+  CHECK(output.points.size() == mesh.points.size());  // c still in use
 }
