@@ -25,6 +25,17 @@ double worst_quality(const TetMesh& mesh) {
   return worst;
 }
 
+// The faces that only one tet has become the boundary, tag 1.
+void set_boundary_from_faces_used_once(TetMesh& mesh) {
+  std::map<FaceKey, int> uses;
+  for (const TetIds& t : mesh.tets)
+    for (int f = 0; f < 4; ++f) ++uses[face_key(tet_face(t, f))];
+  for (const TetIds& t : mesh.tets)
+    for (int f = 0; f < 4; ++f)
+      if (uses[face_key(tet_face(t, f))] == 1) mesh.boundary.push_back(tet_face(t, f));
+  mesh.boundary_tags.assign(mesh.boundary.size(), 1);
+}
+
 }  // namespace
 
 TEST_CASE("tet_quality: 1 for the regular tet, small for a sliver and a needle", "[repair]") {
@@ -185,14 +196,8 @@ TEST_CASE("remove_face: the fan of a hexagon between two apexes becomes six tets
     REQUIRE(orient3d(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]) ==
             Orientation::Positive);
   mesh.tet_regions.assign(mesh.tets.size(), 1);
-  std::map<FaceKey, int> uses;
-  for (const TetIds& t : mesh.tets)
-    for (int f = 0; f < 4; ++f) ++uses[face_key(tet_face(t, f))];
-  for (const TetIds& t : mesh.tets)
-    for (int f = 0; f < 4; ++f)
-      if (uses[face_key(tet_face(t, f))] == 1) mesh.boundary.push_back(tet_face(t, f));
+  set_boundary_from_faces_used_once(mesh);
   REQUIRE(mesh.boundary.size() == 12);
-  mesh.boundary_tags.assign(mesh.boundary.size(), 1);
   const SurfaceMesh surface = boundary_surface(mesh);
   require_valid(mesh, surface);
 
@@ -224,13 +229,7 @@ TEST_CASE("remove_face: the faces around a vertex are never all taken (it would 
     mesh.tets.push_back({c, (k + 1) % 6, k, b});
   }
   mesh.tet_regions.assign(mesh.tets.size(), 1);
-  std::map<FaceKey, int> uses;
-  for (const TetIds& t : mesh.tets)
-    for (int f = 0; f < 4; ++f) ++uses[face_key(tet_face(t, f))];
-  for (const TetIds& t : mesh.tets)
-    for (int f = 0; f < 4; ++f)
-      if (uses[face_key(tet_face(t, f))] == 1) mesh.boundary.push_back(tet_face(t, f));
-  mesh.boundary_tags.assign(mesh.boundary.size(), 1);
+  set_boundary_from_faces_used_once(mesh);
   const SurfaceMesh surface = boundary_surface(mesh);
   require_valid(mesh, surface);
   repair::Improver improver(mesh, 0.45);
