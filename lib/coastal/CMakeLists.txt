@@ -7,7 +7,7 @@
 # programs linking tetfront_coastal export their symbols (-rdynamic) for it.
 find_package(GDAL REQUIRED)
 
-add_library(tetfront_gdal MODULE detail/gdal_module.cpp detail/gdal_raster.cpp detail/ogr_outline.cpp)
+add_library(tetfront_gdal MODULE detail/gdal_module.cpp detail/gdal_raster.cpp detail/ogr_outline.cpp detail/gdal_crs.cpp)
 set_target_properties(tetfront_gdal PROPERTIES POSITION_INDEPENDENT_CODE ON
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
 target_include_directories(tetfront_gdal PRIVATE ${PROJECT_SOURCE_DIR}/lib)
@@ -20,6 +20,8 @@ endif()
 tetfront_add_library(coastal
   SOURCES
     bathymetry.cpp
+    crs.cpp
+    georeference.cpp
     read_outline.cpp
     shoreline.cpp
     detail/gdal_loader.cpp
@@ -30,6 +32,7 @@ tetfront_add_library(coastal
     detail/marching_squares.cpp
     detail/simplify_rings.cpp
     detail/border_corners.cpp
+    detail/project_grid.cpp
     build_coastal.cpp
   DEPS ${TETFRONT_COASTAL_DEPS}
   PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})

@@ -80,8 +80,10 @@ Bathymetry read_bathymetry(const std::filesystem::path& file, BathymetrySign sig
   Bathymetry grid;
   if (ext == ".xyz" || ext == ".txt" || ext == ".csv") {
     grid = detail::grid_soundings(detail::read_soundings(file), xyz_cell_size, file.string());
+    grid.crs = sidecar_crs(file);
   } else if (ext == ".asc") {
     grid = detail::read_esri_ascii(file);
+    grid.crs = sidecar_crs(file);
   } else {
     grid = detail::read_raster_with_gdal(file);
   }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "coastal/crs.hpp"
 #include "plan/plan_domain.hpp"
 
 namespace tetfront::coastal {
@@ -37,6 +38,7 @@ struct Bathymetry {
   std::size_t nx = 0, ny = 0;
   std::vector<double> z;      // nx * ny elevations, z[j * nx + i]; NaN = no data
   std::string source;         // the file it came from, for messages
+  std::optional<Crs> crs;     // the file's CRS (GDAL's georeferencing, or a sidecar .prj); none given: nullopt
 
   plan::Vec2 centre(std::size_t i, std::size_t j) const {
     return {x0 + static_cast<double>(i) * dx, y0 + static_cast<double>(j) * dy};
@@ -69,6 +71,8 @@ struct Bathymetry {
 //   - anything else: opened by GDAL as a raster (GeoTIFF, NetCDF, ...).
 //     Band 1 is read, its NODATA value and scale/offset honoured; a NetCDF file with several
 //     variables gives its first one. Rotated or sheared geotransforms are rejected.
+// The CRS: a GDAL raster's own; for .asc, .xyz, .txt and .csv a sidecar .prj (sidecar_crs).
+// The grid comes as the file holds it; coastal/georeference.hpp projects it.
 // Throws InputError: file missing or not readable, GDAL's own message, no band, no
 // georeferencing, rotated grid, every cell no data, XYZ syntax (line:column), non-finite
 // values, fewer than 3 soundings, too many cells.

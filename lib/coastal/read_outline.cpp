@@ -17,8 +17,9 @@ Outline read_outline(const std::filesystem::path& file, std::string_view default
   }
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  Outline outline = (ext == ".csv" || ext == ".txt") ? detail::read_csv_outline(file, default_tag)
-                                                     : detail::read_outline_with_gdal(file, default_tag);
+  const bool csv = ext == ".csv" || ext == ".txt";
+  Outline outline = csv ? detail::read_csv_outline(file, default_tag) : detail::read_outline_with_gdal(file, default_tag);
+  if (csv) outline.crs = sidecar_crs(file);
   if (outline.rings.empty()) {
     throw InputError(location_in(file.string()), "the outline file holds no ring",
                      "give closed rings: CSV vertex lines, or Polygon features");

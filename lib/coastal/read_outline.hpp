@@ -5,10 +5,12 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "coastal/crs.hpp"
 #include "plan/plan_domain.hpp"
 
 namespace tetfront::coastal {
@@ -17,6 +19,7 @@ struct Outline {
   std::vector<plan::Ring> rings;        // each with >= 3 vertices, no closing vertex repeated
   std::map<Tag, std::string> tag_names;  // every tag named in the input, ids from 1 in order of first appearance
   std::string source;                    // the file it came from, for messages
+  std::optional<Crs> crs;                // the file's CRS; none given: nullopt
 };
 
 // Reads the rings of an outline file. The format follows the extension:
@@ -33,6 +36,11 @@ struct Outline {
 //     within 1e-9 of the outline's extent). Errors name the feature by its 0-based index in the
 //     file (element_id) and the vertex where it matters.
 // A closing vertex equal to the first and consecutive repeated vertices are dropped.
+// The CRS: a CSV's sidecar .prj; an OGR file's layer CRS (every layer's must be the same),
+// except that a GeoJSON file without a "crs" member has none (GDAL would say WGS 84, as RFC
+// 7946 does, but GeoJSON in projected metres without the member is common; a file GDAL writes
+// in EPSG:4326 carries the member). The rings come as the file holds them; coastal/
+// georeference.hpp projects them.
 // Throws InputError: file missing, unreadable or in an unknown format, a bad number, a ring of
 // fewer than 3 distinct vertices, no ring at all, a line that runs along no ring segment, a
 // feature of another geometry type (points).

@@ -101,6 +101,11 @@ struct CoastalOptions {
   bool remesh_seabed = true;
   std::string top_tag = "free_surface";  // tag of the free-surface faces
   std::string bottom_tag = "seabed";     // tag of the seabed faces
+  // The CRS the inputs are projected to and the mesh is written in: "utm" (the UTM zone of the
+  // domain's centre) or an AUTHORITY:CODE such as "EPSG:32633" (checked for form here, resolved
+  // by PROJ in coastal/georeference.hpp); nullopt = the files' coordinates as they are.
+  std::optional<std::string> crs;
+  DeckMark crs_where;
   DeckMark where;
 };
 

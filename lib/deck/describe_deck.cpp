@@ -59,6 +59,7 @@ std::string domain_text(const DomainOptions& domain) {
                        coastal.free_surface, coastal.min_depth, coastal.depth_spacing_ratio, coastal.top_tag,
                        coastal.bottom_tag);
     if (!coastal.remesh_seabed) text += ", seabed as the plan lifted onto the bed";
+    if (coastal.crs) text += fmt::format(", projected to {}", *coastal.crs);
   }
   if (domain.remesh.enabled)
     text += fmt::format("; remeshed{} (creases over {} deg kept)", domain.remesh.within ? " within a box" : "",

@@ -25,6 +25,19 @@ void check_box_corners(const Reader& reader, const Entry& max_entry, const DeckP
   }
 }
 
+// `utm`, or AUTHORITY:CODE as PROJ names CRSs (EPSG:32633, ESRI:102001, IGNF:LAMB93): letters,
+// a colon, then letters, digits, '_' or '.'. Whether PROJ knows it is decided when it is used.
+bool is_crs_name(std::string_view text) {
+  if (text == "utm") return true;
+  const std::size_t colon = text.find(':');
+  if (colon == std::string_view::npos || colon == 0 || colon + 1 == text.size()) return false;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (k < colon ? !std::isalpha(c) : k > colon && !(std::isalnum(c) || c == '_' || c == '.')) return false;
+  }
+  return true;
+}
+
 ShapeItem parse_shape(const Reader& reader, const Section& item) {
   ShapeItem shape;
   shape.where = item.deck_mark();
@@ -113,6 +126,13 @@ CoastalOptions parse_coastal(const Reader& reader, const Section& coastal) {
   options.min_depth = reader.number(coastal.require("min_depth"));
   if (auto e = coastal.find("depth_spacing_ratio")) options.depth_spacing_ratio = reader.number(*e);
   if (auto e = coastal.find("remesh_seabed")) options.remesh_seabed = reader.boolean(*e);
+  if (auto e = coastal.find("crs")) {
+    options.crs = reader.string(*e);
+    options.crs_where = Reader::to_deck_mark(reader.mark_of(*e));
+    if (!is_crs_name(*options.crs))
+      reader.fail(*e, fmt::format("domain.coastal.crs must be `utm` or an authority code such as EPSG:32633, got '{}'", *options.crs),
+                  "name the projected CRS the mesh is to be in (PROJ's codes: projinfo EPSG:32633)");
+  }
   if (auto e = coastal.find("tags")) {
     const Section tags = reader.section(*e);
     if (auto top = tags.find("top")) options.top_tag = reader.tag(*top);

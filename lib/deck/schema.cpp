@@ -87,6 +87,8 @@ const KeyInfo kSchema[] = {
    "the spacing is at most this x the water depth x vertical_scale, graded by sizing.growth (walls and shallow water get well-shaped triangles); 0 = no depth limit"},
   {"domain.coastal.remesh_seabed", Boolean, "-", "true", any(), "",
    "remesh the seabed in the meshing space (z x vertical_scale) at the plan's spacing, nodes exactly on the bed, so that a steep bed keeps well-shaped triangles; false = the plan triangles lifted onto the bed"},
+  {"domain.coastal.crs", String, "-", "none (the files' coordinates as they are)", any(), "",
+   "projected CRS the bathymetry and outline are transformed to and the mesh is written in: utm (WGS 84 / UTM zone of the domain's centre) or an authority code such as EPSG:32633, in the deck's units; required when an input is in longitude/latitude"},
   {"domain.coastal.tags", Map, "-", "see top, bottom", any(), "",
    "tags of the horizontal faces; lateral faces take their outline segment's tag"},
   {"domain.coastal.tags.top", Tag, "-", "free_surface", any(), "", "tag of the free-surface faces"},

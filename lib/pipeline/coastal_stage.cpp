@@ -87,6 +87,17 @@ coastal::Bathymetry read_deck_bathymetry(const deck::CoastalOptions& coastal) {
   return coastal::read_bathymetry(coastal.bathymetry_file, sign, coastal.soundings_cell_size);
 }
 
+coastal::CrsRequest crs_request(const deck::Deck& deck) {
+  const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
+  coastal::CrsRequest request;
+  request.target = coastal.crs;
+  request.target_where = deck.locate(coastal.crs_where);
+  request.deck_where = deck.locate(coastal.where);
+  request.units = deck.units;
+  request.metres_per_unit = deck::metres_per_unit(deck.units);
+  return request;
+}
+
 SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
   const deck::CoastalOptions& coastal = coastal_options(inputs);
   const coastal::Bathymetry& bathymetry = *space.bathymetry;
@@ -104,7 +115,7 @@ SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& spac
 
   coastal::Outline outline;
   if (coastal.outline_file) {
-    outline = coastal::read_outline(*coastal.outline_file, coastal.land_tag);
+    outline = *space.outline;  // read, and put into the space's CRS, with the bathymetry
   } else {
     // Contour vertices within a tenth of the finest spacing of the simplified ring move no node
     // that the plan mesher would place.

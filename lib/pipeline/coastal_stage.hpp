@@ -5,6 +5,7 @@
 #pragma once
 
 #include "coastal/bathymetry.hpp"
+#include "coastal/georeference.hpp"
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/meshing_space.hpp"
@@ -15,8 +16,12 @@
 
 namespace tetfront::stages {
 
-// The deck's bathymetry, read with its sign convention.
+// The deck's bathymetry, read with its sign convention, in the file's CRS.
 coastal::Bathymetry read_deck_bathymetry(const deck::CoastalOptions& coastal);
+
+// What coastal/georeference.hpp needs of a coastal deck: domain.coastal.crs, where it and the
+// coastal section are, the deck's units.
+coastal::CrsRequest crs_request(const deck::Deck& deck);
 
 // The spacing of a coastal surface (the plan, and the layers of its walls), in the meshing space
 // (z x vertical_scale): the deck's field on the free surface (spacing_without_surface), capped

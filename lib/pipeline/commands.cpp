@@ -8,6 +8,7 @@
 #include "io/read_mesh.hpp"
 #include "io/read_surface.hpp"
 #include "io/write_mesh.hpp"
+#include "pipeline/coastal_stage.hpp"
 #include "pipeline/outputs.hpp"
 #include "quality/quality_report.hpp"
 #include "quality/validate.hpp"
@@ -40,6 +41,9 @@ std::string validate_deck_file(const fs::path& deck_file, const fs::path& output
   const deck::Deck deck = deck::load_deck(deck_file);
   if (const auto* surfaces = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source))
     for (const deck::SurfaceSpec& spec : *surfaces) read_surface(spec.file);
+  // A named CRS is checked as run checks it (utm needs the files: run places it).
+  if (const auto* coastal = std::get_if<deck::CoastalOptions>(&deck.domain.source); coastal && coastal->crs && *coastal->crs != "utm")
+    coastal::named_target_crs(stages::crs_request(deck));
   check_output_targets(deck, output_dir, true);
   std::string text = deck::describe_deck(deck);
   for (const std::string& warning : deck::deck_warnings(deck)) text += "\nwarning: " + warning;

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "coastal/build_coastal.hpp"
+#include "coastal/georeference.hpp"
 #include "core/error.hpp"
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/sizing_inputs.hpp"
@@ -67,8 +68,17 @@ Vec3 MeshingSpace::stretched(const Vec3& p) const { return stretch_z(p, scale); 
 MeshingSpace meshing_space(const deck::Deck& deck, double scale) {
   MeshingSpace space;
   space.scale = scale;
-  if (deck.domain.is_coastal()) space.bathymetry = std::make_shared<const coastal::Bathymetry>(
-        read_deck_bathymetry(std::get<deck::CoastalOptions>(deck.domain.source)));
+  if (deck.domain.is_coastal()) {
+    const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
+    coastal::Bathymetry grid = read_deck_bathymetry(coastal);
+    std::optional<coastal::Outline> outline;
+    if (coastal.outline_file) outline = coastal::read_outline(*coastal.outline_file, coastal.land_tag);
+    const coastal::Georeferenced placed = coastal::georeference(grid, outline ? &*outline : nullptr, crs_request(deck));
+    for (const std::string& line : placed.log) spdlog::info("{}", line);
+    space.crs = placed.crs;
+    space.bathymetry = std::make_shared<const coastal::Bathymetry>(std::move(grid));
+    if (outline) space.outline = std::make_shared<const coastal::Outline>(std::move(*outline));
+  }
   space.clustering = clustering_nodes(deck, space.bathymetry.get(), scale);
   space.regions = refinement_regions(deck, scale);
   if (deck.domain.remesh.within) {

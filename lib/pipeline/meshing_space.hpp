@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "coastal/bathymetry.hpp"
+#include "coastal/crs.hpp"
+#include "coastal/read_outline.hpp"
 #include "deck/deck.hpp"
 #include "geom/vec3.hpp"
 #include "sizing/refinement_region.hpp"
@@ -22,6 +24,9 @@ namespace tetfront::stages {
 struct MeshingSpace {
   double scale = 1.0;                                    // S: z x S while meshing
   std::shared_ptr<const coastal::Bathymetry> bathymetry;  // coastal decks: the deck's grid (true z)
+  std::shared_ptr<const coastal::Outline> outline;       // coastal decks with outline.file: its rings
+  std::optional<coastal::Crs> crs;                       // coastal decks: the CRS of every coordinate
+                                                         //   (coastal/georeference.hpp); nullopt: none known
   std::vector<SpacingNode> clustering;                   // sizing.clustering, positions z x S
   std::vector<RefinementRegion> regions;                 // sizing.refine, z x S
   std::optional<Box3> remesh_within;                     // domain.remesh.within, z x S
@@ -30,7 +35,8 @@ struct MeshingSpace {
 };
 
 // The deck's meshing space with z x `scale` (run_deck passes exact_vertical_scale of the deck's
-// domain.vertical_scale); a coastal deck's bathymetry is read here. Throws InputError at a
+// domain.vertical_scale); a coastal deck's bathymetry and outline file are read here and put
+// into one CRS (domain.coastal.crs), which the log names. Throws InputError at a
 // Courant clustering node without `h` when there is no bathymetry to take it from.
 MeshingSpace meshing_space(const deck::Deck& deck, double scale);
 

@@ -215,6 +215,13 @@ std::string Outputs::report_json(const RunResult& result, const StageReport& wri
   json.field("tetfront_report", 1);
   json.field("deck", deck_.name);
   json.field("seed", static_cast<std::uint64_t>(deck_.seed));
+  if (result.crs) {  // the CRS of the mesh's x and y (coastal decks whose files or deck name one)
+    json.key("crs").begin_object();
+    json.field("id", result.crs->id);
+    json.field("name", result.crs->name);
+    json.field("wkt", result.crs->wkt);
+    json.end_object();
+  }
   json.key("stages").begin_array();
   auto write_stage_report = [&](const StageReport& stage) {
     json.begin_object();

@@ -113,6 +113,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   auto in_true_z = [scale](auto stretched_value) { return stretch_z(std::move(stretched_value), 1.0 / scale); };
   // The deck's geometry in the meshing space, once: every stage takes it from here.
   const stages::MeshingSpace space = stages::meshing_space(deck, scale);
+  result.crs = space.crs;
   const stages::DomainInputs domain_inputs = stages::domain_inputs(deck);
 
   const stages::DomainSurface domain =

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "coastal/crs.hpp"
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/stage.hpp"
@@ -42,6 +43,7 @@ struct RunResult {
   std::vector<repair::Sliver> slivers_left;      // after repair and smoothing (meshing space)
   std::vector<std::filesystem::path> written;  // every file written, in order
   Stage last_stage = Stage::Surface;           // the last stage that ran
+  std::optional<coastal::Crs> crs;             // coastal decks: the CRS the mesh is in, when known
 };
 
 // Runs the deck. Throws InputError (bad deck content found by a stage), NotImplementedError (a

@@ -56,4 +56,24 @@ Outline read_outline_with_gdal(const fs::path& file, std::string_view default_ta
   return outline;
 }
 
+std::optional<Crs> crs_with_gdal(const std::string& text, std::string& error) {
+  using FromText = bool (*)(const std::string*, Crs*, std::string*);
+  Crs crs;
+  if (!entry<FromText>("tetfront_gdal_crs_from_text")(&text, &crs, &error)) return std::nullopt;
+  return crs;
+}
+
+bool same_crs_with_gdal(const std::string& wkt_a, const std::string& wkt_b) {
+  using Same = bool (*)(const std::string*, const std::string*);
+  return entry<Same>("tetfront_gdal_same_crs")(&wkt_a, &wkt_b);
+}
+
+std::optional<std::size_t> transform_with_gdal(const std::string& from_wkt, const std::string& to_wkt,
+                                               std::vector<plan::Vec2>& points, std::string& error) {
+  using Transform = bool (*)(const std::string*, const std::string*, std::vector<plan::Vec2>*, std::size_t*, std::string*);
+  std::size_t failed = 0;
+  if (entry<Transform>("tetfront_gdal_transform_points")(&from_wkt, &to_wkt, &points, &failed, &error)) return std::nullopt;
+  return failed;
+}
+
 }  // namespace tetfront::coastal::detail

@@ -14,6 +14,7 @@
 #include <cpl_string.h>
 #include <gdal.h>
 
+#include "coastal/detail/gdal_crs.hpp"
 #include "coastal/detail/gdal_session.hpp"
 #include "core/error.hpp"
 
@@ -104,6 +105,7 @@ Bathymetry read_gdal_raster(const std::filesystem::path& file) {
   const double row_of_south = flip_rows ? rows - 1 : 0;
   grid.x0 = gt[0] + (col_of_west + 0.5) * gt[1];
   grid.y0 = gt[3] + (row_of_south + 0.5) * gt[5];
+  if (OGRSpatialReferenceH srs = GDALGetSpatialRef(dataset.get())) grid.crs = describe_crs(srs);
   grid.z.resize(stored.size());
   for (std::size_t row = 0; row < grid.ny; ++row) {
     const std::size_t j = flip_rows ? grid.ny - 1 - row : row;

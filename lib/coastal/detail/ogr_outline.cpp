@@ -8,10 +8,12 @@
 #include <optional>
 #include <utility>
 
+#include <cpl_json.h>
 #include <fmt/format.h>
 #include <gdal.h>
 #include <ogr_api.h>
 
+#include "coastal/detail/gdal_crs.hpp"
 #include "coastal/detail/gdal_session.hpp"
 #include "coastal/detail/outline_readers.hpp"
 #include "core/error.hpp"
@@ -111,6 +113,35 @@ void apply_tag_line(const TagLine& line, const VertexIndex& index, std::vector<p
   }
 }
 
+// GDAL gives every GeoJSON layer WGS 84 when the file has no "crs" member (RFC 7946); tetfront
+// takes such a file as it is (read_outline.hpp says why), so it asks the file itself.
+bool geojson_names_crs(const std::string& file) {
+  CPLJSONDocument document;
+  return document.Load(file) && document.GetRoot().GetObj("crs").IsValid();
+}
+
+// The CRS of the dataset's layers: all the same, or an error naming the two that differ.
+std::optional<Crs> layers_crs(GDALDatasetH dataset, const std::string& file) {
+  if (GDALDriverH driver = GDALGetDatasetDriver(dataset);
+      driver && std::string(GDALGetDriverShortName(driver)) == "GeoJSON" && !geojson_names_crs(file))
+    return std::nullopt;
+  std::optional<Crs> found;
+  for (int layer = 0; layer < GDALDatasetGetLayerCount(dataset); ++layer) {
+    OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(GDALDatasetGetLayer(dataset, layer));
+    std::optional<Crs> crs;
+    if (srs) crs = describe_crs(srs);
+    if (layer == 0) {
+      found = crs;
+    } else if (crs.has_value() != found.has_value() || (crs && !gdal_same_crs(crs->wkt, found->wkt))) {
+      throw InputError(location_in(file),
+                       fmt::format("layer {} is in {} but layer 0 in {}", layer, crs ? crs->label() : "no CRS",
+                                   found ? found->label() : "no CRS"),
+                       "give every layer of the outline the same CRS (ogr2ogr -t_srs)");
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
 Outline read_ogr_outline(const std::filesystem::path& file, std::string_view default_tag) {
@@ -191,6 +222,7 @@ Outline read_ogr_outline(const std::filesystem::path& file, std::string_view def
     throw feature_error(name, lines.front().feature, "a tag line but no polygon to tag", "give the outline as Polygon features");
   }
   outline.tag_names = tags.names();
+  outline.crs = layers_crs(dataset.get(), name);
   return outline;
 }
 

@@ -1,4 +1,4 @@
-tetfront_add_test(coastal bathymetry.cpp xyz.cpp outline.cpp shoreline.cpp arrange_inputs.cpp border_corners.cpp
+tetfront_add_test(coastal bathymetry.cpp xyz.cpp outline.cpp shoreline.cpp arrange_inputs.cpp border_corners.cpp crs.cpp
                   build_coastal.cpp)
 # The tests write their GeoTIFF / NetCDF / GeoJSON inputs through GDAL's C API.
 find_package(GDAL REQUIRED)
