@@ -78,9 +78,9 @@ Crs utm_target(const Bathymetry& grid, const Outline* outline, const CrsRequest&
   return utm;
 }
 
-// `grid_crs` and `outline_crs`: the files' own, for the message.
-void check_overlap(const Bathymetry& grid, const Outline& outline, const std::optional<Crs>& grid_crs,
-                   const std::optional<Crs>& outline_crs, const CrsRequest& request) {
+// `grid_crs` and `outline_crs`: what the message says of each file's CRS.
+void check_overlap(const Bathymetry& grid, const Outline& outline, const std::string& grid_crs,
+                   const std::string& outline_crs, const CrsRequest& request) {
   const Box2 a = grid.box(), b = outline_box(outline);
   // Half a cell around the centres: the grid's cells reach that far.
   const double mx = 0.5 * grid.dx, my = 0.5 * grid.dy;
@@ -88,8 +88,8 @@ void check_overlap(const Bathymetry& grid, const Outline& outline, const std::op
   throw InputError(request.deck_where,
                    fmt::format("the outline {} (x {:.10g} to {:.10g}, y {:.10g} to {:.10g}; {}) does not overlap the "
                                "bathymetry {} (x {:.10g} to {:.10g}, y {:.10g} to {:.10g}; {})",
-                               file_name(outline.source), b.lo.x, b.hi.x, b.lo.y, b.hi.y, crs_text(outline_crs),
-                               file_name(grid.source), a.lo.x, a.hi.x, a.lo.y, a.hi.y, crs_text(grid_crs)),
+                               file_name(outline.source), b.lo.x, b.hi.x, b.lo.y, b.hi.y, outline_crs,
+                               file_name(grid.source), a.lo.x, a.hi.x, a.lo.y, a.hi.y, grid_crs),
                    "the two files must be in one CRS: give a file without one its .prj (or its GeoJSON crs member), "
                    "or reproject it");
 }
@@ -149,11 +149,16 @@ Crs named_target_crs(const CrsRequest& request) {
 Georeferenced georeference(Bathymetry& grid, Outline* outline, const CrsRequest& request) {
   if (!request.target) {
     Georeferenced result = take_as_they_are(grid, outline, request);
-    if (outline) check_overlap(grid, *outline, grid.crs, outline->crs, request);
+    if (outline) check_overlap(grid, *outline, crs_text(grid.crs), crs_text(outline->crs), request);
     return result;
   }
   const Crs target = *request.target == "utm" ? utm_target(grid, outline, request) : named_target_crs(request);
-  const std::optional<Crs> grid_crs = grid.crs;
+  // What became of a file's CRS, for the overlap check's message.
+  const auto placed = [&target](const std::optional<Crs>& own) {
+    if (!own) return "no CRS, taken as in " + target.label();
+    return same_crs(*own, target) ? own->label() : own->label() + ", projected to " + target.label();
+  };
+  const std::string grid_crs = placed(grid.crs);
   Georeferenced result;
   result.crs = target;
   result.log.push_back(fmt::format("coordinates in {} (domain.coastal.crs {}); the mesh is written in it", target.label(),
@@ -175,7 +180,7 @@ Georeferenced georeference(Bathymetry& grid, Outline* outline, const CrsRequest&
   grid.crs = target;
 
   if (outline) {
-    const std::optional<Crs> outline_crs = outline->crs;
+    const std::string outline_crs = placed(outline->crs);
     if (!outline->crs) {
       result.log.push_back(fmt::format("outline {}: no CRS in the file, taken as in {}", file_name(outline->source),
                                        target.label()));

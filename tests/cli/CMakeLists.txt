@@ -34,6 +34,20 @@ cli_test(run_coastal_broken_grid ${expect} 2 "broken.asc:14:16: 'deep' is not a 
 cli_test(run_coastal_outline_crossing_itself ${expect} 2 "bowtie.csv.*crosses or touches.*at \\(200, 150\\)"
          --no-file ${work}/coastal_bowtie/harbour.msh
          -- ${exe} run ${decks}/coastal_bowtie.yaml -o ${work}/coastal_bowtie)
+# Issue 12: coordinates. A lon/lat input needs domain.coastal.crs; the key must name a projected
+# CRS; an outline that misses the grid names both; a projected run names its CRS in log and report.
+cli_test(run_coast_lonlat_without_crs ${expect} 2 "coast_lonlat_no_crs.yaml:6:5: the bathymetry zadar-coarse.tif is in longitude/latitude \\(EPSG:4326.*set domain.coastal.crs"
+         --no-file ${work}/coast_lonlat/lonlat.msh
+         -- ${exe} run ${decks}/coast_lonlat_no_crs.yaml -o ${work}/coast_lonlat)
+cli_test(validate_coast_crs_geographic ${expect} 2 "coast_crs_geographic.yaml:9:10: domain.coastal.crs EPSG:4326.*is geographic"
+         -- ${exe} validate ${decks}/coast_crs_geographic.yaml)
+cli_test(validate_coast_crs_bad_form ${expect} 2 "coast_crs_bad_form.yaml:9:10: domain.coastal.crs must be `utm` or an authority code.*'UTM zone 33'"
+         -- ${exe} validate ${decks}/coast_crs_bad_form.yaml)
+cli_test(run_coast_outline_elsewhere ${expect} 2 "the outline outline.csv .*no CRS, taken as in EPSG:32633.* does not overlap the bathymetry zadar-coarse.tif .*EPSG:4326 \\(WGS 84\\), projected to EPSG:32633"
+         --no-file ${work}/coast_elsewhere/elsewhere.msh
+         -- ${exe} run ${decks}/coast_outline_elsewhere.yaml -o ${work}/coast_elsewhere)
+cli_test(run_coast_fjord_projected ${CMAKE_CURRENT_SOURCE_DIR}/coast_crs.sh ${exe} ${decks}/coast_fjord_coarse.yaml
+         ${work}/coast_fjord EPSG:32632)
 cli_test(check_missing_mesh ${expect} 2 "no_such.msh" -- ${exe} check ${work}/no_such.msh)
 cli_test(convert_unknown_format ${expect} 2 "unknown mesh file extension '.xyz'"
          -- ${exe} convert ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh ${work}/out.xyz)
