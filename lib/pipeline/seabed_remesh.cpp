@@ -165,7 +165,11 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
     f.crossing_pairs = find_intersecting_pairs(out).size();
     if (f.crossing_pairs == 0) break;
   }
-  if (f.crossing_pairs > 0) {
+  f.remeshed_min_angle_deg = min_angle_of_tag(out, seabed_only);
+  // Never worse than the lifted plan: a steep bed can leave the remesher with a sliver of a
+  // triangle it cannot flip away (the fjord at z x 8: 19.3 deg lifted, 0.7 deg remeshed).
+  f.kept_plan_for_angle = f.crossing_pairs == 0 && f.remeshed_min_angle_deg < f.min_angle_deg_before;
+  if (f.crossing_pairs > 0 || f.kept_plan_for_angle) {
     f.kept_plan = true;
     out = std::move(stretched);
   }
@@ -204,12 +208,18 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   report.add("seabed_remesh_rejected_operations", static_cast<double>(f.rejected_operations));
   report.add("seabed_remesh_attempts", static_cast<double>(f.attempts));
   report.add("seabed_remesh_overhanging_facets", static_cast<double>(f.folds));
+  report.add("seabed_remesh_remeshed_min_angle_deg", f.remeshed_min_angle_deg);
   if (f.kept_plan) {
-    const std::string why = fmt::format(
-        "the seabed remeshed in the meshing space crosses itself or a wall ({} facet pair(s), with the fold guard "
-        "at {:g} deg too): the seabed is kept as the plan lifted onto the bed, min angle {:.1f} deg; a finer "
-        "spacing over the steep bed (a refinement region) may let it remesh",
-        f.crossing_pairs, options.retry_normal_change_deg, f.min_angle_deg_before);
+    const std::string why =
+        f.kept_plan_for_angle
+            ? fmt::format("the seabed remeshed in the meshing space has a minimum angle of {:.1f} deg, below the "
+                          "lifted plan's {:.1f} deg: the seabed is kept as the plan lifted onto the bed",
+                          f.remeshed_min_angle_deg, f.min_angle_deg_before)
+            : fmt::format("the seabed remeshed in the meshing space crosses itself or a wall ({} facet pair(s), "
+                          "with the fold guard at {:g} deg too): the seabed is kept as the plan lifted onto the "
+                          "bed, min angle {:.1f} deg; a finer spacing over the steep bed (a refinement region) "
+                          "may let it remesh",
+                          f.crossing_pairs, options.retry_normal_change_deg, f.min_angle_deg_before);
     spdlog::warn("surface: {}", why);
     report.note(why);
     report.add("seabed_remesh_kept_plan", 1.0);

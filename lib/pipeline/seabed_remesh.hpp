@@ -81,7 +81,11 @@ struct SeabedRemeshFigures {
   // input plan itself had one.
   std::size_t folds = 0;
   std::size_t crossing_pairs = 0;       // facet pairs that cross (last attempt; 0 when accepted)
-  bool kept_plan = false;               // both attempts crossed: the input seabed is returned
+  // The input seabed is returned: both attempts crossed, or the remeshed seabed's minimum angle
+  // (remeshed_min_angle_deg) was below the lifted plan's (the remesh never makes it worse).
+  bool kept_plan = false;
+  bool kept_plan_for_angle = false;
+  double remeshed_min_angle_deg = 0.0;  // of the last attempt, kept or not
 };
 
 // The seabed facets are surface.triangles[first_facet, first_facet + facet_count) (the
@@ -90,8 +94,9 @@ struct SeabedRemeshFigures {
 // surface in true coordinates with the seabed remeshed (tagged `bottom_tag`) and every other
 // facet and node unchanged; the output order is the remesher's (kept facets in their order).
 // Figures go to `report` with the prefix "seabed_remesh_". When the remeshed surface crosses
-// itself with both fold guards (exact test), the input surface is returned unchanged, with a warning
-// (figure seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
+// itself with both fold guards (exact test), or its seabed's minimum angle is below the lifted
+// plan's, the input surface is returned unchanged, with a warning (figure
+// seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
 // power of two or the facet range is out of the surface, InputError for bad remesher options.
 SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,
                           Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,

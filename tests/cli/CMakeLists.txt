@@ -48,6 +48,11 @@ cli_test(run_coast_outline_elsewhere ${expect} 2 "the outline outline.csv .*no C
          -- ${exe} run ${decks}/coast_outline_elsewhere.yaml -o ${work}/coast_elsewhere)
 cli_test(run_coast_fjord_projected ${CMAKE_CURRENT_SOURCE_DIR}/coast_crs.sh ${exe} ${decks}/coast_fjord_coarse.yaml
          ${work}/coast_fjord EPSG:32632)
+# The seabed remesh never makes the bed worse than the lifted plan: on the fjord at z x 8 it would
+# (0.7 deg remeshed), and the plan lifted onto the bed (19.3 deg) is kept.
+cli_test(run_coast_fjord_bed_never_worse
+         ${expect} 0 "seabed remeshed .* minimum angle of 0.7 deg, below the lifted plan's 19.3 deg: the seabed is kept"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_bed)
 cli_test(check_missing_mesh ${expect} 2 "no_such.msh" -- ${exe} check ${work}/no_such.msh)
 cli_test(convert_unknown_format ${expect} 2 "unknown mesh file extension '.xyz'"
          -- ${exe} convert ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh ${work}/out.xyz)
