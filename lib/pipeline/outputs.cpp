@@ -40,6 +40,8 @@ bool is_timing(const std::string& name) {
 // systems) less what the temporary ".<name>.tmp.<pid>[.N]" adds around it.
 constexpr std::size_t kNameMax = 255;
 constexpr std::size_t kTemporaryExtra = 1 + 5 + 10 + 4;
+// The slivers the report lists one by one (all are counted).
+constexpr std::size_t kMaxSliversListed = 1000;
 
 InputLocation target_location(const deck::Deck& deck, const OutputTarget& target) {
   if (target.where.line > 0) return deck.locate(target.where);
@@ -250,8 +252,19 @@ std::string Outputs::report_json(const RunResult& result, const StageReport& wri
     json.key("quality_front");
     write_quality_json(json, *result.quality_front);
   }
+  // The count, then the worst kMaxSliversListed (smallest dihedral first, ties by tet): a real
+  // coast at vertical_scale 1 can leave 239k, a 71 MB report when all were listed.
+  std::vector<repair::Sliver> listed = result.slivers_left;
+  std::sort(listed.begin(), listed.end(), [](const repair::Sliver& a, const repair::Sliver& b) {
+    return a.min_dihedral_deg != b.min_dihedral_deg ? a.min_dihedral_deg < b.min_dihedral_deg : a.tet < b.tet;
+  });
+  if (listed.size() > kMaxSliversListed) listed.resize(kMaxSliversListed);
+  std::size_t forced = 0;
+  for (const repair::Sliver& s : result.slivers_left) forced += s.forced_by_surface ? 1 : 0;
+  json.field("slivers_left_count", static_cast<std::uint64_t>(result.slivers_left.size()));
+  json.field("slivers_left_forced_by_surface", static_cast<std::uint64_t>(forced));
   json.key("slivers_left").begin_array();
-  for (const repair::Sliver& s : result.slivers_left) {
+  for (const repair::Sliver& s : listed) {
     json.begin_object();
     json.field("tet", static_cast<std::uint64_t>(s.tet));
     json.key("centroid").begin_array();
