@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "pipeline/batch.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/estimate.hpp"
 #include "pipeline/outputs.hpp"
@@ -116,12 +117,19 @@ int main(int argc, char** argv) {
   std::string output_dir = ".";
   std::string until;
   auto* run = app.add_subcommand("run", "Mesh one or more decks");
-  run->add_option("deck", decks, "Deck files (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("deck", decks, "Deck files (YAML)")->required();
   run->add_option("-o,--output,--output-dir", output_dir, "Output folder (created if missing); default: current folder");
   run->add_option("--until", until, "Stop after this stage: surface, order, size, seed, front, repair, smooth, write")
       ->check(CLI::IsMember({"surface", "order", "size", "seed", "front", "repair", "smooth", "write"}));
   run->add_flag("--dump-stages", run_options.dump_stages, "Write each stage's result into OUTDIR/stages/");
   run->add_flag("--check", run_options.check, "Run the full mesh validator after every mesh stage");
+  BatchOptions batch_options;
+  run->add_flag("-k,--keep-going", batch_options.keep_going,
+                "With several decks: a deck that fails is reported and the others still run (the exit code is "
+                "the first failure's)");
+  std::string summary_file;
+  run->add_option("--summary", summary_file,
+                  "Write a summary of every deck (status, tets, quality, time) to this .json or .csv file");
   const std::uint64_t machine_memory = default_memory_limit_bytes();
   double max_memory_gib = static_cast<double>(machine_memory) / (1024.0 * 1024.0 * 1024.0);
   run->add_option("--max-memory", max_memory_gib,
@@ -199,15 +207,8 @@ int main(int argc, char** argv) {
       run_options.max_memory_bytes = static_cast<std::uint64_t>(max_memory_gib * 1024.0 * 1024.0 * 1024.0);
       if (!until.empty()) run_options.until = stage_from_name(until);
       run_options.progress = [&](Stage stage, double fraction) { progress.update(stage, fraction); };
-      // Every deck is loaded and its outputs checked before the first is meshed: a bad second
-      // deck fails at once, not after the first has run.
-      std::vector<deck::Deck> loaded;
-      for (const std::string& deck_file : decks) {
-        loaded.push_back(deck::load_deck(deck_file));
-        check_output_targets(loaded.back(), run_options.output_dir, true);
-      }
-      for (const deck::Deck& deck : loaded) run_deck(deck, run_options);
-      return 0;
+      batch_options.summary_file = summary_file;
+      return run_batch(decks, run_options, batch_options);
     }
     if (*validate) {
       for (const std::string& deck_file : validate_decks) {
@@ -229,19 +230,10 @@ int main(int argc, char** argv) {
       std::fputs(convert_mesh_file(in_file, out_file, format).c_str(), stdout);
       return 0;
     }
-  } catch (const InputError& e) {
-    spdlog::error("{}", e.what());
-    return static_cast<int>(ExitCode::BadInput);
-  } catch (const MeshingError& e) {
-    spdlog::error("meshing failed: {}", e.what());
-    return static_cast<int>(ExitCode::MeshingFailed);
-  } catch (const NotImplementedError& e) {
-    spdlog::error("{}", e.what());
-    return static_cast<int>(ExitCode::NotImplemented);
-  } catch (const std::exception& e) {
-    spdlog::error("internal error: {}. This is a bug in tetfront: please report it with the deck and this message.",
-                  e.what());
-    return static_cast<int>(ExitCode::InternalError);
+  } catch (const std::exception&) {
+    const ErrorVerdict verdict = verdict_of(std::current_exception());
+    spdlog::error("{}", verdict.log_line);
+    return static_cast<int>(verdict.code);
   }
   return 0;
 }

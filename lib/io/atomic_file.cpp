@@ -201,4 +201,10 @@ WrittenFile written_file(const AtomicFile& file) {
   return {file.target(), file.bytes_written(), file.content_hash()};
 }
 
+void write_file_atomically(const std::filesystem::path& target, std::string_view text) {
+  AtomicFile out(target);
+  out.write(text);
+  out.commit();
+}
+
 }  // namespace tetfront

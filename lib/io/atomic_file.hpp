@@ -87,6 +87,9 @@ class AtomicFile {
   bool published_ = false;
 };
 
+// The whole of `text` written to `target` through an AtomicFile, committed.
+void write_file_atomically(const std::filesystem::path& target, std::string_view text);
+
 // Installs the signal handlers described above (idempotent). For programs, not for libraries.
 void remove_temporaries_on_signals();
 

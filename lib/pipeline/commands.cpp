@@ -20,11 +20,6 @@ namespace tetfront {
 namespace fs = std::filesystem;
 
 namespace {
-void write_text_file(const fs::path& file, const std::string& text) {
-  AtomicFile out(file);
-  out.write(text);
-  out.commit();
-}
 
 // quality and convert need tets: a file of points or triangles only is bad input for them
 // (check reads it and calls it invalid instead).
@@ -87,11 +82,11 @@ std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json
     text += fmt::format("before: {}:\n{}", before_file.string(), format_quality_table(*before));
   }
   if (!json_file.empty()) {
-    write_text_file(json_file, quality_json(stats));
+    write_file_atomically(json_file, quality_json(stats));
     text += fmt::format("wrote {}\n", json_file.string());
   }
   if (!svg_file.empty()) {
-    write_text_file(svg_file, quality_svg(stats, mesh_file.filename().string(), before ? &*before : nullptr,
+    write_file_atomically(svg_file, quality_svg(stats, mesh_file.filename().string(), before ? &*before : nullptr,
                                           before_file.filename().string()));
     text += fmt::format("wrote {}\n", svg_file.string());
   }

@@ -53,6 +53,12 @@ cli_test(run_coast_fjord_projected ${CMAKE_CURRENT_SOURCE_DIR}/coast_crs.sh ${ex
 cli_test(run_coast_fjord_bed_never_worse
          ${expect} 0 "seabed remeshed .* minimum angle of 0.7 deg, below the lifted plan's 19.3 deg: the seabed is kept"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_bed)
+# Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
+# lists every deck; a summary file must be .json or .csv.
+cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)
+cli_test(run_batch_summary_extension ${expect} 2 "summary.txt: a summary file must end in .json or .csv"
+         --no-file ${work}/batch_ext/small_sphere.msh
+         -- ${exe} run ${decks}/small_sphere.yaml --summary ${work}/summary.txt -o ${work}/batch_ext)
 cli_test(check_missing_mesh ${expect} 2 "no_such.msh" -- ${exe} check ${work}/no_such.msh)
 cli_test(convert_unknown_format ${expect} 2 "unknown mesh file extension '.xyz'"
          -- ${exe} convert ${PROJECT_SOURCE_DIR}/tests/data/cli/two_tets.msh ${work}/out.xyz)
