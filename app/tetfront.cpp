@@ -127,6 +127,10 @@ int main(int argc, char** argv) {
   run->add_flag("-k,--keep-going", batch_options.keep_going,
                 "With several decks: a deck that fails is reported and the others still run (the exit code is "
                 "the first failure's)");
+  std::vector<std::string> settings;
+  run->add_option("--set", settings,
+                  "KEY.PATH=VALUE: set a deck value for this run (repeatable; checked as the deck is), e.g. "
+                  "--set sizing.default=25 --set domain.vertical_scale=8");
   std::string summary_file;
   run->add_option("--summary", summary_file,
                   "Write a summary of every deck (status, tets, quality, time) to this .json or .csv file");
@@ -144,6 +148,7 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand(
       "validate", "Check decks as run does before meshing (keys, ranges, input files, output folders); write nothing");
   validate->add_option("deck", validate_decks, "Deck files (YAML)")->required();
+  validate->add_option("--set", settings, "KEY.PATH=VALUE: set a deck value, as run --set does (repeatable)");
   validate->add_option("-o,--output,--output-dir", output_dir, "The output folder run would use; default: current folder");
 
   std::string mesh_file, surface_file;
@@ -208,11 +213,14 @@ int main(int argc, char** argv) {
       if (!until.empty()) run_options.until = stage_from_name(until);
       run_options.progress = [&](Stage stage, double fraction) { progress.update(stage, fraction); };
       batch_options.summary_file = summary_file;
+      for (const std::string& setting : settings) batch_options.overrides.push_back(deck::parse_override(setting));
       return run_batch(decks, run_options, batch_options);
     }
     if (*validate) {
       for (const std::string& deck_file : validate_decks) {
-        const std::string description = validate_deck_file(deck_file, output_dir);
+        std::vector<deck::DeckOverride> overrides;
+        for (const std::string& setting : settings) overrides.push_back(deck::parse_override(setting));
+        const std::string description = validate_deck_file(deck_file, output_dir, overrides);
         std::printf("%s: ok\n%s\n", deck_file.c_str(), description.c_str());
       }
       return 0;

@@ -2,6 +2,7 @@
 // Courant spacing rule, and deck locations for stage errors.
 #include "deck/deck.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -40,6 +41,24 @@ std::vector<std::string> deck_warnings(const Deck& deck) {
   return warnings;
 }
 
-InputLocation Deck::locate(DeckMark mark) const { return locate_in(deck_file, mark); }
+DeckOverride parse_override(std::string_view argument) {
+  const std::size_t equals = argument.find('=');
+  const std::string_view path = argument.substr(0, equals);
+  const auto is_key_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  bool well_formed = equals != std::string_view::npos && !path.empty() && path.front() != '.' && path.back() != '.' &&
+                     path.find("..") == std::string_view::npos &&
+                     argument.find('\n', equals) == std::string_view::npos;
+  for (char c : path) well_formed = well_formed && (is_key_char(c) || c == '.');
+  if (!well_formed)
+    throw InputError(location_in("--set " + std::string(argument)), "expected KEY.PATH=VALUE on one line",
+                     "e.g. --set sizing.default=25 or --set domain.vertical_scale=8");
+  return {std::string(path), std::string(argument.substr(equals + 1))};
+}
+
+InputLocation Deck::locate(DeckMark mark) const {
+  for (const OverrideLines& o : override_lines)
+    if (mark.line >= o.first_line && mark.line <= o.last_line) return location_in(o.text);
+  return locate_in(deck_file, mark);
+}
 
 }  // namespace tetfront::deck

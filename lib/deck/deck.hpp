@@ -249,12 +249,30 @@ struct OutputSpec {
 
 // ---------------------------------------------------------------------------------------------
 
+// A value set from the command line (`tetfront run --set sizing.default=25`): `path` is the
+// dotted key path (a number picks an item of a list: domain.surfaces.0.tag), `value` any YAML
+// value on one line. It replaces or adds that key before the deck is checked, by the same rules.
+struct DeckOverride {
+  std::string path;
+  std::string value;
+  std::string text() const { return "--set " + path + "=" + value; }
+};
+// Parses "KEY.PATH=VALUE" (InputError naming the argument when it is not of that form).
+DeckOverride parse_override(std::string_view argument);
+
 struct Deck {
   int format_version = 1;  // key `tetfront`, required; this build reads 1
   std::string name;        // default: the deck file's stem
   std::string units = "m"; // m, km, cm, mm or ft
   std::filesystem::path deck_file;  // absolute
   std::filesystem::path base_dir;   // deck_file's directory: relative deck paths start here
+  // Where each --set value sits in the marks: lines [first_line, last_line] past the file's
+  // end, so that a mark there locates to the override, not to a line of the file.
+  struct OverrideLines {
+    std::int64_t first_line = 0, last_line = 0;
+    std::string text;  // "--set path=value"
+  };
+  std::vector<OverrideLines> override_lines;
   DomainOptions domain;
   SizingSection sizing;
   SeedingSection seeding;
@@ -280,10 +298,11 @@ double metres_per_unit(std::string_view units);
 
 // Reads and validates a deck file. Throws InputError (file, line, column, hint) for any problem,
 // including a missing or unreadable file.
-Deck load_deck(const std::filesystem::path& file);
+Deck load_deck(const std::filesystem::path& file, const std::vector<DeckOverride>& overrides = {});
 
 // The same from text; `pretend_file` names the deck in messages and anchors relative paths.
-Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend_file);
+Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend_file,
+                const std::vector<DeckOverride>& overrides = {});
 
 // A short multi-line summary of the deck for the log (no trailing newline).
 std::string describe_deck(const Deck& deck);

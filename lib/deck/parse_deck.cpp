@@ -151,16 +151,108 @@ Options parse_optional_section(const Reader& reader, const Section& root, std::s
   return parse(reader, reader.section(*entry));
 }
 
+// Each override is parsed as a small YAML document of nested maps whose lines lie past the
+// deck's last line (so that every mark in it is known to be the override's), then grafted onto
+// the deck: existing maps are descended, the leaf's value replaced or its key added.
+void apply_overrides(YAML::Node& document, const std::vector<DeckOverride>& overrides, std::string_view yaml_text,
+                     const std::string& label, std::vector<Deck::OverrideLines>& lines) {
+  std::int64_t next_line = static_cast<std::int64_t>(std::count(yaml_text.begin(), yaml_text.end(), '\n')) + 2;
+  for (const DeckOverride& o : overrides) {
+    std::vector<std::string> keys;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = o.path.find('.', start);
+      keys.push_back(o.path.substr(start, dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+    std::string text(static_cast<std::size_t>(next_line - 1), '\n');
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      text += std::string(2 * k, ' ') + keys[k] + ":" + (k + 1 == keys.size() ? " " + o.value : "") + "\n";
+    lines.push_back({next_line, next_line + static_cast<std::int64_t>(keys.size()) - 1, o.text()});
+    next_line += static_cast<std::int64_t>(keys.size()) + 1;
+    YAML::Node patch;
+    try {
+      patch = load_single_document(text, label);
+    } catch (const InputError& e) {
+      throw InputError(location_in(o.text()), e.message(), "quote a value that YAML would misread");
+    }
+    if (!document.IsMap()) return;  // the deck's own check says what is wrong with it
+    // reset(), never operator=: yaml-cpp's assignment writes through to the node referred to.
+    YAML::Node at;
+    at.reset(document);
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      const YAML::Node patch_value = patch[keys[k]];
+      const bool last = k + 1 == keys.size();
+      std::size_t index = 0;
+      const bool numeric = !keys[k].empty() && keys[k].find_first_not_of("0123456789") == std::string::npos;
+      if (numeric) index = std::stoul(keys[k]);
+      if (at.IsSequence()) {
+        if (!numeric || index >= at.size())
+          throw InputError(location_in(o.text()),
+                           fmt::format("'{}' is a list of {} item(s): pick one by its number from 0", keys[k - 1],
+                                       at.size()));
+        if (last) {
+          at[index] = patch_value;
+          break;
+        }
+        const YAML::Node item = at[index];
+        at.reset(item);
+      } else if (at.IsMap()) {
+        YAML::Node existing;
+        bool found = false;
+        for (auto it = at.begin(); it != at.end() && !found; ++it)
+          if (it->first.IsScalar() && it->first.Scalar() == keys[k]) existing.reset(it->second), found = true;
+        if (!found || last) {
+          // A new key (its mark the override's, so that the deck's key checks name it), or the
+          // leaf's value replaced.
+          if (found) at.remove(keys[k]);
+          YAML::Node key_node;
+          for (auto it = patch.begin(); it != patch.end(); ++it) key_node = it->first;
+          at.force_insert(key_node, patch_value);
+          break;
+        }
+        at.reset(existing);
+      } else {
+        throw InputError(location_in(o.text()),
+                         fmt::format("'{}' is a value, not a section: '{}' cannot be set inside it", keys[k - 1],
+                                     keys[k]));
+      }
+      patch.reset(patch_value);
+    }
+  }
+}
+
+// The checks of parse_deck after the YAML is loaded (and the overrides grafted), into `deck`.
+void parse_checked_document(const Reader& reader, const YAML::Node& document, Deck& deck);
+
 }  // namespace
 
-Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend_file) {
+Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend_file,
+                const std::vector<DeckOverride>& overrides) {
   const std::string label = pretend_file.string();
   Deck deck;
   deck.deck_file = std::filesystem::absolute(pretend_file).lexically_normal();
   deck.base_dir = deck.deck_file.parent_path();
   const Reader reader(label, deck.base_dir);
 
-  const YAML::Node document = load_single_document(yaml_text, label);
+  YAML::Node document = load_single_document(yaml_text, label);
+  apply_overrides(document, overrides, yaml_text, label, deck.override_lines);
+  // An error at a mark of an override names the override instead of a line past the file.
+  try {
+    parse_checked_document(reader, document, deck);
+  } catch (const InputError& e) {
+    for (const Deck::OverrideLines& o : deck.override_lines)
+      if (e.where().line && *e.where().line >= o.first_line && *e.where().line <= o.last_line)
+        throw InputError(location_in(o.text), e.message(), e.hint());
+    throw;
+  }
+  return deck;
+}
+
+namespace {
+
+void parse_checked_document(const Reader& reader, const YAML::Node& document, Deck& deck) {
+  const std::filesystem::path pretend_file = deck.deck_file;
   check_format_version(reader, document);
   const Section root = reader.root(document);  // unknown and duplicate top-level keys fail here
   deck.format_version = reader.integer(root.require("tetfront"));
@@ -182,10 +274,11 @@ Deck parse_deck(std::string_view yaml_text, const std::filesystem::path& pretend
   deck.output = detail::parse_output(reader, root.find("output"), deck.name);
   deck.report = parse_report(reader, root, deck.name, deck.output);
   if (const auto entry = root.find("report")) deck.report_where = Reader::to_deck_mark(reader.mark_of(*entry));
-  return deck;
 }
 
-Deck load_deck(const std::filesystem::path& file) {
+}  // namespace
+
+Deck load_deck(const std::filesystem::path& file, const std::vector<DeckOverride>& overrides) {
   const std::string label = file.string();
   std::error_code error;
   const auto status = std::filesystem::status(file, error);
@@ -201,7 +294,7 @@ Deck load_deck(const std::filesystem::path& file) {
   text << stream.rdbuf();
   if (stream.bad())
     throw InputError(location_in(label), "cannot read the deck file", "looked in " + looked);
-  return parse_deck(text.str(), file);
+  return parse_deck(text.str(), file, overrides);
 }
 
 }  // namespace tetfront::deck

@@ -79,10 +79,15 @@ int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_
   auto finish = [&] {
     if (deck_files.size() > 1 || !batch_options.summary_file.empty())
       spdlog::info("summary of {} deck(s):\n{}", deck_files.size(), summary_table(outcomes));
-    if (!batch_options.summary_file.empty())
+    if (!batch_options.summary_file.empty()) {
+      // Its folder is made as -o's is, also when no deck got as far as making that.
+      std::error_code ignored;
+      if (batch_options.summary_file.has_parent_path())
+        std::filesystem::create_directories(batch_options.summary_file.parent_path(), ignored);
       write_file_atomically(batch_options.summary_file, has_extension(batch_options.summary_file, ".csv")
                                                             ? summary_csv(outcomes)
                                                             : summary_json(outcomes));
+    }
     return exit_code;
   };
 
@@ -90,7 +95,7 @@ int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_
   for (std::size_t k = 0; k < deck_files.size(); ++k) {
     outcomes[k].deck_file = deck_files[k];
     try {
-      decks[k] = deck::load_deck(deck_files[k]);
+      decks[k] = deck::load_deck(deck_files[k], batch_options.overrides);
       outcomes[k].name = decks[k]->name;
       check_output_targets(*decks[k], run_options.output_dir, true);
     } catch (...) {
@@ -107,6 +112,7 @@ int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_
       const RunResult result = run_deck(*decks[k], run_options);
       outcomes[k].status = "ok";
       outcomes[k].quality = result.quality;
+      outcomes[k].quality_stretched = result.quality_stretched;
       outcomes[k].slivers_left = result.slivers_left.size();
       outcomes[k].written = result.written;
     } catch (...) {
@@ -121,16 +127,21 @@ int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_
 std::string summary_table(const std::vector<DeckOutcome>& outcomes) {
   std::string table = fmt::format("  {:<28} {:<15} {:>10} {:>7} {:>7} {:>9} {:>8} {:>8}\n", "deck", "status", "tets",
                                   "mean ρ", "min ρ", "min dih.", "slivers", "time");
+  bool stretched = false;
   for (const DeckOutcome& o : outcomes) {
     const std::string label = o.name.empty() ? o.deck_file : o.name;
-    if (o.quality) {
-      table += fmt::format("  {:<28} {:<15} {:>10} {:>7.3f} {:>7.3f} {:>8.1f}° {:>8} {:>7.2f}s\n", label, o.status,
-                           o.quality->tet_count, o.quality->rho_mean, o.quality->rho_min, o.quality->dihedral_min_deg,
-                           o.quality->sliver_count, o.seconds);
+    // A z-stretched deck's tets are shaped in the meshing space: its figures are given there.
+    const std::optional<QualityStats>& q = o.quality_stretched ? o.quality_stretched : o.quality;
+    stretched = stretched || o.quality_stretched.has_value();
+    if (q) {
+      table += fmt::format("  {:<28} {:<15} {:>10} {:>7.3f} {:>7.3f} {:>8.1f}° {:>8} {:>7.2f}s{}\n", label, o.status,
+                           q->tet_count, q->rho_mean, q->rho_min, q->dihedral_min_deg, q->sliver_count, o.seconds,
+                           o.quality_stretched ? " *" : "");
     } else {
       table += fmt::format("  {:<28} {:<15} {}\n", label, o.status, first_line(o.message));
     }
   }
+  if (stretched) table += "  * quality in the meshing space (z x vertical_scale), where the tets were shaped\n";
   return table;
 }
 
@@ -160,6 +171,11 @@ std::string summary_json(const std::vector<DeckOutcome>& outcomes) {
       json.field("slivers", static_cast<std::uint64_t>(o.quality->sliver_count));
       json.field("slivers_left_meshing_space", static_cast<std::uint64_t>(o.slivers_left));
     }
+    if (o.quality_stretched) {
+      json.field("mean_radius_ratio_meshing_space", o.quality_stretched->rho_mean);
+      json.field("min_dihedral_deg_meshing_space", o.quality_stretched->dihedral_min_deg);
+      json.field("slivers_meshing_space", static_cast<std::uint64_t>(o.quality_stretched->sliver_count));
+    }
     json.key("written").begin_array();
     for (const std::filesystem::path& file : o.written) json.value(file.string());
     json.end_array();
@@ -173,7 +189,8 @@ std::string summary_json(const std::vector<DeckOutcome>& outcomes) {
 std::string summary_csv(const std::vector<DeckOutcome>& outcomes) {
   std::string csv =
       "deck,name,status,exit_code,seconds,tets,points,mean_radius_ratio,min_radius_ratio,min_dihedral_deg,"
-      "max_dihedral_deg,slivers,message\n";
+      "max_dihedral_deg,slivers,mean_radius_ratio_meshing_space,min_dihedral_deg_meshing_space,slivers_meshing_space,"
+      "message\n";
   for (const DeckOutcome& o : outcomes) {
     csv += fmt::format("{},{},{},{},{:.3f},", csv_field(o.deck_file), csv_field(o.name), csv_field(o.status),
                        o.exit_code, o.seconds);
@@ -183,6 +200,12 @@ std::string summary_csv(const std::vector<DeckOutcome>& outcomes) {
                          o.quality->dihedral_max_deg, o.quality->sliver_count);
     } else {
       csv += ",,,,,,,";
+    }
+    if (o.quality_stretched) {
+      csv += fmt::format("{:.6f},{:.4f},{},", o.quality_stretched->rho_mean, o.quality_stretched->dihedral_min_deg,
+                         o.quality_stretched->sliver_count);
+    } else {
+      csv += ",,,";
     }
     csv += csv_field(first_line(o.message)) + "\n";
   }

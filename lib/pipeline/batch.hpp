@@ -38,13 +38,15 @@ struct DeckOutcome {
   int exit_code = 0;
   std::string message;  // the error, when one stopped the deck
   double seconds = 0.0;
-  std::optional<QualityStats> quality;  // of the written mesh
+  std::optional<QualityStats> quality;            // of the written mesh
+  std::optional<QualityStats> quality_stretched;  // of it in the meshing space (vertical_scale != 1)
   std::size_t slivers_left = 0;
   std::vector<std::filesystem::path> written;
 };
 
 struct BatchOptions {
   bool keep_going = false;
+  std::vector<deck::DeckOverride> overrides;  // --set, applied to every deck
   std::filesystem::path summary_file;  // empty: none; else .json or .csv
 };
 

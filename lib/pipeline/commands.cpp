@@ -34,8 +34,9 @@ TetMesh read_mesh_with_tets(const fs::path& mesh_file) {
 }
 }  // namespace
 
-std::string validate_deck_file(const fs::path& deck_file, const fs::path& output_dir) {
-  const deck::Deck deck = deck::load_deck(deck_file);
+std::string validate_deck_file(const fs::path& deck_file, const fs::path& output_dir,
+                               const std::vector<deck::DeckOverride>& overrides) {
+  const deck::Deck deck = deck::load_deck(deck_file, overrides);
   if (const auto* surfaces = std::get_if<std::vector<deck::SurfaceSpec>>(&deck.domain.source))
     for (const deck::SurfaceSpec& spec : *surfaces) read_surface(spec.file);
   // A named CRS is checked as run checks it (utm needs the files: run places it).

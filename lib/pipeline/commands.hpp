@@ -3,6 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
+
+#include "deck/deck.hpp"
 #include <string>
 
 namespace tetfront {
@@ -17,7 +20,8 @@ struct CheckOutcome {
 // `output_dir` (pipeline/outputs.hpp: folders, permissions, name lengths), as `run` does before
 // any meshing. Writes nothing (but a probe file, removed at once). Returns the deck's
 // description; throws InputError on the first problem.
-std::string validate_deck_file(const std::filesystem::path& deck_file, const std::filesystem::path& output_dir);
+std::string validate_deck_file(const std::filesystem::path& deck_file, const std::filesystem::path& output_dir,
+                               const std::vector<deck::DeckOverride>& overrides = {});
 
 // For the program: a signal (SIGINT, SIGTERM, SIGHUP, SIGQUIT) removes the temporary files of
 // writes in progress before the process ends; SIGXFSZ becomes a write error

@@ -56,6 +56,11 @@ cli_test(run_coast_fjord_bed_never_worse
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.
 cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)
+cli_test(run_sweep_one_key ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/sweep
+         ${decks}/small_sphere.yaml ${work}/sweep)
+cli_test(run_set_names_the_override ${expect} 2 "--set smooth.iterations=-3: smooth.iterations must be"
+         --no-file ${work}/set_bad/small_sphere.msh
+         -- ${exe} run ${decks}/small_sphere.yaml --set smooth.iterations=-3 -o ${work}/set_bad)
 cli_test(run_batch_summary_extension ${expect} 2 "summary.txt: a summary file must end in .json or .csv"
          --no-file ${work}/batch_ext/small_sphere.msh
          -- ${exe} run ${decks}/small_sphere.yaml --summary ${work}/summary.txt -o ${work}/batch_ext)
