@@ -29,7 +29,7 @@ InputError error_with(const char* setting) {
 
 }  // namespace
 
-TEST_CASE("--set replaces a value, adds a key or a whole section, and picks list items", "[deck]") {
+TEST_CASE("deck overrides (--set) replace a value, adds a key or a whole section, and picks list items", "[deck]") {
   CHECK(*with({}).sizing.default_spacing == 0.2);
   const deck::Deck d = with({"sizing.default=0.5", "smooth.iterations=2", "repair.target_quality=0.5",
                              "domain.shapes.0.tag=hull", "output=[a.msh, b.vtu]"});
@@ -45,7 +45,7 @@ TEST_CASE("--set replaces a value, adds a key or a whole section, and picks list
   CHECK(with({"smooth.iterations=2", "smooth.iterations=3"}).smooth.iterations == 3);
 }
 
-TEST_CASE("--set errors name the override with the schema's own message", "[deck]") {
+TEST_CASE("deck overrides (--set): errors name the override with the schema's own message", "[deck]") {
   const InputError unknown = error_with("sizing.defualt=0.3");
   CHECK(std::string(unknown.what()) == "--set sizing.defualt=0.3: unknown key 'defualt' in sizing (did you mean 'default'?)");
   const InputError range = error_with("smooth.iterations=-2");
