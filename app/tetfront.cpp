@@ -127,6 +127,9 @@ int main(int argc, char** argv) {
   run->add_flag("-k,--keep-going", batch_options.keep_going,
                 "With several decks: a deck that fails is reported and the others still run (the exit code is "
                 "the first failure's)");
+  run->add_option("-j,--jobs", batch_options.jobs,
+                  "Mesh this many decks at once, each in its own process (default 1: in turn)")
+      ->check(CLI::Range(1, 256));
   std::vector<std::string> settings;
   run->add_option("--set", settings,
                   "KEY.PATH=VALUE: set a deck value for this run (repeatable; checked as the deck is), e.g. "

@@ -3,7 +3,12 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
+#include <sstream>
 
 #include "core/json_writer.hpp"
 #include "io/atomic_file.hpp"
@@ -65,16 +70,149 @@ void check_summary_file(const std::filesystem::path& file) {
                    "e.g. --summary batch.csv");
 }
 
+namespace {
+
+// One deck meshed: its outcome, the error (if any) logged as it happens.
+DeckOutcome mesh_one(const deck::Deck& deck, DeckOutcome outcome, const RunOptions& run_options) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const RunResult result = run_deck(deck, run_options);
+    outcome.status = "ok";
+    outcome.quality = result.quality;
+    outcome.quality_stretched = result.quality_stretched;
+    outcome.slivers_left = result.slivers_left.size();
+    outcome.written = result.written;
+  } catch (...) {
+    const ErrorVerdict verdict = verdict_of(std::current_exception());
+    spdlog::error("{}", verdict.log_line);
+    outcome = failed(outcome.deck_file, outcome.name, verdict);
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+// A child process's outcome goes back to the batch through a pipe, one field a line (the
+// summary's fields only; line breaks in the message escaped).
+std::string encode(const DeckOutcome& o) {
+  std::string message;
+  for (char c : o.message) message += c == '\n' ? std::string("\\n") : c == '\\' ? std::string("\\\\") : std::string(1, c);
+  std::string text = fmt::format("{}\n{}\n{:.17g}\n{}\n{}\n", o.status, o.exit_code, o.seconds, message, o.slivers_left);
+  for (const std::optional<QualityStats>* q : {&o.quality, &o.quality_stretched}) {
+    if (!*q) {
+      text += "-\n";
+      continue;
+    }
+    const QualityStats& x = **q;
+    text += fmt::format("{} {} {:.17g} {:.17g} {:.17g} {:.17g} {}\n", x.tet_count, x.point_count, x.rho_mean, x.rho_min,
+                        x.dihedral_min_deg, x.dihedral_max_deg, x.sliver_count);
+  }
+  for (const std::filesystem::path& file : o.written) text += file.string() + "\n";
+  return text;
+}
+
+void decode(const std::string& text, DeckOutcome& o) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, o.status);
+  std::getline(in, line), o.exit_code = std::stoi(line);
+  std::getline(in, line), o.seconds = std::stod(line);
+  std::getline(in, line);
+  o.message.clear();
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] == '\\' && i + 1 < line.size()) o.message += line[++i] == 'n' ? '\n' : line[i];
+    else o.message += line[i];
+  }
+  std::getline(in, line), o.slivers_left = std::stoul(line);
+  for (std::optional<QualityStats>* q : {&o.quality, &o.quality_stretched}) {
+    std::getline(in, line);
+    if (line == "-") continue;
+    QualityStats x;
+    std::istringstream fields(line);
+    fields >> x.tet_count >> x.point_count >> x.rho_mean >> x.rho_min >> x.dihedral_min_deg >> x.dihedral_max_deg >>
+        x.sliver_count;
+    *q = x;
+  }
+  while (std::getline(in, line)) o.written.emplace_back(line);
+}
+
+// Runs the decks marked in `todo` in up to `jobs` child processes at once (fork: the program is
+// single-threaded, each child meshes one deck and reports through a pipe). Without keep_going,
+// no new deck starts after one failed; the running ones finish.
+void mesh_in_processes(const std::vector<std::optional<deck::Deck>>& decks, std::vector<DeckOutcome>& outcomes,
+                       RunOptions run_options, const BatchOptions& batch_options) {
+  run_options.progress = nullptr;  // several children cannot share one progress line
+  struct Child {
+    pid_t pid;
+    int fd;
+    std::size_t deck;
+  };
+  std::vector<Child> running;
+  std::size_t next = 0;
+  bool stop = false;
+  auto collect = [&](Child child) {
+    std::string text;
+    char buffer[4096];
+    for (ssize_t n; (n = read(child.fd, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+    close(child.fd);
+    int status = 0;
+    waitpid(child.pid, &status, 0);
+    DeckOutcome& o = outcomes[child.deck];
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !text.empty()) {
+      decode(text, o);
+    } else {
+      o.status = "internal error";
+      o.exit_code = static_cast<int>(ExitCode::InternalError);
+      o.message = WIFSIGNALED(status) ? fmt::format("the process meshing it ended by signal {}", WTERMSIG(status))
+                                      : "the process meshing it ended without a result";
+      spdlog::error("{}: {}", o.deck_file, o.message);
+    }
+    if (o.exit_code != 0 && !batch_options.keep_going) stop = true;
+  };
+  for (;;) {
+    while (!stop && running.size() < static_cast<std::size_t>(batch_options.jobs) && next < decks.size()) {
+      const std::size_t k = next++;
+      if (!decks[k]) continue;
+      int fds[2];
+      if (pipe(fds) != 0) throw InternalError("batch: pipe() failed");
+      std::fflush(nullptr);
+      const pid_t pid = fork();
+      if (pid < 0) throw InternalError("batch: fork() failed");
+      if (pid == 0) {
+        close(fds[0]);
+        spdlog::set_pattern(fmt::format("%^[%l]%$ [{}] %v", outcomes[k].name));
+        const std::string text = encode(mesh_one(*decks[k], outcomes[k], run_options));
+        std::size_t done = 0;
+        while (done < text.size()) {
+          const ssize_t n = write(fds[1], text.data() + done, text.size() - done);
+          if (n <= 0) _exit(1);
+          done += static_cast<std::size_t>(n);
+        }
+        spdlog::default_logger()->flush();
+        _exit(0);
+      }
+      close(fds[1]);
+      running.push_back({pid, fds[0], k});
+    }
+    if (running.empty()) break;
+    // The oldest first: outcomes are kept by deck, so the order only decides who waits.
+    const Child child = running.front();
+    running.erase(running.begin());
+    collect(child);
+  }
+}
+
+}  // namespace
+
 int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_options,
               const BatchOptions& batch_options) {
   check_summary_file(batch_options.summary_file);
   std::vector<DeckOutcome> outcomes(deck_files.size());
   std::vector<std::optional<deck::Deck>> decks(deck_files.size());
-  int exit_code = 0;
-  auto record_failure = [&](std::size_t k, const ErrorVerdict& verdict) {
-    spdlog::error("{}", verdict.log_line);
-    outcomes[k] = failed(deck_files[k], outcomes[k].name, verdict);
-    if (exit_code == 0) exit_code = static_cast<int>(verdict.code);
+  // The exit code is the first failed deck's, in the order given.
+  const auto first_failure = [&] {
+    for (const DeckOutcome& o : outcomes)
+      if (o.exit_code != 0) return o.exit_code;
+    return 0;
   };
   auto finish = [&] {
     if (deck_files.size() > 1 || !batch_options.summary_file.empty())
@@ -88,7 +226,7 @@ int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_
                                                             ? summary_csv(outcomes)
                                                             : summary_json(outcomes));
     }
-    return exit_code;
+    return first_failure();
   };
 
   // Every deck read and its outputs checked first.
@@ -100,26 +238,21 @@ int run_batch(const std::vector<std::string>& deck_files, const RunOptions& run_
       check_output_targets(*decks[k], run_options.output_dir, true);
     } catch (...) {
       decks[k].reset();
-      record_failure(k, verdict_of(std::current_exception()));
+      const ErrorVerdict verdict = verdict_of(std::current_exception());
+      spdlog::error("{}", verdict.log_line);
+      outcomes[k] = failed(deck_files[k], outcomes[k].name, verdict);
     }
   }
-  if (exit_code != 0 && !batch_options.keep_going) return finish();
+  if (first_failure() != 0 && !batch_options.keep_going) return finish();
 
+  if (batch_options.jobs > 1) {
+    mesh_in_processes(decks, outcomes, run_options, batch_options);
+    return finish();
+  }
   for (std::size_t k = 0; k < deck_files.size(); ++k) {
     if (!decks[k]) continue;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      const RunResult result = run_deck(*decks[k], run_options);
-      outcomes[k].status = "ok";
-      outcomes[k].quality = result.quality;
-      outcomes[k].quality_stretched = result.quality_stretched;
-      outcomes[k].slivers_left = result.slivers_left.size();
-      outcomes[k].written = result.written;
-    } catch (...) {
-      record_failure(k, verdict_of(std::current_exception()));
-    }
-    outcomes[k].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (exit_code != 0 && !batch_options.keep_going) break;
+    outcomes[k] = mesh_one(*decks[k], outcomes[k], run_options);
+    if (outcomes[k].exit_code != 0 && !batch_options.keep_going) break;
   }
   return finish();
 }

@@ -46,6 +46,9 @@ struct DeckOutcome {
 
 struct BatchOptions {
   bool keep_going = false;
+  // Decks meshed at once, each in a process of its own (their logs interleave, each line
+  // prefixed with the deck's name); 1 = in this process, in turn. The outputs are the same.
+  int jobs = 1;
   std::vector<deck::DeckOverride> overrides;  // --set, applied to every deck
   std::filesystem::path summary_file;  // empty: none; else .json or .csv
 };

@@ -29,7 +29,7 @@ InputError error_with(const char* setting) {
 
 }  // namespace
 
-TEST_CASE("deck overrides (--set) replace a value, adds a key or a whole section, and picks list items", "[deck]") {
+TEST_CASE("deck overrides (--set) replace a value, add a key or a whole section, pick list items", "[deck]") {
   CHECK(*with({}).sizing.default_spacing == 0.2);
   const deck::Deck d = with({"sizing.default=0.5", "smooth.iterations=2", "repair.target_quality=0.5",
                              "domain.shapes.0.tag=hull", "output=[a.msh, b.vtu]"});
