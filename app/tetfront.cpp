@@ -32,10 +32,11 @@ Examples:
   tetfront check out/sphere/sphere.msh --surface decks/data/sphere.stl
   tetfront quality out/sphere/sphere.vtu --json q.json --svg q.svg
   tetfront convert out/sphere/sphere.msh out/sphere/sphere.mesh
+  tetfront compare out/sphere/sphere.msh golden/sphere.msh --tol-distance 1e-6
 
 Exit codes: 0 success, 2 bad input (deck or file), 3 meshing failed (no file written),
 4 internal error (a bug: please report it with the deck), 5 stage not implemented yet,
-6 check found the mesh invalid.
+6 check found the mesh invalid, 7 compare found the meshes different.
 )";
 
 // Draws one progress line on a terminal, or logs every quarter when stderr is not one.
@@ -176,6 +177,26 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
 
   std::string in_file, out_file, format;
+  std::string golden_file;
+  bool exact = false;
+  CompareTolerances tolerances;
+  auto* compare = app.add_subcommand(
+      "compare", "Compare a mesh with a golden one: counts, tags, quality, volume, node distances (exit 7 if different)");
+  compare->add_option("mesh", mesh_file, "Mesh file")->required()->check(CLI::ExistingFile);
+  compare->add_option("golden", golden_file, "Golden mesh file")->required()->check(CLI::ExistingFile);
+  compare->add_flag("--exact", exact, "Byte for byte instead of measure by measure");
+  compare->add_option("--tol-count", tolerances.count_rel, "Counts: relative tolerance")
+      ->default_val(tolerances.count_rel)->check(CLI::NonNegativeNumber);
+  compare->add_option("--tol-quality", tolerances.quality_abs, "Radius ratios: absolute tolerance")
+      ->default_val(tolerances.quality_abs)->check(CLI::NonNegativeNumber);
+  compare->add_option("--tol-angle", tolerances.angle_deg, "Dihedral angles: absolute tolerance, degrees")
+      ->default_val(tolerances.angle_deg)->check(CLI::NonNegativeNumber);
+  compare->add_option("--tol-volume", tolerances.volume_rel, "Enclosed volume: relative tolerance")
+      ->default_val(tolerances.volume_rel)->check(CLI::NonNegativeNumber);
+  compare->add_option("--tol-distance", tolerances.distance_rel,
+                      "Node distances (each node to the other mesh's nearest): fraction of the golden diagonal")
+      ->default_val(tolerances.distance_rel)->check(CLI::NonNegativeNumber);
+
   auto* convert = app.add_subcommand("convert", "Convert a tet mesh between formats, tags kept");
   convert->add_option("in", in_file, "Input mesh file")->required();
   convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
@@ -193,7 +214,7 @@ int main(int argc, char** argv) {
       known = false;
     }
     if (!known) {
-      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, convert\n"
+      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, compare, convert\n"
                            "Run with --help for more information.\n", printable(word).c_str());
       return static_cast<int>(ExitCode::BadInput);
     }
@@ -236,6 +257,11 @@ int main(int argc, char** argv) {
     if (*quality) {
       std::fputs(quality_of_mesh_file(mesh_file, json_file, svg_file, before_file).c_str(), stdout);
       return 0;
+    }
+    if (*compare) {
+      const CompareOutcome outcome = compare_mesh_files(mesh_file, golden_file, tolerances, exact);
+      std::fputs(outcome.text.c_str(), stdout);
+      return outcome.same ? 0 : static_cast<int>(ExitCode::Different);
     }
     if (*convert) {
       std::fputs(convert_mesh_file(in_file, out_file, format).c_str(), stdout);

@@ -18,6 +18,7 @@ enum class ExitCode : int {
   InternalError = 4,   // a bug: an invariant broke; please send the deck
   NotImplemented = 5,  // the deck needs a stage this build does not have yet
   CheckFailed = 6,     // `check` found an invalid mesh
+  Different = 7,       // `compare` found the mesh different from the golden one
 };
 
 // Where in an input file a problem sits. Every field is optional: a binary file has a byte

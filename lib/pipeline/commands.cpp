@@ -1,5 +1,8 @@
 #include "pipeline/commands.hpp"
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <optional>
 
 #include <fmt/format.h>
@@ -92,6 +95,29 @@ std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json
     text += fmt::format("wrote {}\n", svg_file.string());
   }
   return text;
+}
+
+CompareOutcome compare_mesh_files(const fs::path& mesh_file, const fs::path& golden_file,
+                                  const CompareTolerances& tolerances, bool exact) {
+  if (exact) {
+    const auto read_all = [](const fs::path& file) {
+      std::ifstream in(file, std::ios::binary);
+      if (!in) throw InputError(location_in(file.string()), "cannot open the file", "check the path");
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string a = read_all(mesh_file), b = read_all(golden_file);
+    const auto at = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+    if (at.first == a.end() && at.second == b.end())
+      return {true, fmt::format("identical: {} bytes\n", a.size())};
+    const auto offset = static_cast<std::size_t>(at.first - a.begin());
+    std::size_t line = 1 + static_cast<std::size_t>(std::count(a.begin(), at.first, '\n'));
+    return {false, fmt::format("DIFFERENT: {} ({} bytes) and {} ({} bytes) differ first at byte {} (line {})\n",
+                               mesh_file.string(), a.size(), golden_file.string(), b.size(), offset, line)};
+  }
+  const Comparison comparison =
+      compare_meshes(read_mesh_with_tets(mesh_file), read_mesh_with_tets(golden_file), tolerances);
+  return {comparison.same(),
+          fmt::format("{} against {}:\n{}", mesh_file.string(), golden_file.string(), format_comparison(comparison))};
 }
 
 std::string convert_mesh_file(const fs::path& in_file, const fs::path& out_file, const std::string& format) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "deck/deck.hpp"
+#include "quality/compare.hpp"
 #include <string>
 
 namespace tetfront {
@@ -38,6 +39,15 @@ CheckOutcome check_mesh_file(const std::filesystem::path& mesh_file, const std::
 std::string quality_of_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& json_file,
                                  const std::filesystem::path& svg_file,
                                  const std::filesystem::path& before_file = {});
+
+// A mesh against a golden one (quality/compare.hpp), or byte for byte with `exact`: the text
+// to print and whether they are the same.
+struct CompareOutcome {
+  bool same = false;
+  std::string text;
+};
+CompareOutcome compare_mesh_files(const std::filesystem::path& mesh_file, const std::filesystem::path& golden_file,
+                                  const CompareTolerances& tolerances, bool exact);
 
 // Converts between mesh formats; `format` empty = from the output's extension. Returns a line
 // saying what was written.

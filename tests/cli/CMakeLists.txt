@@ -61,6 +61,14 @@ cli_test(run_sweep_one_key ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh ${exe} ${PROJECT
 cli_test(run_set_names_the_override ${expect} 2 "--set smooth.iterations=-3: smooth.iterations must be"
          --no-file ${work}/set_bad/small_sphere.msh
          -- ${exe} run ${decks}/small_sphere.yaml --set smooth.iterations=-3 -o ${work}/set_bad)
+# Golden meshes (issue 15): compare finds a one-node move and a one-byte change and passes a
+# re-run; the golden files are signed, and a hand edit fails.
+cli_test(compare_rerun_node_move_and_byte ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh ${exe} ${decks}/small_sphere.yaml
+         ${work}/compare)
+file(GLOB golden_files ${PROJECT_SOURCE_DIR}/tests/regress/*.json)
+cli_test(regress_golden_files_signed /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/regress/golden.py verify ${golden_files})
+cli_test(regress_golden_hand_edit_fails ${CMAKE_CURRENT_SOURCE_DIR}/golden_hand_edit.sh
+         ${PROJECT_SOURCE_DIR}/tests/regress ${work}/golden_edit)
 cli_test(run_batch_summary_extension ${expect} 2 "summary.txt: a summary file must end in .json or .csv"
          --no-file ${work}/batch_ext/small_sphere.msh
          -- ${exe} run ${decks}/small_sphere.yaml --summary ${work}/summary.txt -o ${work}/batch_ext)
@@ -84,7 +92,8 @@ set_tests_properties(cli.fresh_machine PROPERTIES SKIP_RETURN_CODE 77)
 file(GLOB example_decks ${PROJECT_SOURCE_DIR}/decks/*.yaml)
 foreach(deck IN LISTS example_decks)
   get_filename_component(name ${deck} NAME_WE)
-  cli_test(deck_${name} ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${deck} ${work}/deck_${name})
+  cli_test(deck_${name} ${CMAKE_CURRENT_SOURCE_DIR}/run_and_check.sh ${exe} ${deck} ${work}/deck_${name}
+           ${PROJECT_SOURCE_DIR}/tests/regress/${name}.json)
   set_tests_properties(cli.deck_${name} PROPERTIES LABELS "cli;slow" TIMEOUT 600)
 endforeach()
 
