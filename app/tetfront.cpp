@@ -33,6 +33,7 @@ Examples:
   tetfront quality out/sphere/sphere.vtu --json q.json --svg q.svg
   tetfront convert out/sphere/sphere.msh out/sphere/sphere.mesh
   tetfront compare out/sphere/sphere.msh golden/sphere.msh --tol-distance 1e-6
+  tetfront section out/bay/bay.msh --plane y=450 --stretch 20 --svg bay-cut.svg
 
 Exit codes: 0 success, 2 bad input (deck or file), 3 meshing failed (no file written),
 4 internal error (a bug: please report it with the deck), 5 stage not implemented yet,
@@ -197,6 +198,17 @@ int main(int argc, char** argv) {
                       "Node distances (each node to the other mesh's nearest): fraction of the golden diagonal")
       ->default_val(tolerances.distance_rel)->check(CLI::NonNegativeNumber);
 
+  std::string plane, section_svg_file, colour = "quality";
+  double stretch = 1.0;
+  auto* section = app.add_subcommand("section", "Draw a cut through a tet mesh as SVG, coloured by quality or tag");
+  section->add_option("mesh", mesh_file, "Mesh file")->required()->check(CLI::ExistingFile);
+  section->add_option("--plane", plane, "The cut: x=VALUE, y=VALUE or z=VALUE")->required();
+  section->add_option("--svg", section_svg_file, "SVG file to write")->required();
+  section->add_option("--color,--colour", colour, "quality (radius ratio, the default) or tag (region)")
+      ->check(CLI::IsMember({"quality", "tag"}));
+  section->add_option("--stretch", stretch, "Multiply the picture's vertical axis (thin seas: e.g. 50)")
+      ->check(CLI::PositiveNumber);
+
   auto* convert = app.add_subcommand("convert", "Convert a tet mesh between formats, tags kept");
   convert->add_option("in", in_file, "Input mesh file")->required();
   convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
@@ -214,7 +226,7 @@ int main(int argc, char** argv) {
       known = false;
     }
     if (!known) {
-      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, compare, convert\n"
+      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, section, compare, convert\n"
                            "Run with --help for more information.\n", printable(word).c_str());
       return static_cast<int>(ExitCode::BadInput);
     }
@@ -256,6 +268,10 @@ int main(int argc, char** argv) {
     }
     if (*quality) {
       std::fputs(quality_of_mesh_file(mesh_file, json_file, svg_file, before_file).c_str(), stdout);
+      return 0;
+    }
+    if (*section) {
+      std::fputs(section_of_mesh_file(mesh_file, plane, section_svg_file, colour, stretch).c_str(), stdout);
       return 0;
     }
     if (*compare) {

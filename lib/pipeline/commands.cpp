@@ -16,6 +16,7 @@
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/outputs.hpp"
 #include "quality/quality_report.hpp"
+#include "quality/section.hpp"
 #include "quality/validate.hpp"
 
 namespace tetfront {
@@ -118,6 +119,21 @@ CompareOutcome compare_mesh_files(const fs::path& mesh_file, const fs::path& gol
       compare_meshes(read_mesh_with_tets(mesh_file), read_mesh_with_tets(golden_file), tolerances);
   return {comparison.same(),
           fmt::format("{} against {}:\n{}", mesh_file.string(), golden_file.string(), format_comparison(comparison))};
+}
+
+std::string section_of_mesh_file(const fs::path& mesh_file, const std::string& plane_text, const fs::path& svg_file,
+                                 const std::string& colour, double stretch) {
+  const SectionPlane plane = parse_section_plane(plane_text);
+  const TetMesh mesh = read_mesh_with_tets(mesh_file);
+  const Section section = cut_mesh(mesh, plane);
+  if (section.polygons.empty())
+    throw InputError(location_in("--plane " + plane_text), "the plane misses the mesh: no tet crosses it",
+                     "pick a value inside the mesh's bounding box");
+  write_file_atomically(svg_file, section_svg(mesh, section, colour == "tag" ? SectionColour::Tag : SectionColour::Quality,
+                                              stretch, mesh_file.filename().string()));
+  return fmt::format("{}: cut at {}: {} tets, {} boundary face traces, area {:.6g}; wrote {}\n", mesh_file.string(),
+                     plane_text, section.polygons.size(), section.boundary_traces.size(), section.area,
+                     svg_file.string());
 }
 
 std::string convert_mesh_file(const fs::path& in_file, const fs::path& out_file, const std::string& format) {

@@ -49,6 +49,11 @@ struct CompareOutcome {
 CompareOutcome compare_mesh_files(const std::filesystem::path& mesh_file, const std::filesystem::path& golden_file,
                                   const CompareTolerances& tolerances, bool exact);
 
+// A cut through a mesh file by the plane "x=V", "y=V" or "z=V" written as SVG
+// (quality/section.hpp); returns the line to print.
+std::string section_of_mesh_file(const std::filesystem::path& mesh_file, const std::string& plane,
+                                 const std::filesystem::path& svg_file, const std::string& colour, double stretch);
+
 // Converts between mesh formats; `format` empty = from the output's extension. Returns a line
 // saying what was written.
 std::string convert_mesh_file(const std::filesystem::path& in_file, const std::filesystem::path& out_file,

@@ -69,6 +69,11 @@ file(GLOB golden_files ${PROJECT_SOURCE_DIR}/tests/regress/*.json)
 cli_test(regress_golden_files_signed /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/regress/golden.py verify ${golden_files})
 cli_test(regress_golden_hand_edit_fails ${CMAKE_CURRENT_SOURCE_DIR}/golden_hand_edit.sh
          ${PROJECT_SOURCE_DIR}/tests/regress ${work}/golden_edit)
+# Pictures (issue 15): a cut through a mesh as SVG; a plane that misses the mesh is bad input.
+cli_test(section_of_a_mesh ${expect} 0 "cut at z=0.1: [0-9]+ tets, [0-9]+ boundary face traces, area 3\\.0[0-9]+"
+         -- ${exe} section ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --plane z=0.1 --svg ${work}/section.svg)
+cli_test(section_plane_misses ${expect} 2 "--plane z=7: the plane misses the mesh" --no-file ${work}/missed.svg
+         -- ${exe} section ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --plane z=7 --svg ${work}/missed.svg)
 cli_test(run_batch_summary_extension ${expect} 2 "summary.txt: a summary file must end in .json or .csv"
          --no-file ${work}/batch_ext/small_sphere.msh
          -- ${exe} run ${decks}/small_sphere.yaml --summary ${work}/summary.txt -o ${work}/batch_ext)
