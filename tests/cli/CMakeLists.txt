@@ -74,6 +74,11 @@ cli_test(section_of_a_mesh ${expect} 0 "cut at z=0.1: [0-9]+ tets, [0-9]+ bounda
          -- ${exe} section ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --plane z=0.1 --svg ${work}/section.svg)
 cli_test(section_plane_misses ${expect} 2 "--plane z=7: the plane misses the mesh" --no-file ${work}/missed.svg
          -- ${exe} section ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --plane z=7 --svg ${work}/missed.svg)
+# Real solvers (issue 15): FreeFem++ (installed by scripts/setup) solves a Poisson problem on the
+# Medit output with its labels.
+cli_test(freefem_solves_poisson_on_the_medit_output ${CMAKE_CURRENT_SOURCE_DIR}/freefem_poisson.sh ${exe}
+         ${decks}/small_sphere.yaml ${work}/freefem)
+set_tests_properties(cli.freefem_solves_poisson_on_the_medit_output PROPERTIES LABELS "cli;interop")
 cli_test(run_batch_summary_extension ${expect} 2 "summary.txt: a summary file must end in .json or .csv"
          --no-file ${work}/batch_ext/small_sphere.msh
          -- ${exe} run ${decks}/small_sphere.yaml --summary ${work}/summary.txt -o ${work}/batch_ext)
