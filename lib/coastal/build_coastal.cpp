@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
-#include <numbers>
 #include <utility>
 #include <stdexcept>
 #include <vector>
@@ -11,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "geom/tet_measures.hpp"
 
 namespace tetfront::coastal {
 namespace {
@@ -48,14 +48,6 @@ struct Column {
   double height = 0.0;
 };
 
-// The smallest angle of triangle abc, in degrees.
-double min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const auto angle = [](const Vec3& apex, const Vec3& p, const Vec3& q) {
-    const Vec3 u = p - apex, v = q - apex;
-    return std::atan2(norm(cross(u, v)), dot(u, v));
-  };
-  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180.0 / std::numbers::pi;
-}
 
 // The triangles of the wall strip between columns a and b (water on the left of a -> b in plan,
 // so the wall faces right), as (first, second, third) ids in the surface's orientation.
@@ -69,10 +61,10 @@ template <class Stretched>
 std::vector<std::array<Index, 3>> zip_strip(const Column& a, const Column& b, const Stretched& stretched) {
   const std::size_t na = a.points.size() - 1, nb = b.points.size() - 1;
   const auto angle_a = [&](std::size_t i, std::size_t j) {  // triangle a[i], a[i+1], b[j]
-    return min_angle_deg(stretched(a.points[i]), stretched(a.points[i + 1]), stretched(b.points[j]));
+    return triangle_min_angle_deg(stretched(a.points[i]), stretched(a.points[i + 1]), stretched(b.points[j]));
   };
   const auto angle_b = [&](std::size_t i, std::size_t j) {  // triangle a[i], b[j+1], b[j]
-    return min_angle_deg(stretched(a.points[i]), stretched(b.points[j + 1]), stretched(b.points[j]));
+    return triangle_min_angle_deg(stretched(a.points[i]), stretched(b.points[j + 1]), stretched(b.points[j]));
   };
   // best[i][j]: the largest smallest angle of a path from (0, 0) to (i, j); from_a: its last
   // step advanced a.
@@ -164,7 +156,8 @@ WallShape measure_walls(const SurfaceMesh& surface, std::size_t first_wall, cons
   std::vector<std::pair<Index, Index>> edges;
   for (std::size_t t = first_wall; t < surface.triangles.size(); ++t) {
     const auto& f = surface.triangles[t];
-    shape.min_angle_deg = std::min(shape.min_angle_deg, min_angle_deg(stretched(f[0]), stretched(f[1]), stretched(f[2])));
+    shape.min_angle_deg =
+        std::min(shape.min_angle_deg, triangle_min_angle_deg(stretched(f[0]), stretched(f[1]), stretched(f[2])));
     for (int k = 0; k < 3; ++k) edges.emplace_back(std::minmax(f[k], f[(k + 1) % 3]));
   }
   std::sort(edges.begin(), edges.end());

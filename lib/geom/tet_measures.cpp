@@ -82,6 +82,14 @@ double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return orient3d_fast(a, b, c, d) / 6.0;
 }
 
+double triangle_min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const auto angle = [](const Vec3& apex, const Vec3& p, const Vec3& q) {
+    const Vec3 u = p - apex, v = q - apex;
+    return std::atan2(norm(cross(u, v)), dot(u, v));
+  };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)}) * 180.0 / 3.14159265358979323846;
+}
+
 double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const NormalizedTet t = normalize(a, b, c, d);
   Vec3 n[4];

@@ -23,6 +23,8 @@ struct TetMeasures {
 };
 
 double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+// The smallest angle of triangle abc, in degrees (atan2 of |cross| and dot: accurate near 0).
+double triangle_min_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c);
 double tet_radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 TetMeasures measure_tet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -276,7 +276,8 @@ std::string Outputs::report_json(const RunResult& result, const StageReport& wri
     if (s.boundary_edge_angle_deg > 0.0) json.field("boundary_edge_angle_deg", s.boundary_edge_angle_deg);
     if (s.forced_by_surface) {
       json.key("boundary_faces").begin_array();
-      json.value(static_cast<std::uint64_t>(s.facets[0])).value(static_cast<std::uint64_t>(s.facets[1]));
+      for (Index f : s.facets)
+        if (f != kNoIndex) json.value(static_cast<std::uint64_t>(f));
       json.end_array();
     }
     json.end_object();

@@ -80,13 +80,15 @@ void log_slivers_left(const std::vector<repair::Sliver>& slivers) {
   for (const repair::Sliver& s : slivers) forced += s.forced_by_surface ? 1 : 0;
   const repair::Sliver& first = slivers.front();
   spdlog::info("{} sliver(s) left after repair and smoothing, {} of them forced by the input surface (a boundary edge "
-               "sharper than the bound); first: tet {} at ({:.6g}, {:.6g}, {:.6g}), dihedral {:.2f} to {:.2f} deg",
+               "sharper than the bound, or a boundary facet with an angle under it); first: tet {} at ({:.6g}, {:.6g}, {:.6g}), dihedral {:.2f} to {:.2f} deg",
                slivers.size(), forced, first.tet, first.centroid.x, first.centroid.y, first.centroid.z,
                first.min_dihedral_deg, first.max_dihedral_deg);
   for (const repair::Sliver& s : slivers)
     spdlog::debug("sliver: tet {} at ({:.6g}, {:.6g}, {:.6g}), dihedral {:.2f} to {:.2f} deg{}", s.tet, s.centroid.x,
                   s.centroid.y, s.centroid.z, s.min_dihedral_deg, s.max_dihedral_deg,
-                  s.forced_by_surface ? fmt::format(", forced by boundary faces {} and {}", s.facets[0], s.facets[1])
+                  s.forced_by_surface
+                      ? s.facets[1] == kNoIndex ? fmt::format(", forced by the skinny boundary face {}", s.facets[0])
+                                                : fmt::format(", forced by boundary faces {} and {}", s.facets[0], s.facets[1])
                   : s.boundary_edge_angle_deg > 0.0 ? fmt::format(", on a boundary edge of {:.2f} deg", s.boundary_edge_angle_deg)
                                                     : "");
 }

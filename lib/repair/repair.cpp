@@ -47,12 +47,15 @@ std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg) {
   for (Index t = 0; t < mesh.tets.size(); ++t)
     for (Index v : mesh.tets[t]) incident[fill[v]++] = t;
   std::map<EdgeKey, std::array<Index, 2>> boundary_edges;  // the boundary faces at each boundary edge
-  for (Index b = 0; b < mesh.boundary.size(); ++b)
+  std::map<FaceKey, Index> boundary_facets;
+  for (Index b = 0; b < mesh.boundary.size(); ++b) {
+    boundary_facets.emplace(face_key(mesh.boundary[b]), b);
     for (int k = 0; k < 3; ++k) {
       auto [it, fresh] = boundary_edges.try_emplace(edge_key(mesh.boundary[b][k], mesh.boundary[b][(k + 1) % 3]),
                                                     std::array<Index, 2>{b, kNoIndex});
       if (!fresh) it->second[1] = b;
     }
+  }
   for (Sliver& s : slivers) {
     const TetIds& tet = mesh.tets[s.tet];
     const auto c = mesh.corners(s.tet);
@@ -78,6 +81,16 @@ std::vector<Sliver> find_slivers(const TetMesh& mesh, double min_dihedral_deg) {
       if (around < min_dihedral_deg) {
         s.forced_by_surface = true;
         s.facets = boundary->second;
+      }
+    }
+    // Or a face of the sliver is a boundary facet with an angle under the bound.
+    for (int f = 0; f < 4 && !s.forced_by_surface; ++f) {
+      const auto facet = boundary_facets.find(face_key(tet_face(tet, f)));
+      if (facet == boundary_facets.end()) continue;
+      const TriangleIds& b = mesh.boundary[facet->second];
+      if (triangle_min_angle_deg(mesh.points[b[0]], mesh.points[b[1]], mesh.points[b[2]]) < min_dihedral_deg) {
+        s.forced_by_surface = true;
+        s.facets = {facet->second, kNoIndex};
       }
     }
   }

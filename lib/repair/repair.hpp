@@ -24,11 +24,13 @@ struct Sliver {
   Vec3 centroid;
   double min_dihedral_deg = 0.0;
   double max_dihedral_deg = 0.0;
-  // Its small dihedral sits on a boundary edge where the domain itself is sharper than the
-  // bound (the tets around the edge add up to less): the input surface forces it, and no
-  // interior operation can change it.
+  // The input surface forces it, and no interior operation can change it: its small dihedral
+  // sits on a boundary edge where the domain itself is sharper than the bound (the tets around
+  // the edge add up to less; `facets` are the two faces there), or one of its faces is a
+  // boundary facet with an angle under the bound (a skinny input triangle: `facets[0]` is it,
+  // facets[1] kNoIndex). A tet on a fixed 5 deg triangle has no apex that opens it to 10 deg.
   bool forced_by_surface = false;
-  std::array<Index, 2> facets{kNoIndex, kNoIndex};  // the boundary faces at that edge (TetMesh::boundary ids)
+  std::array<Index, 2> facets{kNoIndex, kNoIndex};  // TetMesh::boundary ids
   // When a small dihedral sits on a boundary edge: the domain's angle there (the sum over the
   // tets around the edge); 0 otherwise.
   double boundary_edge_angle_deg = 0.0;

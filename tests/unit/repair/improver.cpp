@@ -131,6 +131,31 @@ TEST_CASE("find_slivers: a sliver at a boundary edge whose faces are both bounda
   CHECK(slivers[0].min_dihedral_deg < 10.0);
 }
 
+TEST_CASE("find_slivers: a sliver on a skinny boundary facet is forced, the same tet inside is not", "[repair]") {
+  // Facet ABC has a 5.1 deg angle at A; D stands above A, so the dihedral at AD (not a boundary
+  // edge) is that same 5.1 deg, and no apex over ABC would open it far.
+  TetMesh mesh;
+  mesh.points = {{0, 0, 0}, {10, 0, 0}, {10, 0.9, 0}, {0, 0, 5}};
+  mesh.tets = {{0, 1, 2, 3}};
+  if (orient3d(mesh.points[0], mesh.points[1], mesh.points[2], mesh.points[3]) != Orientation::Positive)
+    std::swap(mesh.tets[0][2], mesh.tets[0][3]);
+  mesh.tet_regions = {1};
+  mesh.boundary = {{0, 1, 2}};
+  mesh.boundary_tags = {1};
+  std::vector<repair::Sliver> slivers = repair::find_slivers(mesh, 10.0);
+  REQUIRE(slivers.size() == 1);
+  CHECK(slivers[0].min_dihedral_deg < 6.0);
+  CHECK(slivers[0].forced_by_surface);
+  CHECK(slivers[0].facets[0] == 0);
+  CHECK(slivers[0].facets[1] == kNoIndex);
+  // The same tet inside the domain (no boundary facet of its own): nothing forces it.
+  mesh.boundary.clear();
+  mesh.boundary_tags.clear();
+  slivers = repair::find_slivers(mesh, 10.0);
+  REQUIRE(slivers.size() == 1);
+  CHECK_FALSE(slivers[0].forced_by_surface);
+}
+
 TEST_CASE("remove_pass: a vertex squeezed against the boundary is collapsed away", "[repair]") {
   TetMesh mesh = test::box_mesh(2);
   const Index v = (1 * 3 + 1) * 3 + 1;  // (1, 1, 1), the only interior point
