@@ -209,6 +209,13 @@ int main(int argc, char** argv) {
   section->add_option("--stretch", stretch, "Multiply the picture's vertical axis (thin seas: e.g. 50)")
       ->check(CLI::PositiveNumber);
 
+  long hide_tag = -1;
+  auto* plan_view = app.add_subcommand("plan", "Draw a mesh's boundary seen from above as SVG, coloured by tag");
+  plan_view->add_option("mesh", mesh_file, "Mesh file")->required()->check(CLI::ExistingFile);
+  plan_view->add_option("--svg", section_svg_file, "SVG file to write")->required();
+  plan_view->add_option("--hide-tag", hide_tag, "Leave out the faces of this tag (a coastal free surface: see the bed)")
+      ->check(CLI::NonNegativeNumber);
+
   auto* convert = app.add_subcommand("convert", "Convert a tet mesh between formats, tags kept");
   convert->add_option("in", in_file, "Input mesh file")->required();
   convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
@@ -226,7 +233,7 @@ int main(int argc, char** argv) {
       known = false;
     }
     if (!known) {
-      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, section, compare, convert\n"
+      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, section, plan, compare, convert\n"
                            "Run with --help for more information.\n", printable(word).c_str());
       return static_cast<int>(ExitCode::BadInput);
     }
@@ -268,6 +275,10 @@ int main(int argc, char** argv) {
     }
     if (*quality) {
       std::fputs(quality_of_mesh_file(mesh_file, json_file, svg_file, before_file).c_str(), stdout);
+      return 0;
+    }
+    if (*plan_view) {
+      std::fputs(plan_of_mesh_file(mesh_file, section_svg_file, hide_tag).c_str(), stdout);
       return 0;
     }
     if (*section) {

@@ -136,6 +136,13 @@ std::string section_of_mesh_file(const fs::path& mesh_file, const std::string& p
                      svg_file.string());
 }
 
+std::string plan_of_mesh_file(const fs::path& mesh_file, const fs::path& svg_file, long hide_tag) {
+  const TetMesh mesh = read_mesh_with_tets(mesh_file);
+  write_file_atomically(svg_file, plan_svg(mesh, mesh_file.filename().string(), hide_tag));
+  return fmt::format("{}: plan view of {} boundary faces; wrote {}\n", mesh_file.string(), mesh.boundary.size(),
+                     svg_file.string());
+}
+
 std::string convert_mesh_file(const fs::path& in_file, const fs::path& out_file, const std::string& format) {
   const TetMesh mesh = read_mesh_with_tets(in_file);
   const MeshFormat target = format_from_path(out_file, format);

@@ -54,6 +54,11 @@ CompareOutcome compare_mesh_files(const std::filesystem::path& mesh_file, const 
 std::string section_of_mesh_file(const std::filesystem::path& mesh_file, const std::string& plane,
                                  const std::filesystem::path& svg_file, const std::string& colour, double stretch);
 
+// The boundary of a mesh file seen from above, as SVG (quality/section.hpp plan_svg); faces of
+// `hide_tag` (e.g. a coastal free surface) left out when it is >= 0.
+std::string plan_of_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& svg_file,
+                              long hide_tag);
+
 // Converts between mesh formats; `format` empty = from the output's extension. Returns a line
 // saying what was written.
 std::string convert_mesh_file(const std::filesystem::path& in_file, const std::filesystem::path& out_file,

@@ -88,7 +88,7 @@ std::size_t histogram_peak(const QualityStats& s) {
 
 std::string quality_svg(const QualityStats& s, const std::string& title, const QualityStats* before,
                         const std::string& before_title) {
-  constexpr double kWidth = 640, kHeight = 360, kLeft = 60, kRight = 20, kBottom = 50;
+  constexpr double kWidth = 840, kHeight = 360, kLeft = 60, kRight = 20, kBottom = 50;
   const double top = before ? 70 : 50;  // room for the legend's second line
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - top - kBottom;
   const std::size_t bins = std::max<std::size_t>(1, s.histogram.size());

@@ -79,6 +79,34 @@ double scale_bar_length(double extent) {
   return power;
 }
 
+// The SVG document's start: size, white background, the title line.
+std::string svg_start(double width, double height, double margin, const std::string& title) {
+  std::string svg = fmt::format(
+      R"(<svg xmlns="http://www.w3.org/2000/svg" width="{:.0f}" height="{:.0f}" viewBox="0 0 {:.0f} {:.0f}">)", width,
+      height, width, height);
+  svg += "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg += fmt::format(R"(<text x="{}" y="22" font-family="sans-serif" font-size="15">{}</text>)", margin, title);
+  return svg + "\n";
+}
+
+// A legend entry: a colour swatch and its label at (x, y); returns the x of the next one.
+double svg_swatch(std::string& svg, double x, double y, const char* colour, const std::string& label) {
+  svg += fmt::format(R"(<rect x="{:.1f}" y="{:.1f}" width="12" height="12" fill="{}"/><text x="{:.1f}" y="{:.1f}" font-family="sans-serif" font-size="11">{}</text>)",
+                     x, y, colour, x + 16, y + 10, escaped(label));
+  svg += "\n";
+  return x + 24 + 6.5 * static_cast<double>(label.size());
+}
+
+// A scale bar ending at `right`, about a fifth of `extent` long, labelled with its length.
+void svg_scale_bar(std::string& svg, double right, double y, double extent, double px) {
+  const double bar = scale_bar_length(extent);
+  svg += fmt::format(R"(<line x1="{:.2f}" y1="{:.1f}" x2="{:.2f}" y2="{:.1f}" stroke="black" stroke-width="2"/>)",
+                     right - bar * px, y, right, y);
+  svg += fmt::format(R"(<text x="{:.2f}" y="{:.1f}" font-family="sans-serif" font-size="11" text-anchor="middle">{:g}</text>)",
+                     right - 0.5 * bar * px, y + 18, bar);
+  svg += "\n";
+}
+
 }  // namespace
 
 SectionPlane parse_section_plane(const std::string& text) {
@@ -146,7 +174,7 @@ Section cut_mesh(const TetMesh& mesh, const SectionPlane& plane) {
 
 std::string section_svg(const TetMesh& mesh, const Section& section, SectionColour colour, double stretch,
                         const std::string& title) {
-  constexpr double kMaxSide = 800.0, kMargin = 20.0, kHeader = 40.0, kFooter = 70.0;
+  constexpr double kMaxSide = 800.0, kMargin = 20.0, kHeader = 40.0, kFooter = 90.0;
   double lo_u = HUGE_VAL, lo_v = HUGE_VAL, hi_u = -HUGE_VAL, hi_v = -HUGE_VAL;
   for (const SectionPolygon& p : section.polygons)
     for (const auto& c : p.corners) {
@@ -164,13 +192,10 @@ std::string section_svg(const TetMesh& mesh, const Section& section, SectionColo
   const double width = std::max(extent_u * px, 360.0) + 2 * kMargin, height = extent_v * px + kHeader + kFooter;
   const auto X = [&](double u) { return kMargin + (u - lo_u) * px; };
   const auto Y = [&](double v) { return kHeader + (hi_v - v * stretch) * px; };
-  svg += fmt::format(R"(<svg xmlns="http://www.w3.org/2000/svg" width="{:.0f}" height="{:.0f}" viewBox="0 0 {:.0f} {:.0f}">)",
-                     width, height, width, height);
-  svg += "\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += fmt::format(R"(<text x="{}" y="22" font-family="sans-serif" font-size="15">{}: cut at {} = {:.10g}, {} tets{}</text>)",
-                     kMargin, escaped(title), names[section.plane.axis], section.plane.value, section.polygons.size(),
-                     stretch != 1.0 ? fmt::format(", {} x {:g}", names[uv[1]], stretch) : "");
-  svg += "\n";
+  svg += svg_start(width, height, kMargin,
+                   fmt::format("{}: cut at {} = {:.10g}, {} tets{}", escaped(title), names[section.plane.axis],
+                               section.plane.value, section.polygons.size(),
+                               stretch != 1.0 ? fmt::format(", {} x {:g}", names[uv[1]], stretch) : ""));
 
   std::map<Tag, std::size_t> region_index;
   for (const SectionPolygon& p : section.polygons) region_index.emplace(mesh.tet_regions[p.tet], 0);
@@ -215,24 +240,72 @@ std::string section_svg(const TetMesh& mesh, const Section& section, SectionColo
     double x = kMargin;
     const auto swatch = [&](const TagNames& names, Tag tag, std::size_t index, const char* kind) {
       const auto name = names.find(tag);
-      const std::string label =
-          name != names.end() ? fmt::format("{} {}", kind, name->second) : fmt::format("{} {}", kind, tag);
-      svg += fmt::format(R"(<rect x="{:.1f}" y="{:.1f}" width="12" height="12" fill="{}"/><text x="{:.1f}" y="{:.1f}" font-family="sans-serif" font-size="11">{}</text>)",
-                         x, legend_y, palette(index), x + 16, legend_y + 10, escaped(label));
-      svg += "\n";
-      x += 24 + 6.5 * static_cast<double>(label.size());
+      x = svg_swatch(svg, x, legend_y, palette(index),
+                     name != names.end() ? fmt::format("{} {}", kind, name->second) : fmt::format("{} {}", kind, tag));
     };
     for (const auto& [tag, index] : region_index) swatch(mesh.region_names, tag, index, "region");
     for (const auto& [tag, index] : boundary_index) swatch(mesh.boundary_names, tag, index, "boundary");
   }
-  const double bar = scale_bar_length(extent_u);
-  const double bar_x = width - kMargin - bar * px, bar_y = legend_y + 6;
-  svg += fmt::format(R"(<line x1="{:.2f}" y1="{:.1f}" x2="{:.2f}" y2="{:.1f}" stroke="black" stroke-width="2"/>)", bar_x, bar_y,
-                     width - kMargin, bar_y);
-  svg += fmt::format(R"(<text x="{:.2f}" y="{:.1f}" font-family="sans-serif" font-size="11" text-anchor="middle">{:g}</text>)",
-                     bar_x + 0.5 * bar * px, bar_y + 18, bar);
-  svg += "\n</svg>\n";
-  return svg;
+  svg_scale_bar(svg, width - kMargin, legend_y + 40, extent_u, px);
+  return svg + "</svg>\n";
+}
+
+std::string plan_svg(const TetMesh& mesh, const std::string& title, long hide_top_tag) {
+  constexpr double kMaxSide = 800.0, kMargin = 20.0, kHeader = 40.0, kFooter = 80.0;
+  std::vector<Index> faces;
+  // Seen from above, a face whose outward normal points down is hidden behind the top; with a
+  // tag hidden, what lies under it is drawn whichever way it faces.
+  const auto faces_up = [&](Index f) {
+    const TriangleIds& t = mesh.boundary[f];
+    const Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]];
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0.0;
+  };
+  for (Index f = 0; f < mesh.boundary.size(); ++f)
+    if (hide_top_tag >= 0 ? mesh.boundary_tags[f] != static_cast<Tag>(hide_top_tag) : faces_up(f)) faces.push_back(f);
+  double lo_x = HUGE_VAL, lo_y = HUGE_VAL, hi_x = -HUGE_VAL, hi_y = -HUGE_VAL;
+  for (Index f : faces)
+    for (Index v : mesh.boundary[f]) {
+      const Vec3& p = mesh.points[v];
+      lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+    }
+  if (faces.empty()) lo_x = lo_y = 0.0, hi_x = hi_y = 1.0;
+  const double extent_x = std::max(hi_x - lo_x, 1e-300), extent_y = std::max(hi_y - lo_y, 1e-300);
+  const double px = kMaxSide / std::max(extent_x, extent_y);
+  const double width = std::max(extent_x * px, 360.0) + 2 * kMargin, height = extent_y * px + kHeader + kFooter;
+  const auto X = [&](double x) { return kMargin + (x - lo_x) * px; };
+  const auto Y = [&](double y) { return kHeader + (hi_y - y) * px; };
+  // Painter's order: by the face's highest z, then by id (deterministic).
+  const auto top_z = [&](Index f) {
+    const TriangleIds& t = mesh.boundary[f];
+    return std::max({mesh.points[t[0]].z, mesh.points[t[1]].z, mesh.points[t[2]].z});
+  };
+  std::sort(faces.begin(), faces.end(), [&](Index a, Index b) {
+    const double za = top_z(a), zb = top_z(b);
+    return za != zb ? za < zb : a < b;
+  });
+  std::map<Tag, std::size_t> tag_index;
+  for (Tag t : mesh.boundary_tags) tag_index.emplace(t, 0);
+  std::size_t k = 0;
+  for (auto& [tag, index] : tag_index) index = k++;
+  std::string svg =
+      svg_start(width, height, kMargin, fmt::format("{}: plan view, {} boundary faces", escaped(title), faces.size()));
+  for (Index f : faces) {
+    const TriangleIds& t = mesh.boundary[f];
+    svg += fmt::format(R"(<polygon points="{:.2f},{:.2f} {:.2f},{:.2f} {:.2f},{:.2f}" fill="{}" stroke="#303030" stroke-width="0.3"/>)",
+                       X(mesh.points[t[0]].x), Y(mesh.points[t[0]].y), X(mesh.points[t[1]].x), Y(mesh.points[t[1]].y),
+                       X(mesh.points[t[2]].x), Y(mesh.points[t[2]].y), palette(tag_index[mesh.boundary_tags[f]]));
+    svg += "\n";
+  }
+  double x = kMargin;
+  const double legend_y = height - kFooter + 20;
+  for (const auto& [tag, index] : tag_index) {
+    const auto name = mesh.boundary_names.find(tag);
+    std::string label = name != mesh.boundary_names.end() ? name->second : fmt::format("tag {}", tag);
+    if (hide_top_tag >= 0 && tag == static_cast<Tag>(hide_top_tag)) label += " (hidden)";
+    x = svg_swatch(svg, x, legend_y, palette(index), label);
+  }
+  svg_scale_bar(svg, width - kMargin, legend_y + 34, extent_x, px);
+  return svg + "</svg>\n";
 }
 
 }  // namespace tetfront

@@ -42,6 +42,12 @@ struct Section {
 Section cut_mesh(const TetMesh& mesh, const SectionPlane& plane);
 
 enum class SectionColour { Quality, Tag };
+
+// The boundary seen from above (+z): the faces whose outward normal points up, each filled by
+// its tag's colour, the lower drawn first (a coastal domain's free surface shows its plan
+// triangulation); with `hide_top_tag` >= 0 every face but that tag's, to see the bed beneath.
+// Legend of the tags by name, scale bar.
+std::string plan_svg(const TetMesh& mesh, const std::string& title, long hide_top_tag = -1);
 std::string section_svg(const TetMesh& mesh, const Section& section, SectionColour colour, double stretch,
                         const std::string& title);
 

@@ -72,6 +72,8 @@ cli_test(regress_golden_hand_edit_fails ${CMAKE_CURRENT_SOURCE_DIR}/golden_hand_
 # Pictures (issue 15): a cut through a mesh as SVG; a plane that misses the mesh is bad input.
 cli_test(section_of_a_mesh ${expect} 0 "cut at z=0.1: [0-9]+ tets, [0-9]+ boundary face traces, area 3\\.0[0-9]+"
          -- ${exe} section ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --plane z=0.1 --svg ${work}/section.svg)
+cli_test(plan_of_a_mesh ${expect} 0 "plan view of 320 boundary faces"
+         -- ${exe} plan ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --svg ${work}/plan.svg)
 cli_test(section_plane_misses ${expect} 2 "--plane z=7: the plane misses the mesh" --no-file ${work}/missed.svg
          -- ${exe} section ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh --plane z=7 --svg ${work}/missed.svg)
 # Real solvers (issue 15): FreeFem++ (installed by scripts/setup) solves a Poisson problem on the
