@@ -65,6 +65,13 @@ class NotImplementedError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The run's mesh differs from its golden one beyond the deck's `regress` tolerances (the files
+// were written; exit code 7).
+class DifferenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A broken invariant: a bug in tetfront, not the user's fault.
 class InternalError : public std::logic_error {
  public:

@@ -234,6 +234,17 @@ struct SmoothOptions {
 };
 
 // ---------------------------------------------------------------------------------------------
+// regress: the run's mesh compared with a golden one after it is written (quality/compare.hpp)
+
+struct RegressOptions {
+  std::filesystem::path golden;  // required; absolute (resolved against the deck's folder)
+  std::string mesh;              // which output to compare: its file name; default the first
+  bool exact = false;            // byte for byte
+  double count_rel = 0.0, quality_abs = 1e-9, angle_deg = 1e-6, volume_rel = 1e-9, distance_rel = 1e-9;
+  DeckMark where;
+};
+
+// ---------------------------------------------------------------------------------------------
 // output
 
 using tetfront::MeshFormat;  // core/mesh_format.hpp: one table for the deck and the writers
@@ -279,6 +290,7 @@ struct Deck {
   FrontSection front;
   RepairOptions repair;
   SmoothOptions smooth;
+  std::optional<RegressOptions> regress;
   std::vector<OutputSpec> output;  // default: <name>.msh (msh22) and <name>.vtu
   std::optional<std::filesystem::path> report;  // default <name>.quality.json; `false` = none
   DeckMark report_where;           // where `report` is given (line 0: the default)

@@ -271,7 +271,20 @@ void parse_checked_document(const Reader& reader, const YAML::Node& document, De
   deck.front = parse_optional_section<FrontSection>(reader, root, "front", detail::parse_front);
   deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);
   deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", detail::parse_smooth);
+  if (const auto entry = root.find("regress")) deck.regress = detail::parse_regress(reader, reader.section(*entry));
   deck.output = detail::parse_output(reader, root.find("output"), deck.name);
+  if (deck.regress && !deck.regress->mesh.empty()) {
+    std::string names;
+    bool found = false;
+    for (const OutputSpec& spec : deck.output) {
+      found = found || spec.file.string() == deck.regress->mesh;
+      names += (names.empty() ? "" : ", ") + spec.file.string();
+    }
+    if (!found)
+      throw InputError(deck.locate(deck.regress->where),
+                       fmt::format("regress.mesh '{}' is not one of the outputs", deck.regress->mesh),
+                       "the outputs are " + names);
+  }
   deck.report = parse_report(reader, root, deck.name, deck.output);
   if (const auto entry = root.find("report")) deck.report_where = Reader::to_deck_mark(reader.mark_of(*entry));
 }

@@ -40,6 +40,20 @@ RepairOptions parse_repair(const Reader& reader, const Section& repair) {
   return options;
 }
 
+RegressOptions parse_regress(const Reader& reader, const Section& regress) {
+  RegressOptions options;
+  options.golden = reader.existing_file(regress.require("golden"));
+  if (auto e = regress.find("mesh")) options.mesh = reader.string(*e);
+  if (auto e = regress.find("exact")) options.exact = reader.boolean(*e);
+  if (auto e = regress.find("count_rel")) options.count_rel = reader.number(*e);
+  if (auto e = regress.find("quality_abs")) options.quality_abs = reader.number(*e);
+  if (auto e = regress.find("angle_deg")) options.angle_deg = reader.number(*e);
+  if (auto e = regress.find("volume_rel")) options.volume_rel = reader.number(*e);
+  if (auto e = regress.find("distance_rel")) options.distance_rel = reader.number(*e);
+  options.where = regress.deck_mark();
+  return options;
+}
+
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth) {
   SmoothOptions options;
   if (auto e = smooth.find("method"))

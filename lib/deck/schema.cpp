@@ -192,6 +192,18 @@ const KeyInfo kSchema[] = {
   {"smooth.flip_below_quality", Number, "-", "0.7", closed(0, 1), "",
    "after each pass, edge and face removal at every tet below this quality (0 = none): the moves open flips that raise the mean"},
 
+  {"regress", Map, "-", "none (no comparison)", any(), "",
+   "after writing, compare the mesh with a golden one (tetfront compare); a difference beyond the tolerances is exit 7"},
+  {"regress.golden", File, "-", "required", any(), "", "the golden mesh, relative to the deck's folder"},
+  {"regress.mesh", String, "-", "the first output", any(), "", "which output file to compare (its name as in output)"},
+  {"regress.exact", Boolean, "-", "false", any(), "", "byte for byte instead of measure by measure"},
+  {"regress.count_rel", Number, "-", "0", closed(0, 1), "", "counts (points, tets, faces per tag, slivers): relative tolerance"},
+  {"regress.quality_abs", Number, "-", "1e-9", closed(0, 1), "", "mean and min radius ratio: absolute tolerance"},
+  {"regress.angle_deg", Number, "deg", "1e-6", closed(0, 180), "", "min and max dihedral angle: absolute tolerance"},
+  {"regress.volume_rel", Number, "-", "1e-9", closed(0, 1), "", "enclosed volume: relative tolerance"},
+  {"regress.distance_rel", Number, "-", "1e-9", closed(0, 1), "",
+   "node distances (each node to the other mesh's nearest): fraction of the golden mesh's diagonal"},
+
   {"output", OutputList, "-", "<name>.msh and <name>.vtu", any(), "",
    "mesh files to write, relative to the output directory given on the command line"},
   {"output[].file", String, "-", "required", any(), "",

@@ -54,6 +54,8 @@ ErrorVerdict verdict_of(const std::exception_ptr& error) {
     v = {ExitCode::BadInput, "bad input", e.what(), e.what()};
   } catch (const MeshingError& e) {
     v = {ExitCode::MeshingFailed, "meshing failed", e.what(), fmt::format("meshing failed: {}", e.what())};
+  } catch (const DifferenceError& e) {
+    v = {ExitCode::Different, "different", e.what(), fmt::format("regression: {}", e.what())};
   } catch (const NotImplementedError& e) {
     v = {ExitCode::NotImplemented, "not implemented", e.what(), e.what()};
   } catch (const std::exception& e) {

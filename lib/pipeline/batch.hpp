@@ -24,7 +24,7 @@ namespace tetfront {
 // What an error means to the user: the exit code, a one-word status and the line to log.
 struct ErrorVerdict {
   ExitCode code = ExitCode::InternalError;
-  std::string status;   // "bad input", "meshing failed", "not implemented", "internal error"
+  std::string status;   // "bad input", "meshing failed", "different", "not implemented", "internal error"
   std::string message;  // the error's own text
   std::string log_line; // what the program prints for it
 };

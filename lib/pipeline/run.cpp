@@ -13,6 +13,7 @@
 #include "pipeline/stage_options.hpp"
 #include "pipeline/stages.hpp"
 #include "pipeline/vertical_scale.hpp"
+#include "pipeline/commands.hpp"
 #include "quality/quality_report.hpp"
 #include "quality/validate.hpp"
 
@@ -91,6 +92,24 @@ void log_slivers_left(const std::vector<repair::Sliver>& slivers) {
                                                 : fmt::format(", forced by boundary faces {} and {}", s.facets[0], s.facets[1])
                   : s.boundary_edge_angle_deg > 0.0 ? fmt::format(", on a boundary edge of {:.2f} deg", s.boundary_edge_angle_deg)
                                                     : "");
+}
+
+// The deck's `regress` block: the written mesh against its golden one; a difference beyond the
+// tolerances is a DifferenceError (exit 7), the files staying written for a look.
+void compare_with_golden(const deck::Deck& deck, const std::filesystem::path& output_dir) {
+  const deck::RegressOptions& r = *deck.regress;
+  const deck::OutputSpec* spec = &deck.output.front();
+  for (const deck::OutputSpec& s : deck.output)
+    if (s.file.string() == r.mesh) spec = &s;
+  const std::filesystem::path mesh = spec->file.is_absolute() ? spec->file : output_dir / spec->file;
+  CompareTolerances tolerances;
+  tolerances.count_rel = r.count_rel, tolerances.quality_abs = r.quality_abs, tolerances.angle_deg = r.angle_deg;
+  tolerances.volume_rel = r.volume_rel, tolerances.distance_rel = r.distance_rel;
+  const CompareOutcome outcome = compare_mesh_files(mesh, r.golden, tolerances, r.exact);
+  spdlog::info("regress: {}", outcome.text);
+  if (!outcome.same)
+    throw DifferenceError(fmt::format("{} differs from its golden mesh {} beyond the deck's regress tolerances",
+                                      mesh.string(), r.golden.string()));
 }
 
 }  // namespace
@@ -188,6 +207,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
     for (const WrittenFile& file : outputs.write_all(mesh, result, r)) result.written.push_back(file.path);
     return 0;
   });
+  if (deck.regress) compare_with_golden(deck, options.output_dir);
   return result;
 }
 

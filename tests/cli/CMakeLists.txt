@@ -66,6 +66,10 @@ cli_test(run_set_names_the_override ${expect} 2 "--set smooth.iterations=-3: smo
 cli_test(compare_rerun_node_move_and_byte ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh ${exe} ${decks}/small_sphere.yaml
          ${work}/compare)
 file(GLOB golden_files ${PROJECT_SOURCE_DIR}/tests/regress/*.json)
+cli_test(run_regress_block_same ${expect} 0 "^same within the tolerances"
+         -- ${exe} run ${decks}/regress_same.yaml -o ${work}/regress_same)
+cli_test(run_regress_block_different ${expect} 7 "regression: .*regress_different.msh differs from its golden mesh"
+         -- ${exe} run ${decks}/regress_different.yaml -o ${work}/regress_different)
 cli_test(regress_golden_files_signed /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/regress/golden.py verify ${golden_files})
 cli_test(regress_golden_hand_edit_fails ${CMAKE_CURRENT_SOURCE_DIR}/golden_hand_edit.sh
          ${PROJECT_SOURCE_DIR}/tests/regress ${work}/golden_edit)

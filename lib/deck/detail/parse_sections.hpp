@@ -21,6 +21,7 @@ SeedingSection parse_seeding(const Reader& reader, const Section& seeding);
 FrontSection parse_front(const Reader& reader, const Section& front);
 RepairOptions parse_repair(const Reader& reader, const Section& repair);
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
+RegressOptions parse_regress(const Reader& reader, const Section& regress);
 // Shapes whose coordinates a double cannot hold with the spacing, or that the spacing cannot
 // resolve (sizing.default or the shape's own spacing larger than half its smallest size):
 // fails at the shape, naming it, the spacing and the numbers.
