@@ -1,7 +1,5 @@
 #include "seed/facet_grid.hpp"
 
-#include "geom/grid_layout.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -41,58 +39,37 @@ double squared_distance_to_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
   return squared_distance(p, a + v * ab + w * ac);
 }
 
-FacetGrid::FacetGrid(const SurfaceMesh& surface, double cell, std::size_t max_cells)
-    : surface_(surface), cell_(cell) {
-  Box3 box;
-  for (const TriangleIds& t : surface.triangles)
-    for (Index v : t) box.add(surface.points[v]);
-  if (box.empty()) {
-    start_.assign(2, 0);
-    return;
-  }
-  const GridLayout layout = fit_grid(box, cell_, max_cells);
-  origin_ = layout.origin;
-  cell_ = layout.cell;
-  for (int a = 0; a < 3; ++a) dims_[a] = layout.dims[a];
-  const std::size_t cells = layout.cell_count();
-  auto for_each_cell = [&](Index t, auto&& visit) {
-    Box3 fb;
-    for (const Vec3& p : surface.corners(t)) fb.add(p);
-    const std::size_t i0 = axis_cell(fb.lo.x, 0), i1 = axis_cell(fb.hi.x, 0);
-    const std::size_t j0 = axis_cell(fb.lo.y, 1), j1 = axis_cell(fb.hi.y, 1);
-    const std::size_t k0 = axis_cell(fb.lo.z, 2), k1 = axis_cell(fb.hi.z, 2);
-    for (std::size_t k = k0; k <= k1; ++k)
-      for (std::size_t j = j0; j <= j1; ++j)
-        for (std::size_t i = i0; i <= i1; ++i) visit((k * dims_[1] + j) * dims_[0] + i);
-  };
-  start_.assign(cells + 1, 0);
-  for (Index t = 0; t < surface.size(); ++t) for_each_cell(t, [&](std::size_t c) { ++start_[c + 1]; });
-  for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-  facets_.resize(start_.back());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (Index t = 0; t < surface.size(); ++t) for_each_cell(t, [&](std::size_t c) { facets_[fill[c]++] = t; });
+namespace {
+
+std::vector<Box3> facet_boxes(const SurfaceMesh& surface) {
+  std::vector<Box3> boxes(surface.size());
+  for (Index t = 0; t < surface.size(); ++t)
+    for (const Vec3& p : surface.corners(t)) boxes[t].add(p);
+  return boxes;
 }
 
-std::size_t FacetGrid::axis_cell(double v, int axis) const {
-  const double u = std::floor((v - origin_[axis]) / cell_);
-  return u <= 0.0 ? 0 : std::min(dims_[axis] - 1, static_cast<std::size_t>(u));
+}  // namespace
+
+FacetGrid::FacetGrid(const SurfaceMesh& surface, double cell, std::size_t max_cells) : surface_(surface) {
+  const std::vector<Box3> boxes = facet_boxes(surface);
+  Box3 box;
+  for (const Box3& b : boxes) box.add(b.lo), box.add(b.hi);
+  if (box.empty()) return;
+  layout_ = fit_grid(box, cell, max_cells);
+  facets_ = bucket_boxes(layout_, boxes);
 }
 
 bool FacetGrid::any_facet_within(const Vec3& p, double r) const {
-  if (facets_.empty()) return false;
+  if (facets_.entry_count() == 0) return false;
   const double r2 = r * r;
-  const std::size_t i0 = axis_cell(p.x - r, 0), i1 = axis_cell(p.x + r, 0);
-  const std::size_t j0 = axis_cell(p.y - r, 1), j1 = axis_cell(p.y + r, 1);
-  const std::size_t k0 = axis_cell(p.z - r, 2), k1 = axis_cell(p.z + r, 2);
-  for (std::size_t k = k0; k <= k1; ++k)
-    for (std::size_t j = j0; j <= j1; ++j)
-      for (std::size_t i = i0; i <= i1; ++i) {
-        const std::size_t c = (k * dims_[1] + j) * dims_[0] + i;
-        for (std::uint32_t e = start_[c]; e < start_[c + 1]; ++e) {
-          const auto [a, b, cc] = surface_.corners(facets_[e]);
-          if (squared_distance_to_triangle(p, a, b, cc) < r2) return true;
+  const CellRange range = layout_.range(p - Vec3{r, r, r}, p + Vec3{r, r, r});
+  for (std::size_t k = range.lo[2]; k <= range.hi[2]; ++k)
+    for (std::size_t j = range.lo[1]; j <= range.hi[1]; ++j)
+      for (std::size_t i = range.lo[0]; i <= range.hi[0]; ++i)
+        for (Index t : facets_.items(layout_.linear(i, j, k))) {
+          const auto [a, b, c] = surface_.corners(t);
+          if (squared_distance_to_triangle(p, a, b, c) < r2) return true;
         }
-      }
   return false;
 }
 

@@ -1,6 +1,6 @@
-// FacetGrid: a static uniform grid over the facets of a surface (each facet listed in every
-// cell its bounding box overlaps) answering "is any facet closer than r to p?", used to keep
-// seeded nodes a clearance away from the boundary.
+// FacetGrid: the facets of a surface in a uniform grid (CellLists, geom/cell_lists.hpp: each
+// facet listed in every cell its bounding box meets) answering "is any facet closer than r to
+// p?", used to keep seeded nodes a clearance away from the boundary.
 //
 // Distances are floating point (closest point on a triangle, Ericson, "Real-Time Collision
 // Detection", 5.1.5): the clearance is a spacing heuristic, not a topological decision.
@@ -8,10 +8,8 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
-#include <vector>
 
-#include "geom/vec3.hpp"
+#include "geom/cell_lists.hpp"
 #include "mesh/surface_mesh.hpp"
 
 namespace tetfront {
@@ -28,14 +26,9 @@ class FacetGrid {
   bool any_facet_within(const Vec3& p, double r) const;
 
  private:
-  std::size_t axis_cell(double v, int axis) const;
-
   const SurfaceMesh& surface_;
-  Vec3 origin_;
-  double cell_ = 1.0;
-  std::size_t dims_[3] = {1, 1, 1};
-  std::vector<std::uint32_t> start_;  // CSR over cells
-  std::vector<Index> facets_;
+  GridLayout layout_;
+  CellLists facets_;
 };
 
 }  // namespace tetfront

@@ -1,19 +1,18 @@
-// PointGrid: a dense uniform grid of cells over a fixed box, holding points inserted one by
-// one (singly linked list per cell), for the seeding's "is any point within r of p?" question
-// and for nearest-neighbour statistics.
+// PointGrid: points inserted one by one into a uniform grid over a fixed box (ChunkedCellLists,
+// geom/cell_lists.hpp), for the seeding's "is any point within r of p?" question and for
+// nearest-neighbour statistics.
 //
-// Cost: insert O(1); any_within(p, r) visits (2 ceil(r / cell) + 1)^3 cells, so the cell should
-// be about the typical query radius; nearest() grows a cube ring by ring. Memory 4 bytes per
-// cell plus 28 bytes per point. Answers do not depend on insertion order (exact distance
-// comparisons, ties by smaller id). Points outside the box are clamped into its border cells,
-// which keeps the answers right but slow if many points lie outside.
+// Cost: insert O(1); any_within(p, r) visits the (2 ceil(r / cell) + 1)^3 cells of the query
+// box, so the cell should be about the typical query radius; nearest() walks Chebyshev rings of
+// cells. Answers do not depend on insertion order (exact distance comparisons, ties by smaller
+// id). Points outside the box are clamped into its border cells, which keeps the answers right
+// but slow if many points lie outside.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <vector>
 
-#include "geom/vec3.hpp"
+#include "geom/cell_lists.hpp"
 #include "mesh/ids.hpp"
 
 namespace tetfront {
@@ -26,7 +25,7 @@ class PointGrid {
   Index insert(const Vec3& p);
   std::size_t size() const { return points_.size(); }
   const Vec3& point(Index id) const { return points_[id]; }
-  double cell() const { return cell_; }
+  double cell() const { return layout_.cell; }
 
   // True when some point q has |q - p| < r (strictly).
   bool any_within(const Vec3& p, double r) const;
@@ -40,14 +39,8 @@ class PointGrid {
   Index nearest(const Vec3& p, Index exclude, double& squared_distance_out) const;
 
  private:
-  std::array<std::size_t, 3> cell_of(const Vec3& p) const;
-  std::size_t flat(std::size_t i, std::size_t j, std::size_t k) const { return (k * dims_[1] + j) * dims_[0] + i; }
-
-  Vec3 origin_;
-  double cell_ = 1.0;
-  std::array<std::size_t, 3> dims_{1, 1, 1};
-  std::vector<Index> head_;  // per cell: last inserted point, or kNoIndex
-  std::vector<Index> next_;  // per point: the previous point of its cell
+  GridLayout layout_;
+  ChunkedCellLists<Index, 7> lists_;
   std::vector<Vec3> points_;
 };
 

@@ -23,10 +23,8 @@ ClusterLattices::ClusterLattices(std::span<const SpacingNode> clustering, const 
   }
   if (levels_.empty()) return;
 
-  // Count, then fill, the nodes per global cell (the outermost level of each node).
-  const std::size_t cell_count = cells_[0] * cells_[1] * cells_[2];
-  cell_first_.assign(cell_count + 1, 0);
-  auto for_each_cell = [&](std::size_t node, auto&& visit) {
+  // The nodes per global cell (the outermost level of each node).
+  cell_nodes_ = CellLists(cells_[0] * cells_[1] * cells_[2], clustering.size(), [&](std::size_t node, auto&& emit) {
     const std::uint32_t first = node_levels_[node], last = node_levels_[node + 1];
     if (first == last) return;
     const Box3& outer = boxes_[last - 1];
@@ -34,14 +32,8 @@ ClusterLattices::ClusterLattices(std::span<const SpacingNode> clustering, const 
     for (int a = 0; a < 3; ++a) lo[a] = cell_axis(outer.lo[a], a), hi[a] = cell_axis(outer.hi[a], a);
     for (std::size_t k = lo[2]; k <= hi[2]; ++k)
       for (std::size_t j = lo[1]; j <= hi[1]; ++j)
-        for (std::size_t i = lo[0]; i <= hi[0]; ++i) visit((k * cells_[1] + j) * cells_[0] + i);
-  };
-  for (std::size_t n = 0; n < clustering.size(); ++n) for_each_cell(n, [&](std::size_t c) { ++cell_first_[c + 1]; });
-  for (std::size_t c = 0; c < cell_count; ++c) cell_first_[c + 1] += cell_first_[c];
-  cell_nodes_.resize(cell_first_[cell_count]);
-  std::vector<std::uint32_t> cursor(cell_first_.begin(), cell_first_.end() - 1);
-  for (std::size_t n = 0; n < clustering.size(); ++n)
-    for_each_cell(n, [&](std::size_t c) { cell_nodes_[cursor[c]++] = static_cast<std::uint32_t>(n); });
+        for (std::size_t i = lo[0]; i <= hi[0]; ++i) emit((k * cells_[1] + j) * cells_[0] + i);
+  });
 }
 
 std::size_t ClusterLattices::points() const {
@@ -64,8 +56,7 @@ const SpacingLattice* ClusterLattices::finest_containing(const Vec3& p) const {
   const std::size_t cell = cell_of(p);
   const SpacingLattice* best = nullptr;
   double best_interval = HUGE_VAL;
-  for (std::uint32_t e = cell_first_[cell]; e < cell_first_[cell + 1]; ++e) {
-    const std::uint32_t node = cell_nodes_[e];
+  for (const std::uint32_t node : cell_nodes_.items(cell)) {
     for (std::uint32_t l = node_levels_[node]; l < node_levels_[node + 1]; ++l) {
       const double interval = levels_[l].interval();
       if (interval >= best_interval) break;  // this and the node's coarser levels: no finer

@@ -1,9 +1,10 @@
 // ClusterLattices: the nested lattices of lattice_layout.hpp around every clustering node,
 // with an index that finds, in O(1 + nodes near p), the finest one containing a point.
 //
-// The index is a table over the cells of the global lattice: for each cell, the clustering
-// nodes whose outermost level overlaps it (CSR arrays, 4 bytes per global cell plus 4 per
-// entry). A query locates p's global cell (3 multiplications, clamped), then tests the levels
+// The index is a table over the cells of the global lattice (cells of the lattice's own
+// per-axis intervals, so not a GridLayout's cubes): for each cell, the clustering nodes whose
+// outermost level overlaps it (CellLists, geom/cell_lists.hpp: 4 bytes per global cell plus 4
+// per entry). A query locates p's global cell (3 multiplications, clamped), then tests the levels
 // of the cell's nodes finest first, stopping at the first one no finer than the best found.
 // Ties between nodes (same interval): the node listed first in the deck. No allocation.
 #pragma once
@@ -13,7 +14,7 @@
 #include <span>
 #include <vector>
 
-#include "geom/vec3.hpp"
+#include "geom/cell_lists.hpp"
 #include "sizing/lattice_layout.hpp"
 #include "sizing/spacing_lattice.hpp"
 #include "sizing/spacing_nodes.hpp"
@@ -45,8 +46,7 @@ class ClusterLattices {
   std::vector<std::uint32_t> node_levels_;   // node n's levels: [node_levels_[n], node_levels_[n + 1])
   Vec3 origin_, inverse_;                    // global lattice origin and 1 / intervals
   std::array<std::size_t, 3> cells_{1, 1, 1};
-  std::vector<std::uint32_t> cell_first_;    // CSR over global cells into cell_nodes_
-  std::vector<std::uint32_t> cell_nodes_;
+  CellLists cell_nodes_;                     // global cell -> nodes
 };
 
 }  // namespace tetfront

@@ -16,6 +16,11 @@
 // over all nodes rather than a fixed candidate list. Its cost grows with the number of points
 // that are nearer than the answer but fail the test, and with the boxes straddling the
 // region's boundary.
+//
+// Why a tree and not the uniform grid (geom/grid_layout.hpp): the sizing nodes are few and
+// unevenly spread (clustering nodes, refinement regions, a surface's points), so no one cell
+// side fits, and the enclosing-node queries need the nearest node that passes a test however
+// far it is, which a grid can only answer ring by ring over empty cells.
 #pragma once
 
 #include <cstddef>

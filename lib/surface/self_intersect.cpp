@@ -1,9 +1,9 @@
 // Exact self-intersection and crossing-shell test; see check.hpp for the contract.
 //
-// A uniform grid over the facets' bounding boxes: cell side = twice the mean largest extent of a
-// facet box (at most 512 cells along an axis; twice: fewer cells per facet, measured fastest).
-// (cell, facet) pairs are sorted, not hashed, so the candidate order is deterministic. A candidate pair is tested once: in the cell that holds the
-// low corner of the overlap of the two boxes. Each test is classify_triangles (exact), compared
+// The broad phase is for_each_box_pair (geom/box_pairs.hpp) over the facets' bounding boxes:
+// cell side = twice the mean largest extent of a facet box (twice: fewer cells per facet,
+// measured fastest), at most 512 cells along an axis and 32 per facet (a dense grid's offsets
+// stay within a few times the entries' memory on large surfaces). Each test is classify_triangles (exact), compared
 // with the ids the two facets share, after cheap exact plane and edge-line separation tests
 // (separated_by_a_plane) that settle almost every pair of a valid surface.
 #include <algorithm>
@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "geom/box_pairs.hpp"
 #include "geom/intersect.hpp"
 #include "geom/predicates.hpp"
 #include "mesh/adjacency.hpp"
@@ -97,21 +98,6 @@ bool separated_by_a_plane(const SurfaceMesh& m, const TriangleIds& f, const Tria
   return parallel && plane_separates();
 }
 
-struct Grid {
-  Vec3 origin;
-  double inv_cell = 1.0;
-  std::array<std::int64_t, 3> dims{1, 1, 1};
-
-  std::array<std::int64_t, 3> cell_of(const Vec3& p) const {
-    std::array<std::int64_t, 3> c{};
-    for (int i = 0; i < 3; ++i)
-      c[i] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((p[i] - origin[i]) * inv_cell)), 0,
-                                      dims[i] - 1);
-    return c;
-  }
-  std::int64_t linear(const std::array<std::int64_t, 3>& c) const { return (c[0] * dims[1] + c[1]) * dims[2] + c[2]; }
-};
-
 }  // namespace
 
 std::vector<FacetPair> find_intersecting_pairs(const SurfaceMesh& m) {
@@ -128,43 +114,17 @@ std::vector<FacetPair> find_intersecting_pairs(const SurfaceMesh& m) {
     const Vec3 e = boxes[t].hi - boxes[t].lo;
     extent_sum += std::max({e.x, e.y, e.z});
   }
-  Grid grid;
-  grid.origin = all.lo;
   double cell = 2.0 * extent_sum / static_cast<double>(nt);
   const Vec3 span = all.hi - all.lo;
   const double widest = std::max({span.x, span.y, span.z});
   cell = std::max({cell, widest / 512.0, 1e-300});
-  grid.inv_cell = 1.0 / cell;
-  for (int i = 0; i < 3; ++i) grid.dims[i] = std::max<std::int64_t>(1, static_cast<std::int64_t>(span[i] / cell) + 1);
-
-  std::vector<std::pair<std::int64_t, Index>> entries;
-  entries.reserve(4 * nt);
-  for (Index t = 0; t < nt; ++t) {
-    const auto lo = grid.cell_of(boxes[t].lo), hi = grid.cell_of(boxes[t].hi);
-    for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-        for (std::int64_t k = lo[2]; k <= hi[2]; ++k) entries.push_back({grid.linear({i, j, k}), t});
-  }
-  std::sort(entries.begin(), entries.end());
-
-  for (std::size_t begin = 0; begin < entries.size();) {
-    std::size_t end = begin;
-    while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
-    const std::int64_t cell_id = entries[begin].first;
-    for (std::size_t a = begin; a < end; ++a)
-      for (std::size_t b = a + 1; b < end; ++b) {
-        const Index s = entries[a].second, t = entries[b].second;
-        const Box3 &bs = boxes[s], &bt = boxes[t];
-        if (!bs.overlaps(bt)) continue;
-        const Vec3 low{std::max(bs.lo.x, bt.lo.x), std::max(bs.lo.y, bt.lo.y), std::max(bs.lo.z, bt.lo.z)};
-        if (grid.linear(grid.cell_of(low)) != cell_id) continue;  // tested in another cell
-        const int shared = shared_ids(m.triangles[s], m.triangles[t]);
-        if (shared < 3 && separated_by_a_plane(m, m.triangles[s], m.triangles[t], shared)) continue;
-        const Contact c = classify_triangles(m.corners(s), m.corners(t));
-        if (!acceptable(c, shared)) bad.push_back({s, t});
-      }
-    begin = end;
-  }
+  const GridLayout grid = fit_grid(all, cell, 32 * nt + 1024);
+  for_each_box_pair(grid, boxes, [&](Index s, Index t) {
+    const int shared = shared_ids(m.triangles[s], m.triangles[t]);
+    if (shared < 3 && separated_by_a_plane(m, m.triangles[s], m.triangles[t], shared)) return;
+    const Contact c = classify_triangles(m.corners(s), m.corners(t));
+    if (!acceptable(c, shared)) bad.push_back({s, t});
+  });
   std::sort(bad.begin(), bad.end(), [](const FacetPair& x, const FacetPair& y) {
     return x.first != y.first ? x.first < y.first : x.second < y.second;
   });

@@ -14,8 +14,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
+#include "geom/cell_lists.hpp"
 #include "geom/predicates.hpp"
 
 namespace tetfront::coastal::detail {
@@ -130,53 +132,20 @@ struct Shortcut {
   std::size_t ring, from, length;
 };
 
-// A uniform grid of square buckets over a box.
-struct BucketGrid {
-  Vec2 lo{};
-  double cell = 1.0;
-  std::size_t nx = 1, ny = 1;
-
-  std::size_t column(double x) const {
-    return static_cast<std::size_t>(std::clamp(std::floor((x - lo.x) / cell), 0.0, static_cast<double>(nx - 1)));
-  }
-  std::size_t row(double y) const {
-    return static_cast<std::size_t>(std::clamp(std::floor((y - lo.y) / cell), 0.0, static_cast<double>(ny - 1)));
-  }
-  // Every bucket the segment ab passes, enlarged by a hair so that shared points are never
-  // split between neighbours.
-  template <class Visit>
-  void for_each_bucket(Vec2 a, Vec2 b, Visit visit) const {
-    const double hair = 1e-7 * cell;
-    const double y_min = std::min(a.y, b.y), y_max = std::max(a.y, b.y);
-    for (std::size_t r = row(y_min - hair); r <= row(y_max + hair); ++r) {
-      const double band_lo = std::max(y_min, lo.y + static_cast<double>(r) * cell - hair);
-      const double band_hi = std::min(y_max, lo.y + static_cast<double>(r + 1) * cell + hair);
-      double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
-      if (b.y != a.y) {
-        const double xa = a.x + (band_lo - a.y) * (b.x - a.x) / (b.y - a.y);
-        const double xb = a.x + (band_hi - a.y) * (b.x - a.x) / (b.y - a.y);
-        x_lo = std::max(x_lo, std::min(xa, xb)), x_hi = std::min(x_hi, std::max(xa, xb));
-      }
-      for (std::size_t c = column(x_lo - hair); c <= column(x_hi + hair); ++c) visit(r * nx + c);
-    }
-  }
-};
-
-BucketGrid fit_buckets(const std::vector<RingState>& states, std::size_t segment_count) {
-  BucketGrid grid;
-  Vec2 hi{-HUGE_VAL, -HUGE_VAL};
-  grid.lo = {HUGE_VAL, HUGE_VAL};
+// The check round's grid: about one cell per kept segment, at most 4096 cells along the longer
+// side.
+GridLayout fit_buckets(const std::vector<RingState>& states, std::size_t segment_count) {
+  Box3 box;
   for (const RingState& s : states)
-    for (const Vec2 p : s.ring->points) {
-      grid.lo = {std::min(grid.lo.x, p.x), std::min(grid.lo.y, p.y)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    }
-  const double w = std::max(hi.x - grid.lo.x, 1e-300), h = std::max(hi.y - grid.lo.y, 1e-300);
-  grid.cell = std::max(std::sqrt(w * h / static_cast<double>(std::max<std::size_t>(segment_count, 1))), std::max(w, h) / 4096.0);
-  grid.nx = static_cast<std::size_t>(w / grid.cell) + 1;
-  grid.ny = static_cast<std::size_t>(h / grid.cell) + 1;
-  return grid;
+    for (const Vec2 p : s.ring->points) box.add({p.x, p.y, 0.0});
+  if (box.empty()) box.add({0.0, 0.0, 0.0});
+  const double w = std::max(box.hi.x - box.lo.x, 1e-300), h = std::max(box.hi.y - box.lo.y, 1e-300);
+  const double cell =
+      std::max(std::sqrt(w * h / static_cast<double>(std::max<std::size_t>(segment_count, 1))), std::max(w, h) / 4096.0);
+  return fit_grid(box, cell, std::numeric_limits<std::size_t>::max());
 }
+
+Vec3 at(Vec2 p) { return {p.x, p.y, 0.0}; }
 
 // Point-in-polygon by crossing parity; the polygon is the chain from..from+length of the ring,
 // closed by the shortcut.
@@ -217,14 +186,11 @@ std::vector<Shortcut> find_conflicts(const std::vector<RingState>& states) {
   }
 
   // Crossings between kept segments.
-  const BucketGrid grid = fit_buckets(states, shortcuts.size());
-  std::vector<std::pair<std::size_t, std::size_t>> entries;  // (bucket, shortcut)
-  for (std::size_t k = 0; k < shortcuts.size(); ++k) {
+  const GridLayout grid = fit_buckets(states, shortcuts.size());
+  const CellLists buckets(grid.cell_count(), shortcuts.size(), [&](std::size_t k, auto&& emit) {
     const Shortcut& s = shortcuts[k];
-    grid.for_each_bucket(states[s.ring].at(s.from), states[s.ring].at(s.from + s.length),
-                         [&](std::size_t b) { entries.push_back({b, k}); });
-  }
-  std::sort(entries.begin(), entries.end());
+    grid.for_each_cell_on_segment(at(states[s.ring].at(s.from)), at(states[s.ring].at(s.from + s.length)), emit);
+  });
   const auto conflict = [&](const Shortcut& s, const Shortcut& t) {
     const RingState& rs = states[s.ring];
     const Vec2 p = rs.at(s.from), q = rs.at(s.from + s.length);
@@ -238,23 +204,19 @@ std::vector<Shortcut> find_conflicts(const std::vector<RingState>& states) {
     }
     return segments_meet(p, q, u, v);
   };
-  for (std::size_t lo = 0; lo < entries.size();) {
-    std::size_t hi = lo;
-    while (hi < entries.size() && entries[hi].first == entries[lo].first) ++hi;
-    for (std::size_t a = lo; a < hi; ++a)
-      for (std::size_t b = a + 1; b < hi; ++b) {
-        const std::size_t i = entries[a].second, j = entries[b].second;
+  for (std::size_t c = 0; c < buckets.cell_count(); ++c) {
+    const auto members = buckets.items(c);
+    for (std::size_t a = 0; a < members.size(); ++a)
+      for (std::size_t b = a + 1; b < members.size(); ++b) {
+        const std::size_t i = members[a], j = members[b];
         if ((shortcuts[i].length > 1 || shortcuts[j].length > 1) && conflict(shortcuts[i], shortcuts[j])) wrong[i] = wrong[j] = 1;
       }
-    lo = hi;
   }
 
   // Nesting: no other ring's representative may lie between a shortcut and its chain.
-  std::vector<std::vector<std::size_t>> representatives(grid.nx * grid.ny);
-  for (std::size_t r = 0; r < states.size(); ++r) {
-    const Vec2 p = states[r].at(states[r].representative);
-    representatives[grid.row(p.y) * grid.nx + grid.column(p.x)].push_back(r);
-  }
+  const CellLists representatives(grid.cell_count(), states.size(), [&](std::size_t r, auto&& emit) {
+    emit(grid.cell_of(at(states[r].at(states[r].representative))));
+  });
   for (std::size_t k = 0; k < shortcuts.size(); ++k) {
     const Shortcut& s = shortcuts[k];
     if (s.length < 2 || wrong[k]) continue;
@@ -264,12 +226,12 @@ std::vector<Shortcut> find_conflicts(const std::vector<RingState>& states) {
       const Vec2 p = rs.at(s.from + m);
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
     }
-    for (std::size_t row = grid.row(lo.y); row <= grid.row(hi.y) && !wrong[k]; ++row)
-      for (std::size_t col = grid.column(lo.x); col <= grid.column(hi.x) && !wrong[k]; ++col)
-        for (std::size_t r : representatives[row * grid.nx + col]) {
-          if (r == s.ring) continue;
-          if (inside_chain(rs, s.from, s.length, states[r].at(states[r].representative))) wrong[k] = 1;
-        }
+    grid.for_each_cell(at(lo), at(hi), [&](std::size_t c) {
+      for (std::size_t r : representatives.items(c)) {
+        if (wrong[k]) return;
+        if (r != s.ring && inside_chain(rs, s.from, s.length, states[r].at(states[r].representative))) wrong[k] = 1;
+      }
+    });
   }
 
   std::vector<Shortcut> result;

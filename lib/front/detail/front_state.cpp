@@ -62,7 +62,7 @@ Box3 grid_box(const std::vector<Vec3>& points) {
   return box;
 }
 
-UniformGrid make_grid(const std::vector<Vec3>& points) {
+GridLayout make_grid(const std::vector<Vec3>& points) {
   const Box3 box = grid_box(points);
   const Vec3 extent = box.hi - box.lo;
   const double diagonal = std::max(norm(extent), 1e-300);
@@ -71,7 +71,7 @@ UniformGrid make_grid(const std::vector<Vec3>& points) {
   for (int a = 0; a < 3; ++a) volume *= std::max(extent[a], 0.01 * diagonal);
   const double per_node = volume / static_cast<double>(std::max<std::size_t>(points.size(), 1));
   const double cell = 1.3 * std::cbrt(per_node);
-  return UniformGrid(box, cell, std::max<std::size_t>(points.size(), 64));
+  return fit_grid(box, cell, std::max<std::size_t>(points.size(), 64));
 }
 
 FrontState::FrontState(const SurfaceMesh& surface, const std::vector<Vec3>& interior,
@@ -276,7 +276,7 @@ void FrontState::check_invariants() const {
 }
 
 void FrontState::init_blocks() {
-  for (int a = 0; a < 3; ++a) block_counts_[a] = ((grid.dims()[a] - 1) >> kBlockShift) + 1;
+  for (int a = 0; a < 3; ++a) block_counts_[a] = static_cast<int>(((grid.dims[a] - 1) >> kBlockShift) + 1);
   const std::size_t n = static_cast<std::size_t>(block_counts_[0]) * block_counts_[1] * block_counts_[2];
   blocks_.resize(n);
   block_waiting_.assign(n, 0);

@@ -188,7 +188,7 @@ class FrontState {
   std::vector<Index> label_parent;      // union-find
   std::vector<Index> label_min_facet;   // lowest input facet id of each label's component
   FrontCounters counters;
-  UniformGrid grid;
+  GridLayout grid;
   NodeGrid point_grid;
   FaceGrid face_grid;
   FaceTable table;
@@ -233,7 +233,7 @@ class FrontState {
 
 // The bounding box and reference cell size for the grids: the box of all points, and a cell
 // side of about 1.3 x the mean spacing between nodes ((box volume / nodes)^(1/3)).
-UniformGrid make_grid(const std::vector<Vec3>& points);
+GridLayout make_grid(const std::vector<Vec3>& points);
 Box3 grid_box(const std::vector<Vec3>& points);  // the box of the points (a point when empty)
 
 }  // namespace tetfront::front_detail

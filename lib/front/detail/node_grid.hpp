@@ -1,27 +1,21 @@
-// NodeGrid: the nodes of the front (surface, interior and Steiner points) bucketed in a
-// uniform grid, for the candidate search and the node-inside-tet test.
-// The nodes given at construction are stored as a compressed cell -> ids list (two flat
-// arrays, 4 bytes per node + 4 per cell); points added later (Steiner points, a handful per
-// run) go to a short list that every query scans. Query cost: O(cells in the box + points in
-// them + added points). Ids are visited in a fixed order (cell order, then id).
+// NodeGrid: the nodes of the front (surface, interior and Steiner points) bucketed in the front's
+// grid, for the candidate search and the node-inside-tet test.
+// The nodes given at construction are CellLists (geom/cell_lists.hpp); points added later
+// (Steiner points, a handful per run) go to a short list that every query scans. Query cost:
+// O(cells in the box + points in them + added points). Ids are visited in a fixed order (cell
+// order, then id, then the added points).
 #pragma once
 
 #include <vector>
 
-#include "front/detail/uniform_grid.hpp"
+#include "geom/cell_lists.hpp"
+#include "mesh/ids.hpp"
 
 namespace tetfront::front_detail {
 
 class NodeGrid {
  public:
-  NodeGrid(const std::vector<Vec3>& points, const UniformGrid& grid) : grid_(grid) {
-    offsets_.assign(grid_.cell_count() + 1, 0);
-    for (const Vec3& p : points) ++offsets_[grid_.cell_of(p) + 1];
-    for (std::size_t c = 0; c + 1 < offsets_.size(); ++c) offsets_[c + 1] += offsets_[c];
-    ids_.resize(points.size());
-    std::vector<Index> fill(offsets_.begin(), offsets_.end() - 1);
-    for (Index i = 0; i < points.size(); ++i) ids_[fill[grid_.cell_of(points[i])]++] = i;
-  }
+  NodeGrid(const std::vector<Vec3>& points, const GridLayout& grid) : grid_(grid), lists_(bucket_points(grid, points)) {}
 
   void add_point(Index id) { added_.push_back(id); }
   void remove_last_added() { added_.pop_back(); }
@@ -30,8 +24,8 @@ class NodeGrid {
   // in the box: the caller filters by coordinates).
   template <class F>
   void for_each_near(const Vec3& lo, const Vec3& hi, F&& f) const {
-    grid_.for_each_cell(grid_.range(lo, hi), [&](Index c) {
-      for (Index k = offsets_[c]; k < offsets_[c + 1]; ++k) f(ids_[k]);
+    grid_.for_each_cell(lo, hi, [&](std::size_t c) {
+      for (Index id : lists_.items(c)) f(id);
     });
     for (Index id : added_) f(id);
   }
@@ -40,20 +34,17 @@ class NodeGrid {
   // it), in the order of for_each_near.
   template <class F>
   void for_each_in_ball(const Vec3& centre, double radius, F&& f) const {
-    grid_.for_each_cell_in_ball(centre, radius, [&](Index c) {
-      for (Index k = offsets_[c]; k < offsets_[c + 1]; ++k) f(ids_[k]);
+    grid_.for_each_cell_in_ball(centre, radius, [&](std::size_t c) {
+      for (Index id : lists_.items(c)) f(id);
     });
     for (Index id : added_) f(id);
   }
 
-  std::size_t memory_bytes() const {
-    return (offsets_.capacity() + ids_.capacity() + added_.capacity()) * sizeof(Index);
-  }
+  std::size_t memory_bytes() const { return lists_.memory_bytes() + added_.capacity() * sizeof(Index); }
 
  private:
-  UniformGrid grid_;
-  std::vector<Index> offsets_;
-  std::vector<Index> ids_;
+  GridLayout grid_;
+  CellLists lists_;
   std::vector<Index> added_;
 };
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <tuple>
 
-#include "geom/grid_layout.hpp"
+#include "geom/cell_lists.hpp"
 #include "plan/detail/exact_2d.hpp"
 
 namespace tetfront::plan::detail {
@@ -67,49 +67,19 @@ std::optional<SegmentContact> find_ring_contact(const std::vector<std::vector<Ve
   double cell = std::sqrt(width * height / count);
   if (!(cell > 0.0)) cell = std::max(width, height) / count;
   const GridLayout grid = fit_grid(box, cell, 2 * segments.size() + 16);
-  const std::size_t nx = grid.dims[0], ny = grid.dims[1];
-  // Conservative rasterization: the margin covers the rounding of the interpolated x-range.
-  const double margin = 1e-9 * grid.cell + 1e-12 * (std::fabs(box.lo.x) + std::fabs(box.hi.x));
-  auto column = [&](double x) {
-    const double c = std::floor((x - grid.origin.x) / grid.cell);
-    return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(nx - 1)));
-  };
-  auto row = [&](double y) {
-    const double c = std::floor((y - grid.origin.y) / grid.cell);
-    return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(ny - 1)));
-  };
-  auto visit_cells = [&](const Segment& s, auto&& visit) {
-    const double y_min = std::min(s.p.y, s.q.y), y_max = std::max(s.p.y, s.q.y);
-    const std::size_t j0 = row(y_min - margin), j1 = row(y_max + margin);
-    for (std::size_t j = j0; j <= j1; ++j) {
-      const double band_lo = std::max(y_min, grid.origin.y + static_cast<double>(j) * grid.cell);
-      const double band_hi = std::min(y_max, grid.origin.y + static_cast<double>(j + 1) * grid.cell);
-      double x_lo = std::min(s.p.x, s.q.x), x_hi = std::max(s.p.x, s.q.x);
-      if (s.q.y != s.p.y && band_lo <= band_hi) {
-        const double xa = s.p.x + (s.q.x - s.p.x) * ((band_lo - s.p.y) / (s.q.y - s.p.y));
-        const double xb = s.p.x + (s.q.x - s.p.x) * ((band_hi - s.p.y) / (s.q.y - s.p.y));
-        x_lo = std::max(x_lo, std::min(xa, xb));
-        x_hi = std::min(x_hi, std::max(xa, xb));
-      }
-      const std::size_t i0 = column(x_lo - margin), i1 = column(x_hi + margin);
-      for (std::size_t i = i0; i <= i1; ++i) visit(j * nx + i);
-    }
-  };
-  std::vector<std::size_t> start(grid.cell_count() + 1, 0);
-  for (const Segment& s : segments) visit_cells(s, [&](std::size_t c) { ++start[c + 1]; });
-  for (std::size_t c = 0; c < grid.cell_count(); ++c) start[c + 1] += start[c];
-  std::vector<std::uint32_t> members(start.back());
-  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-  for (std::uint32_t id = 0; id < segments.size(); ++id)
-    visit_cells(segments[id], [&](std::size_t c) { members[fill[c]++] = id; });
+  const CellLists lists(grid.cell_count(), segments.size(), [&](std::size_t id, auto&& emit) {
+    grid.for_each_cell_on_segment({segments[id].p.x, segments[id].p.y, 0.0}, {segments[id].q.x, segments[id].q.y, 0.0},
+                                  emit);
+  });
 
   // Segment ids are ring-major, so the lowest id pair is the lowest (ring, segment) pair.
   constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::uint32_t best_a = kNone, best_b = kNone;
-  for (std::size_t c = 0; c < grid.cell_count(); ++c) {
-    for (std::size_t u = start[c]; u < start[c + 1]; ++u) {
-      for (std::size_t v = u + 1; v < start[c + 1]; ++v) {
-        const std::uint32_t a = std::min(members[u], members[v]), b = std::max(members[u], members[v]);
+  for (std::size_t c = 0; c < lists.cell_count(); ++c) {
+    const auto members = lists.items(c);
+    for (std::size_t u = 0; u < members.size(); ++u) {
+      for (std::size_t v = u + 1; v < members.size(); ++v) {
+        const std::uint32_t a = members[u], b = members[v];  // a < b: the lists are increasing
         if (std::tie(a, b) >= std::tie(best_a, best_b)) continue;
         if (in_contact(segments[a], segments[b])) best_a = a, best_b = b;
       }

@@ -42,43 +42,8 @@ void RemeshLocator::build(Grid& grid, const std::vector<Box3>& boxes, const Box3
   const double largest = std::max({size.x, size.y, size.z, 1e-300});
   double side = n ? extent_sum / static_cast<double>(n) : largest;
   side = std::max(side, largest * 1e-6);
-  const auto cells_for = [&](double s) {
-    double count = 1.0;
-    for (int i = 0; i < 3; ++i) count *= std::floor(size[i] / s) + 1.0;
-    return count;
-  };
-  while (cells_for(side) > 8.0 * static_cast<double>(n) + 64.0) side *= 1.25;
-  grid.origin = bounds.lo;
-  grid.side = side;
-  for (int i = 0; i < 3; ++i) grid.dims[i] = static_cast<long>(std::floor(size[i] / side)) + 1;
-  const auto cell_range = [&](const Box3& b, int i) {
-    const long lo = std::clamp(static_cast<long>(std::floor((b.lo[i] - grid.origin[i]) / side)), 0L, grid.dims[i] - 1);
-    const long hi = std::clamp(static_cast<long>(std::floor((b.hi[i] - grid.origin[i]) / side)), 0L, grid.dims[i] - 1);
-    return std::array<long, 2>{lo, hi};
-  };
-  const std::size_t cells = static_cast<std::size_t>(grid.dims[0] * grid.dims[1] * grid.dims[2]);
-  grid.cell_start.assign(cells + 1, 0);
-  // Two passes (count, fill) in item order: each cell lists its items in increasing id.
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<Index> fill;
-    if (pass == 1) {
-      for (std::size_t c = 0; c < cells; ++c) grid.cell_start[c + 1] += grid.cell_start[c];
-      grid.items.assign(grid.cell_start[cells], 0);
-      fill.assign(grid.cell_start.begin(), grid.cell_start.end() - 1);
-    }
-    for (Index k = 0; k < n; ++k) {
-      const auto rx = cell_range(boxes[k], 0), ry = cell_range(boxes[k], 1), rz = cell_range(boxes[k], 2);
-      for (long z = rz[0]; z <= rz[1]; ++z)
-        for (long y = ry[0]; y <= ry[1]; ++y)
-          for (long x = rx[0]; x <= rx[1]; ++x) {
-            const std::size_t c = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0] + x);
-            if (pass == 0)
-              ++grid.cell_start[c + 1];
-            else
-              grid.items[fill[c]++] = k;
-          }
-    }
-  }
+  grid.layout = fit_grid(bounds, side, 8 * n + 64);
+  grid.items = bucket_boxes(grid.layout, boxes);
   grid.stamp.assign(n, 0);
 }
 
@@ -88,34 +53,19 @@ void RemeshLocator::search(Grid& grid, const Vec3& q, double& best, Visit&& visi
     std::fill(grid.stamp.begin(), grid.stamp.end(), 0);
     grid.query = 1;
   }
-  std::array<long, 3> c{};
-  long reach = 0;  // rings beyond which no cell of the grid remains
-  for (int i = 0; i < 3; ++i) {
-    const double u = std::floor((q[i] - grid.origin[i]) / grid.side);
-    c[i] = static_cast<long>(std::clamp(u, -1e9, 1e9));
-    reach = std::max({reach, std::abs(c[i]), std::abs(grid.dims[i] - 1 - c[i])});
-  }
+  const GridLayout& layout = grid.layout;
+  const std::array<long, 3> c{layout.signed_coordinate(q.x, 0), layout.signed_coordinate(q.y, 1),
+                              layout.signed_coordinate(q.z, 2)};
+  const long reach = layout.ring_reach(c);
   for (long r = 0; r <= reach; ++r) {
-    for (long z = c[2] - r; z <= c[2] + r; ++z) {
-      if (z < 0 || z >= grid.dims[2]) continue;
-      for (long y = c[1] - r; y <= c[1] + r; ++y) {
-        if (y < 0 || y >= grid.dims[1]) continue;
-        const bool face_zy = std::abs(z - c[2]) == r || std::abs(y - c[1]) == r;
-        // Only the shell of the ring: all x on its faces, the two end cells elsewhere.
-        const long step = face_zy ? 1 : 2 * r;
-        for (long x = c[0] - r; x <= c[0] + r; x += std::max(step, 1L)) {
-          if (x < 0 || x >= grid.dims[0]) continue;
-          const std::size_t cell = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0] + x);
-          for (Index k = grid.cell_start[cell]; k < grid.cell_start[cell + 1]; ++k) {
-            const Index item = grid.items[k];
-            if (grid.stamp[item] == grid.query) continue;
-            grid.stamp[item] = grid.query;
-            visit(item);
-          }
-        }
+    layout.for_each_cell_in_ring(c, r, [&](std::size_t cell) {
+      for (Index item : grid.items.items(cell)) {
+        if (grid.stamp[item] == grid.query) continue;
+        grid.stamp[item] = grid.query;
+        visit(item);
       }
-    }
-    if (best <= static_cast<double>(r) * grid.side) return;
+    });
+    if (best <= static_cast<double>(r) * layout.cell) return;
   }
 }
 

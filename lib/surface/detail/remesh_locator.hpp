@@ -2,9 +2,9 @@
 // given smooth region (with the barycentric coordinates of the nearest point), or the nearest
 // input edge of a given feature chain (with its parameter).
 //
-// Two uniform grids (facets, feature edges) in compressed-row form: cell side = the mean largest
-// extent of the items' boxes, raised until the grid has at most 8 n + 64 cells. A query visits
-// the cells ring by ring (Chebyshev distance r from the query's cell) and stops once the best
+// Two uniform grids (facets, feature edges) as CellLists (geom/cell_lists.hpp): cell side = the
+// mean largest extent of the items' boxes, raised until the grid has at most 8 n + 64 cells. A
+// query visits the cells ring by ring (GridLayout::for_each_cell_in_ring) and stops once the best
 // distance is <= r * side: nothing in a farther ring can be closer. Items met twice are skipped
 // by a stamp per item (the only mutable state, owned by the object; not thread-safe).
 // Cost: O(n) to build; a query near the surface visits O(1) cells expected.
@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "geom/cell_lists.hpp"
 #include "surface/detail/remesh_features.hpp"
 
 namespace tetfront::detail {
@@ -41,11 +42,8 @@ class RemeshLocator {
 
  private:
   struct Grid {
-    Vec3 origin;
-    double side = 1.0;
-    std::array<long, 3> dims{1, 1, 1};
-    std::vector<Index> cell_start;  // #cells + 1
-    std::vector<Index> items;
+    GridLayout layout;
+    CellLists items;
     std::vector<std::uint32_t> stamp;
     std::uint32_t query = 0;
   };

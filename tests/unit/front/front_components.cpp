@@ -46,7 +46,7 @@ TEST_CASE("NodeGrid: a box query reports every point in the box", "[front]") {
   for (Vec3& p : points) p = {u(rng), u(rng), u(rng)};
   Box3 box;
   for (const Vec3& p : points) box.add(p);
-  const NodeGrid grid(points, UniformGrid(box, 0.3, 100000));
+  const NodeGrid grid(points, fit_grid(box, 0.3, 100000));
   for (int q = 0; q < 50; ++q) {
     const Vec3 lo{u(rng), u(rng), u(rng)};
     const Vec3 hi = lo + Vec3{0.7, 0.4, 1.1};
