@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geom/predicates.hpp"
 
@@ -19,10 +20,6 @@ int perturbed_orient2d(const Vec3& u, const Vec3& v, const Vec3& q) {
   return 0;  // u and v project to the same point: a degenerate edge
 }
 
-std::size_t cell_count(double extent, double cell) {
-  return static_cast<std::size_t>(std::floor(extent / cell)) + 1;
-}
-
 }  // namespace
 
 ColumnInsideTest::ColumnInsideTest(const SurfaceMesh& surface) : surface_(surface) {
@@ -34,44 +31,21 @@ ColumnInsideTest::ColumnInsideTest(const SurfaceMesh& surface) : surface_(surfac
     edge_sum += std::hypot(c[1].x - c[0].x, c[1].y - c[0].y) + std::hypot(c[2].x - c[1].x, c[2].y - c[1].y);
   }
   if (box.empty()) return;
-  x0_ = box.lo.x;
-  y0_ = box.lo.y;
   // Cells about the size of a projected facet, so that a cell holds a few facets; at most
   // ~4 cells per facet overall (a steep surface has small projections).
   const double extent_x = box.hi.x - box.lo.x, extent_y = box.hi.y - box.lo.y;
   const double mean_edge = edge_sum / (2.0 * static_cast<double>(surface.size()));
   const double area_cell = std::sqrt(std::max(extent_x * extent_y, 1e-300) / (4.0 * static_cast<double>(surface.size())));
-  cell_ = std::max({mean_edge, area_cell, 1e-300});
-  nx_ = cell_count(extent_x, cell_);
-  ny_ = cell_count(extent_y, cell_);
-
-  auto cell_range = [&](Index t, std::size_t& i0, std::size_t& i1, std::size_t& j0, std::size_t& j1) {
-    const auto c = surface.corners(t);
-    const double xmin = std::min({c[0].x, c[1].x, c[2].x}), xmax = std::max({c[0].x, c[1].x, c[2].x});
-    const double ymin = std::min({c[0].y, c[1].y, c[2].y}), ymax = std::max({c[0].y, c[1].y, c[2].y});
-    // floor((v - x0) / cell) is monotone in v, so a column at v in [xmin, xmax] falls in
-    // one of the cells [i0, i1].
-    i0 = std::min(nx_ - 1, static_cast<std::size_t>(std::floor((xmin - x0_) / cell_)));
-    i1 = std::min(nx_ - 1, static_cast<std::size_t>(std::floor((xmax - x0_) / cell_)));
-    j0 = std::min(ny_ - 1, static_cast<std::size_t>(std::floor((ymin - y0_) / cell_)));
-    j1 = std::min(ny_ - 1, static_cast<std::size_t>(std::floor((ymax - y0_) / cell_)));
-  };
-  cell_start_.assign(nx_ * ny_ + 1, 0);
-  for (Index t = 0; t < surface.size(); ++t) {
-    std::size_t i0, i1, j0, j1;
-    cell_range(t, i0, i1, j0, j1);
-    for (std::size_t j = j0; j <= j1; ++j)
-      for (std::size_t i = i0; i <= i1; ++i) ++cell_start_[j * nx_ + i + 1];
-  }
-  for (std::size_t c = 0; c < nx_ * ny_; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_facets_.resize(cell_start_.back());
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (Index t = 0; t < surface.size(); ++t) {
-    std::size_t i0, i1, j0, j1;
-    cell_range(t, i0, i1, j0, j1);
-    for (std::size_t j = j0; j <= j1; ++j)
-      for (std::size_t i = i0; i <= i1; ++i) cell_facets_[fill[j * nx_ + i]++] = t;
-  }
+  box.lo.z = box.hi.z = 0.0;
+  layout_ = fit_grid(box, std::max({mean_edge, area_cell, 1e-300}), std::numeric_limits<std::size_t>::max());
+  // The coordinate rule is monotone in v, so a column at v in [xmin, xmax] falls in one of the
+  // facet's cells.
+  cell_facets_ = CellLists(layout_.cell_count(), surface.size(), [&](std::size_t t, auto&& emit) {
+    const auto c = surface.corners(static_cast<Index>(t));
+    const Vec3 lo{std::min({c[0].x, c[1].x, c[2].x}), std::min({c[0].y, c[1].y, c[2].y}), 0.0};
+    const Vec3 hi{std::max({c[0].x, c[1].x, c[2].x}), std::max({c[0].y, c[1].y, c[2].y}), 0.0};
+    layout_.for_each_cell(lo, hi, emit);
+  });
 }
 
 bool ColumnInsideTest::column_crosses(Index facet, double x, double y) const {
@@ -85,12 +59,11 @@ bool ColumnInsideTest::column_crosses(Index facet, double x, double y) const {
 
 std::vector<Index> ColumnInsideTest::crossing_facets(double x, double y) const {
   std::vector<Index> result;
-  if (nx_ == 0) return result;
-  const double u = std::floor((x - x0_) / cell_), v = std::floor((y - y0_) / cell_);
-  if (!(u >= 0.0 && v >= 0.0 && u < static_cast<double>(nx_) && v < static_cast<double>(ny_))) return result;
-  const std::size_t c = static_cast<std::size_t>(v) * nx_ + static_cast<std::size_t>(u);
-  for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
-    if (column_crosses(cell_facets_[k], x, y)) result.push_back(cell_facets_[k]);
+  if (cell_facets_.entry_count() == 0) return result;
+  const long i = layout_.signed_coordinate(x, 0), j = layout_.signed_coordinate(y, 1);
+  if (i < 0 || j < 0 || i >= static_cast<long>(layout_.dims[0]) || j >= static_cast<long>(layout_.dims[1])) return result;
+  for (const Index t : cell_facets_.items(layout_.linear(static_cast<std::size_t>(i), static_cast<std::size_t>(j), 0)))
+    if (column_crosses(t, x, y)) result.push_back(t);
   return result;  // cells list facets in increasing id order
 }
 

@@ -4,7 +4,8 @@
 //
 // Algorithm, for the column through (x, y) and the sorted heights z_0 < z_1 < ...:
 //   1. the facets whose xy-projection contains (x, y) are found through a 2D uniform grid over
-//      the facets' xy bounding boxes, and confirmed with the exact orient2d_projected (drop z).
+//      the facets' xy bounding boxes (GridLayout with one layer and CellLists,
+//      geom/cell_lists.hpp), and confirmed with the exact orient2d_projected (drop z).
 //      Ties are broken by simulation of simplicity: the column is treated as standing at
 //      (x + e, y + e^2) for an infinitesimal e > 0, so a column through an edge or a vertex
 //      is counted in exactly one of the facets around it, and vertical facets (zero projected
@@ -30,7 +31,7 @@
 #include <span>
 #include <vector>
 
-#include "geom/vec3.hpp"
+#include "geom/cell_lists.hpp"
 #include "mesh/surface_mesh.hpp"
 
 namespace tetfront {
@@ -55,10 +56,8 @@ class ColumnInsideTest {
   bool column_crosses(Index facet, double x, double y) const;
 
   const SurfaceMesh& surface_;
-  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
-  std::size_t nx_ = 0, ny_ = 0;
-  std::vector<std::uint32_t> cell_start_;  // CSR: facets of cell c in [start[c], start[c+1])
-  std::vector<Index> cell_facets_;
+  GridLayout layout_;     // over the facets' xy box, z = 0
+  CellLists cell_facets_;  // empty when the surface has no facets
 };
 
 }  // namespace tetfront
