@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
+#include "sizing/growth_cap.hpp"
 
 namespace tetfront {
 
@@ -36,12 +38,12 @@ struct PointRule {
   std::size_t search_budget = 64;   // else: the section 3.2 selection with this budget
 };
 
-// Fills every point of `lattice` by `rule` (clustering_growth applied), counting outcomes.
+// Fills every point of `lattice` by `rule` (then the growth cap), counting outcomes.
 // Bottom plane first; reports progress from `progress_from` to `progress_to`.
+// `cap`: the clustering_growth bound, or null when off.
 template <class Progress>
 void fill_lattice(SpacingLattice& lattice, const InversePowerInterpolator& interpolator, const PointRule& rule,
-                  std::span<const SpacingNode> growth_sources, double growth, SizingStats& stats,
-                  Progress&& progress) {
+                  GrowthCap* cap, SizingStats& stats, Progress&& progress) {
   const auto& counts = lattice.counts();
   for (std::size_t k = 0; k < counts[2]; ++k) {
     for (std::size_t j = 0; j < counts[1]; ++j)
@@ -58,8 +60,7 @@ void fill_lattice(SpacingLattice& lattice, const InversePowerInterpolator& inter
           if (outcome == SelectionOutcome::Fallback) ++stats.fallbacks;
           if (outcome == SelectionOutcome::EnclosingCoplanar) ++stats.coplanar;
         }
-        if (growth > 0.0)
-          for (const SpacingNode& c : growth_sources) value = std::min(value, c.spacing + growth * distance(p, c.position));
+        if (cap) value = cap->apply(p, value);
         lattice.set(i, j, k, value);
       }
     progress(static_cast<double>(k + 1) / static_cast<double>(counts[2]));
@@ -229,12 +230,15 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
       report.report_progress((from + fraction * static_cast<double>(points)) / total);
     };
   };
-  fill_lattice(field.lattice_, interpolator, global_rule, growth_sources, growth, stats,
-               progress_over(field.lattice_.size()));
+  std::optional<GrowthCap> cap;
+  if (growth > 0.0 && !growth_sources.empty()) cap.emplace(growth_sources, growth);
+  GrowthCap* const cap_or_null = cap ? &*cap : nullptr;
+  fill_lattice(field.lattice_, interpolator, global_rule, cap_or_null, stats, progress_over(field.lattice_.size()));
   for (std::size_t l = 0; l < field.clusters_.level_count(); ++l) {
     SpacingLattice& level = field.clusters_.level(l);
-    fill_lattice(level, interpolator, cluster_rule, growth_sources, growth, stats, progress_over(level.size()));
+    fill_lattice(level, interpolator, cluster_rule, cap_or_null, stats, progress_over(level.size()));
   }
+  stats.growth_terms = cap ? cap->terms() : 0;
   const auto& values = field.lattice_.values();
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   double minimum = *lo, maximum = *hi;
@@ -261,6 +265,7 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
   report.add("cluster lattice points", static_cast<double>(stats.cluster_lattice_points));
   report.add("interpolation fallbacks", static_cast<double>(stats.fallbacks));
   report.add("interpolation coplanar", static_cast<double>(stats.coplanar));
+  report.add("growth terms", static_cast<double>(stats.growth_terms));
   report.add("spacing min", field.minimum_);
   report.add("spacing max", field.maximum_);
   report.add("coarse pass seconds", stats.coarse_pass_seconds);

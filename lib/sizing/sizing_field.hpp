@@ -30,6 +30,8 @@
 //     point uses the n nearest directly (counted as fallbacks too): the selection could
 //     only move the value within that narrow range.
 //   - clustering lattices: the full selection with interpolation.search_budget (1024).
+//   - clustering_growth: min over the clustering nodes within reach of the point's value
+//     (growth_cap.hpp), O(nodes near the point) rather than O(clustering nodes).
 //   Measured (Release, tests/perf/sizing_bench.cpp, 2 shared cores): corpus sphere (6092
 //   nodes, spacings 0.035-0.056) 0.03 s automatic (10648 points), 0.07 s with the pipeline's
 //   2 x smallest spacing (27000 points); corpus basin (14547 nodes) 0.02 s either way; mean
@@ -105,6 +107,8 @@ struct SizingStats {
   std::size_t fallbacks = 0;          // lattice points interpolated from the n nearest
   std::size_t nearest_only = 0;       //   of which by the uniform-field shortcut
   std::size_t coplanar = 0;           // lattice points that needed the two-sided perturbation
+  std::size_t growth_terms = 0;       // (clustering node, lattice point) terms of the growth cap
+                                      //   evaluated (growth_cap.hpp: only nodes near a point)
   bool uniform_shortcut = false;      // the global lattice used the n nearest only
   double coarse_pass_seconds = 0.0;
 };
