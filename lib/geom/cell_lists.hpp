@@ -4,6 +4,10 @@
 // per cell, item ids), built by a counting sort in two passes over the items, so each cell
 // lists its items in increasing id whatever the build order. 4 bytes per cell + 4 per entry.
 //
+// LinkedCellLists: items 0, 1, 2, ... added one at a time, each to one cell (points as they are
+// made): a head per cell and a next per item, 4 bytes each, no other allocation. A cell is
+// visited newest first.
+//
 // ChunkedCellLists: entries inserted and erased one by one (a front's faces). Each cell is a
 // list of chunks of kChunk entries from one pool with a free list (all chunks full but the
 // cell's first); a chunk goes back to the pool when it empties. So the lists hold the live
@@ -59,6 +63,40 @@ inline CellLists bucket_boxes(const GridLayout& layout, const std::vector<Box3>&
                    [&](std::size_t i, auto&& emit) { layout.for_each_cell(boxes[i].lo, boxes[i].hi, emit); });
 }
 
+class LinkedCellLists {
+ public:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+
+  LinkedCellLists() = default;
+  explicit LinkedCellLists(std::size_t cell_count) : head_(cell_count, kNone) {}
+
+  std::size_t size() const { return next_.size(); }
+  // Adds item size() to cell c; returns its id.
+  std::uint32_t push(std::size_t cell) {
+    const auto id = static_cast<std::uint32_t>(next_.size());
+    next_.push_back(head_[cell]);
+    head_[cell] = id;
+    return id;
+  }
+  // Calls f(item) for every item of the cell.
+  template <class F>
+  void for_each(std::size_t cell, F&& f) const {
+    for (std::uint32_t i = head_[cell]; i != kNone; i = next_[i]) f(i);
+  }
+  // The first item of the cell (in the order of for_each) for which pred(item) holds, or kNone.
+  template <class Pred>
+  std::uint32_t find(std::size_t cell, Pred&& pred) const {
+    for (std::uint32_t i = head_[cell]; i != kNone; i = next_[i])
+      if (pred(i)) return i;
+    return kNone;
+  }
+  std::size_t memory_bytes() const { return (head_.capacity() + next_.capacity()) * sizeof(std::uint32_t); }
+
+ private:
+  std::vector<std::uint32_t> head_;  // last item added to each cell, kNone when empty
+  std::vector<std::uint32_t> next_;  // per item: the previous item of its cell
+};
+
 template <class Entry, std::uint32_t kChunk>
 class ChunkedCellLists {
  public:
@@ -105,17 +143,6 @@ class ChunkedCellLists {
       const Chunk& chunk = pool_[k];
       for (std::uint32_t i = 0; i < chunk.count; ++i) f(chunk.entries[i]);
     }
-  }
-
-  // The first entry of the cell (in the order of for_each) for which pred(entry) holds, or null.
-  template <class Pred>
-  const Entry* find(std::size_t cell, Pred&& pred) const {
-    for (std::uint32_t k = head_[cell]; k != kNone; k = pool_[k].next) {
-      const Chunk& chunk = pool_[k];
-      for (std::uint32_t i = 0; i < chunk.count; ++i)
-        if (pred(chunk.entries[i])) return &chunk.entries[i];
-    }
-    return nullptr;
   }
 
   std::size_t memory_bytes() const {

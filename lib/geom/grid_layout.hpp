@@ -5,8 +5,8 @@
 //   grid_layout.hpp  the cells: the layout rule, the cell of a point, the cells of a box, and
 //                    the cell walks (box, ball, Chebyshev ring, 2D segment);
 //   cell_lists.hpp   the buckets: CellLists (items known up front, compressed: a counting sort
-//                    into offsets and items) and ChunkedCellLists (insert and erase as a front
-//                    moves);
+//                    into offsets and items), LinkedCellLists (points added one at a time) and
+//                    ChunkedCellLists (insert and erase as a front moves);
 //   box_pairs.hpp    the broad phase: every pair of boxes that meet, once.
 // A 2D grid is a 3D one with a single layer of cells (z = 0 everywhere).
 //

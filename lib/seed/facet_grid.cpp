@@ -39,24 +39,17 @@ double squared_distance_to_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
   return squared_distance(p, a + v * ab + w * ac);
 }
 
-namespace {
-
-std::vector<Box3> facet_boxes(const SurfaceMesh& surface) {
-  std::vector<Box3> boxes(surface.size());
-  for (Index t = 0; t < surface.size(); ++t)
-    for (const Vec3& p : surface.corners(t)) boxes[t].add(p);
-  return boxes;
-}
-
-}  // namespace
-
 FacetGrid::FacetGrid(const SurfaceMesh& surface, double cell, std::size_t max_cells) : surface_(surface) {
-  const std::vector<Box3> boxes = facet_boxes(surface);
   Box3 box;
-  for (const Box3& b : boxes) box.add(b.lo), box.add(b.hi);
+  for (const TriangleIds& t : surface.triangles)
+    for (Index v : t) box.add(surface.points[v]);
   if (box.empty()) return;
   layout_ = fit_grid(box, cell, max_cells);
-  facets_ = bucket_boxes(layout_, boxes);
+  facets_ = CellLists(layout_.cell_count(), surface.size(), [&](std::size_t t, auto&& emit) {
+    Box3 b;  // not stored: the boxes of a large surface would be the seed stage's peak
+    for (const Vec3& p : surface.corners(static_cast<Index>(t))) b.add(p);
+    layout_.for_each_cell(b.lo, b.hi, emit);
+  });
 }
 
 bool FacetGrid::any_facet_within(const Vec3& p, double r) const {

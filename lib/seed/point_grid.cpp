@@ -8,10 +8,8 @@ PointGrid::PointGrid(const Box3& box, double cell, std::size_t max_cells)
     : layout_(fit_grid(box, cell, max_cells)), lists_(layout_.cell_count()) {}
 
 Index PointGrid::insert(const Vec3& p) {
-  const Index id = static_cast<Index>(points_.size());
   points_.push_back(p);
-  lists_.insert(layout_.cell_of(p), id);
-  return id;
+  return lists_.push(layout_.cell_of(p));
 }
 
 bool PointGrid::any_within(const Vec3& p, double r) const {
@@ -26,10 +24,10 @@ bool PointGrid::any_within(const Vec3& p, double r, Index& hint) const {
   for (std::size_t k = range.lo[2]; k <= range.hi[2]; ++k)
     for (std::size_t j = range.lo[1]; j <= range.hi[1]; ++j)
       for (std::size_t i = range.lo[0]; i <= range.hi[0]; ++i) {
-        const Index* found =
+        const Index found =
             lists_.find(layout_.linear(i, j, k), [&](Index q) { return squared_distance(points_[q], p) < r2; });
-        if (found) {
-          hint = *found;
+        if (found != LinkedCellLists::kNone) {
+          hint = found;
           return true;
         }
       }

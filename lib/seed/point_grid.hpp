@@ -1,5 +1,5 @@
-// PointGrid: points inserted one by one into a uniform grid over a fixed box (ChunkedCellLists,
-// geom/cell_lists.hpp), for the seeding's "is any point within r of p?" question and for
+// PointGrid: points inserted one by one into a uniform grid over a fixed box (LinkedCellLists,
+// geom/cell_lists.hpp: 4 bytes per cell and 28 per point), for the seeding's "is any point within r of p?" question and for
 // nearest-neighbour statistics.
 //
 // Cost: insert O(1); any_within(p, r) visits the (2 ceil(r / cell) + 1)^3 cells of the query
@@ -40,7 +40,7 @@ class PointGrid {
 
  private:
   GridLayout layout_;
-  ChunkedCellLists<Index, 7> lists_;
+  LinkedCellLists lists_;
   std::vector<Vec3> points_;
 };
 

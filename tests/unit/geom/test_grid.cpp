@@ -164,10 +164,31 @@ TEST_CASE("ChunkedCellLists: inserts and erases agree with a reference", "[geom]
         std::multiset<std::uint32_t> got;
         lists.for_each(k, [&](std::uint32_t e) { got.insert(e); });
         REQUIRE(got == reference[k]);
-        const std::uint32_t* first = lists.find(k, [](std::uint32_t) { return true; });
-        REQUIRE((first != nullptr) == !reference[k].empty());
       }
   }
+}
+
+TEST_CASE("LinkedCellLists: each item in the cell it was pushed to, newest first; find", "[geom][grid]") {
+  std::mt19937 rng(13);
+  constexpr std::size_t kCells = 11;
+  LinkedCellLists lists(kCells);
+  std::vector<std::vector<std::uint32_t>> reference(kCells);
+  std::uniform_int_distribution<std::size_t> cell(0, kCells - 1);
+  for (std::uint32_t i = 0; i < 500; ++i) {
+    const std::size_t c = cell(rng);
+    REQUIRE(lists.push(c) == i);
+    reference[c].insert(reference[c].begin(), i);
+  }
+  CHECK(lists.size() == 500);
+  for (std::size_t c = 0; c < kCells; ++c) {
+    std::vector<std::uint32_t> got;
+    lists.for_each(c, [&](std::uint32_t i) { got.push_back(i); });
+    CHECK(got == reference[c]);
+    const std::uint32_t odd = lists.find(c, [](std::uint32_t i) { return i % 2 == 1; });
+    const auto expected = std::find_if(reference[c].begin(), reference[c].end(), [](std::uint32_t i) { return i % 2 == 1; });
+    CHECK(odd == (expected == reference[c].end() ? LinkedCellLists::kNone : *expected));
+  }
+  CHECK(LinkedCellLists(3).find(1, [](std::uint32_t) { return true; }) == LinkedCellLists::kNone);
 }
 
 TEST_CASE("GridLayout walks: ball, Chebyshev rings, 2D segments", "[geom][grid]") {
