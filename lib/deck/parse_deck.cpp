@@ -184,7 +184,8 @@ void apply_overrides(YAML::Node& document, const std::vector<DeckOverride>& over
       const YAML::Node patch_value = patch[keys[k]];
       const bool last = k + 1 == keys.size();
       std::size_t index = 0;
-      const bool numeric = !keys[k].empty() && keys[k].find_first_not_of("0123456789") == std::string::npos;
+      const bool numeric = !keys[k].empty() && keys[k].size() <= 9 &&
+                           keys[k].find_first_not_of("0123456789") == std::string::npos;
       if (numeric) index = std::stoul(keys[k]);
       if (at.IsSequence()) {
         if (!numeric || index >= at.size())

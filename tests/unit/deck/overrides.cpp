@@ -57,6 +57,8 @@ TEST_CASE("deck overrides (--set): errors name the override with the schema's ow
         std::string::npos);
   CHECK(std::string(error_with("domain.shapes.4.tag=x").what()).find("'shapes' is a list of 1 item(s)") !=
         std::string::npos);
+  CHECK(std::string(error_with("domain.shapes.99999999999999999999.tag=x").what()).find("is a list") !=
+        std::string::npos);
   CHECK(error_with("smooth.method=[a").where().file == "--set smooth.method=[a");
   // Errors elsewhere in the deck keep their file:line:column.
   const deck::Deck d = with({"smooth.iterations=2"});
