@@ -35,4 +35,6 @@ TetMesh read_tet_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
+std::string read_file_content(const std::filesystem::path& path) { return io_detail::read_whole_file(path); }
+
 }  // namespace tetfront

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -28,5 +29,9 @@
 namespace tetfront {
 
 TetMesh read_tet_mesh(const std::filesystem::path& path);
+
+// The whole content of a file, as every reader takes it in. Throws InputError naming the file
+// when it is missing, a folder, unreadable or empty.
+std::string read_file_content(const std::filesystem::path& path);
 
 }  // namespace tetfront

@@ -1,8 +1,6 @@
 #include "pipeline/commands.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <optional>
 
 #include <fmt/format.h>
@@ -101,12 +99,7 @@ std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json
 CompareOutcome compare_mesh_files(const fs::path& mesh_file, const fs::path& golden_file,
                                   const CompareTolerances& tolerances, bool exact) {
   if (exact) {
-    const auto read_all = [](const fs::path& file) {
-      std::ifstream in(file, std::ios::binary);
-      if (!in) throw InputError(location_in(file.string()), "cannot open the file", "check the path");
-      return std::string(std::istreambuf_iterator<char>(in), {});
-    };
-    const std::string a = read_all(mesh_file), b = read_all(golden_file);
+    const std::string a = read_file_content(mesh_file), b = read_file_content(golden_file);
     const auto at = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
     if (at.first == a.end() && at.second == b.end())
       return {true, fmt::format("identical: {} bytes\n", a.size())};

@@ -69,6 +69,12 @@ std::string quality_json(const QualityStats& stats) {
 
 namespace {
 
+std::size_t histogram_peak(const QualityStats& s) {
+  return s.histogram.empty() ? 0 : *std::max_element(s.histogram.begin(), s.histogram.end());
+}
+
+}  // namespace
+
 std::string xml_escaped(const std::string& text) {
   std::string escaped;
   for (char ch : text) {
@@ -79,12 +85,6 @@ std::string xml_escaped(const std::string& text) {
   }
   return escaped;
 }
-
-std::size_t histogram_peak(const QualityStats& s) {
-  return s.histogram.empty() ? 0 : *std::max_element(s.histogram.begin(), s.histogram.end());
-}
-
-}  // namespace
 
 std::string quality_svg(const QualityStats& s, const std::string& title, const QualityStats* before,
                         const std::string& before_title) {

@@ -19,6 +19,9 @@ void write_quality_json(JsonWriter& json, const QualityStats& stats);
 // A standalone JSON document of the statistics.
 std::string quality_json(const QualityStats& stats);
 
+// `text` with <, > and & as XML entities, for SVG text.
+std::string xml_escaped(const std::string& text);
+
 // A standalone SVG document: the histogram of rho, with the mean and the sliver count in the title.
 // With `before` (e.g. the front's raw mesh, from --dump-stages), its histogram is drawn as grey
 // outlines behind, on the same scale, and a legend gives both meshes' mean rho, minimum

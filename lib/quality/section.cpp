@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "geom/tet_measures.hpp"
+#include "quality/quality_report.hpp"
 
 namespace tetfront {
 namespace {
@@ -64,12 +65,6 @@ const char* palette(std::size_t k) {
   return colours[k % 10];
 }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char ch : text) out += ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : ch == '&' ? "&amp;" : std::string(1, ch);
-  return out;
-}
-
 // 1, 2 or 5 x 10^k, about a fifth of `extent`.
 double scale_bar_length(double extent) {
   const double target = extent / 5.0;
@@ -92,7 +87,7 @@ std::string svg_start(double width, double height, double margin, const std::str
 // A legend entry: a colour swatch and its label at (x, y); returns the x of the next one.
 double svg_swatch(std::string& svg, double x, double y, const char* colour, const std::string& label) {
   svg += fmt::format(R"(<rect x="{:.1f}" y="{:.1f}" width="12" height="12" fill="{}"/><text x="{:.1f}" y="{:.1f}" font-family="sans-serif" font-size="11">{}</text>)",
-                     x, y, colour, x + 16, y + 10, escaped(label));
+                     x, y, colour, x + 16, y + 10, xml_escaped(label));
   svg += "\n";
   return x + 24 + 6.5 * static_cast<double>(label.size());
 }
@@ -193,7 +188,7 @@ std::string section_svg(const TetMesh& mesh, const Section& section, SectionColo
   const auto X = [&](double u) { return kMargin + (u - lo_u) * px; };
   const auto Y = [&](double v) { return kHeader + (hi_v - v * stretch) * px; };
   svg += svg_start(width, height, kMargin,
-                   fmt::format("{}: cut at {} = {:.10g}, {} tets{}", escaped(title), names[section.plane.axis],
+                   fmt::format("{}: cut at {} = {:.10g}, {} tets{}", xml_escaped(title), names[section.plane.axis],
                                section.plane.value, section.polygons.size(),
                                stretch != 1.0 ? fmt::format(", {} x {:g}", names[uv[1]], stretch) : ""));
 
@@ -288,7 +283,7 @@ std::string plan_svg(const TetMesh& mesh, const std::string& title, long hide_to
   std::size_t k = 0;
   for (auto& [tag, index] : tag_index) index = k++;
   std::string svg =
-      svg_start(width, height, kMargin, fmt::format("{}: plan view, {} boundary faces", escaped(title), faces.size()));
+      svg_start(width, height, kMargin, fmt::format("{}: plan view, {} boundary faces", xml_escaped(title), faces.size()));
   for (Index f : faces) {
     const TriangleIds& t = mesh.boundary[f];
     svg += fmt::format(R"(<polygon points="{:.2f},{:.2f} {:.2f},{:.2f} {:.2f},{:.2f}" fill="{}" stroke="#303030" stroke-width="0.3"/>)",
