@@ -4,6 +4,7 @@ tetfront_add_library(deck
     describe_deck.cpp
     parse_deck.cpp
     parse_domain.cpp
+    parse_refine.cpp
     parse_sizing.cpp
     parse_stages.cpp
     schema.cpp

@@ -38,6 +38,8 @@ std::vector<std::string> deck_warnings(const Deck& deck) {
         "their facets' sizes (with clustering, refine, min and max); set domain.remesh: true to mesh the surface and "
         "the volume at sizing.default",
         *deck.sizing.default_spacing));
+  if (deck.refine && deck.refine->empty())
+    warnings.push_back("refine names nothing to divide (no regions, boundaries, oversize or elements): no tet is divided");
   return warnings;
 }
 

@@ -234,6 +234,55 @@ struct SmoothOptions {
 };
 
 // ---------------------------------------------------------------------------------------------
+// refine: local division of the mesh after the front (lib/refine): each flagged tet split 1:8,
+// the neighbours closed 1:2, 1:4 or by a centroid node, level after level. What flags a tet:
+
+// A tet whose centroid lies in the shape, divided `levels` times.
+struct RefineShapeRegion {
+  std::variant<RefineBox, SphereShape, CylinderShape> region;
+  int levels = 1;  // [1, 8]
+  DeckMark where;
+};
+
+// The tets (of the mesh being divided) with a vertex on a face of boundary tag `tag`, divided `levels`
+// times (their children are divided with them, so the band is as thick as the first layer).
+struct RefineBoundary {
+  std::string tag;
+  int levels = 1;  // [1, 8]
+  DeckMark where;
+};
+
+// A tet whose mean edge is longer than `factor` times the sizing field's spacing at its
+// centroid, divided until it is not (at most `levels` times).
+struct RefineOversize {
+  double factor = 1.5;  // [1, 100]
+  int levels = 1;       // [1, 8]
+  DeckMark where;
+};
+
+// Tets of an existing mesh chosen by a file (tetfront refine only: the ids and values refer to
+// the tets of the mesh being refined, in the file's order). Without `above`: the file lists tet
+// numbers (1 = the first tetrahedron of the mesh file); with it: one value per tet, in order,
+// and the tets whose value exceeds `above` are flagged (a model's error indicator).
+struct RefineElements {
+  std::filesystem::path file;  // absolute (resolved against the deck's folder)
+  std::optional<double> above;
+  int levels = 1;              // [1, 8]
+  DeckMark where;
+};
+
+struct RefineSection {
+  std::vector<RefineShapeRegion> regions;
+  std::vector<RefineBoundary> boundaries;
+  std::optional<RefineOversize> oversize;
+  std::optional<RefineElements> elements;
+  int max_levels = 6;  // [1, 8]: no tet is divided more often, whatever flags it
+  DeckMark where;
+
+  bool empty() const { return regions.empty() && boundaries.empty() && !oversize && !elements; }
+};
+
+// ---------------------------------------------------------------------------------------------
 // regress: the run's mesh compared with a golden one after it is written (quality/compare.hpp)
 
 struct RegressOptions {
@@ -290,6 +339,7 @@ struct Deck {
   FrontSection front;
   RepairOptions repair;
   SmoothOptions smooth;
+  std::optional<RefineSection> refine;  // the `refine` block; nullopt: no division
   std::optional<RegressOptions> regress;
   std::vector<OutputSpec> output;  // default: <name>.msh (msh22) and <name>.vtu
   std::optional<std::filesystem::path> report;  // default <name>.quality.json; `false` = none

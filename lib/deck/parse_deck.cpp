@@ -272,6 +272,7 @@ void parse_checked_document(const Reader& reader, const YAML::Node& document, De
   deck.front = parse_optional_section<FrontSection>(reader, root, "front", detail::parse_front);
   deck.repair = parse_optional_section<RepairOptions>(reader, root, "repair", detail::parse_repair);
   deck.smooth = parse_optional_section<SmoothOptions>(reader, root, "smooth", detail::parse_smooth);
+  if (const auto entry = root.find("refine")) deck.refine = detail::parse_refine(reader, reader.section(*entry));
   if (const auto entry = root.find("regress")) deck.regress = detail::parse_regress(reader, reader.section(*entry));
   deck.output = detail::parse_output(reader, root.find("output"), deck.name);
   if (deck.regress && !deck.regress->mesh.empty()) {

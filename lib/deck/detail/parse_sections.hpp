@@ -22,6 +22,7 @@ FrontSection parse_front(const Reader& reader, const Section& front);
 RepairOptions parse_repair(const Reader& reader, const Section& repair);
 SmoothOptions parse_smooth(const Reader& reader, const Section& smooth);
 RegressOptions parse_regress(const Reader& reader, const Section& regress);
+RefineSection parse_refine(const Reader& reader, const Section& refine);
 // Shapes whose coordinates a double cannot hold with the spacing, or that the spacing cannot
 // resolve (sizing.default or the shape's own spacing larger than half its smallest size):
 // fails at the shape, naming it, the spacing and the numbers.

@@ -87,6 +87,13 @@ std::map<std::string, std::function<std::string(const Deck&, const Deck&)>> defa
       {"smooth.iterations", [](const Deck& d, const Deck&) { return text(d.smooth.iterations); }},
       {"smooth.tolerance", [](const Deck& d, const Deck&) { return text(d.smooth.tolerance); }},
       {"smooth.flip_below_quality", [](const Deck& d, const Deck&) { return text(d.smooth.flip_below_quality); }},
+      // refine is optional: its defaults are its structs' own.
+      {"refine.regions[].levels", [](const Deck&, const Deck&) { return text(deck::RefineShapeRegion{}.levels); }},
+      {"refine.boundaries[].levels", [](const Deck&, const Deck&) { return text(deck::RefineBoundary{}.levels); }},
+      {"refine.oversize.factor", [](const Deck&, const Deck&) { return text(deck::RefineOversize{}.factor); }},
+      {"refine.oversize.levels", [](const Deck&, const Deck&) { return text(deck::RefineOversize{}.levels); }},
+      {"refine.elements.levels", [](const Deck&, const Deck&) { return text(deck::RefineElements{}.levels); }},
+      {"refine.max_levels", [](const Deck&, const Deck&) { return text(deck::RefineSection{}.max_levels); }},
       // regress is optional: its defaults are RegressOptions' own.
       {"regress.exact", [](const Deck&, const Deck&) { return text(deck::RegressOptions{}.exact); }},
       {"regress.count_rel", [](const Deck&, const Deck&) { return text(deck::RegressOptions{}.count_rel); }},
@@ -178,10 +185,11 @@ TEST_CASE("parse_deck: every bounded number is checked against the schema's rang
     const bool numeric = key.type == deck::KeyType::Number || key.type == deck::KeyType::Integer ||
                          key.type == deck::KeyType::SpacingOrWord;
     const std::string path(key.path);
-    // List items, the coastal keys and regress (it needs a golden file) need their own decks; the
-    // version has its own message.
+    // List items, the coastal keys, regress and refine.elements (they need a file) need their own
+    // decks; the version has its own message.
     if (!numeric || key.range.is_unbounded() || path.find("[]") != std::string::npos ||
-        path.rfind("domain.coastal", 0) == 0 || path.rfind("regress", 0) == 0 || path == "tetfront")
+        path.rfind("domain.coastal", 0) == 0 || path.rfind("regress", 0) == 0 ||
+        path.rfind("refine.elements", 0) == 0 || path == "tetfront")
       continue;
     const bool integer = key.type == deck::KeyType::Integer;
     auto value_text = [&](double v) { return integer ? fmt::format("{}", static_cast<long long>(v)) : fmt::format("{}", v); };

@@ -1,0 +1,76 @@
+// The `refine` section: what flags a tet for division after the front, and how often.
+#include <fmt/format.h>
+
+#include "deck/detail/parse_sections.hpp"
+
+namespace tetfront::deck::detail {
+namespace {
+
+RefineShapeRegion parse_refine_shape(const Reader& reader, const Section& item) {
+  RefineShapeRegion region;
+  region.where = item.deck_mark();
+  const std::string kind = item.exactly_one_of({"box", "sphere", "cylinder"});
+  if (kind == "box") {
+    region.region = parse_box(reader, item.require("box"));
+  } else if (kind == "sphere") {
+    const Section body = reader.section(item.require("sphere"));
+    SphereShape sphere;
+    sphere.center = reader.point(body.require("center"));
+    sphere.radius = reader.number(body.require("radius"));
+    region.region = sphere;
+  } else {
+    const Section body = reader.section(item.require("cylinder"));
+    CylinderShape cylinder;
+    cylinder.base = reader.point(body.require("base"));
+    const Entry axis_entry = body.require("axis");
+    cylinder.axis = reader.point(axis_entry);
+    if (cylinder.axis == DeckPoint{0.0, 0.0, 0.0})
+      reader.fail(axis_entry, fmt::format("{} must not be zero", axis_entry.display_path),
+                  "axis is the vector from the bottom cap's centre to the top cap's centre");
+    cylinder.radius = reader.number(body.require("radius"));
+    region.region = cylinder;
+  }
+  if (auto e = item.find("levels")) region.levels = reader.integer(*e);
+  return region;
+}
+
+RefineBoundary parse_refine_boundary(const Reader& reader, const Section& item) {
+  RefineBoundary boundary;
+  boundary.where = item.deck_mark();
+  boundary.tag = reader.tag(item.require("tag"));
+  if (auto e = item.find("levels")) boundary.levels = reader.integer(*e);
+  return boundary;
+}
+
+}  // namespace
+
+RefineSection parse_refine(const Reader& reader, const Section& refine) {
+  RefineSection options;
+  options.where = refine.deck_mark();
+  if (auto e = refine.find("regions"))
+    for (const Section& item : reader.list_of_maps(*e)) options.regions.push_back(parse_refine_shape(reader, item));
+  if (auto e = refine.find("boundaries"))
+    for (const Section& item : reader.list_of_maps(*e))
+      options.boundaries.push_back(parse_refine_boundary(reader, item));
+  if (auto e = refine.find("oversize")) {
+    const Section body = reader.section(*e);
+    RefineOversize oversize;
+    oversize.where = body.deck_mark();
+    if (auto f = body.find("factor")) oversize.factor = reader.number(*f);
+    if (auto f = body.find("levels")) oversize.levels = reader.integer(*f);
+    options.oversize = oversize;
+  }
+  if (auto e = refine.find("elements")) {
+    const Section body = reader.section(*e);
+    RefineElements elements;
+    elements.where = body.deck_mark();
+    elements.file = reader.existing_file(body.require("file"));
+    if (auto f = body.find("above")) elements.above = reader.number(*f);
+    if (auto f = body.find("levels")) elements.levels = reader.integer(*f);
+    options.elements = elements;
+  }
+  if (auto e = refine.find("max_levels")) options.max_levels = reader.integer(*e);
+  return options;
+}
+
+}  // namespace tetfront::deck::detail
