@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <filesystem>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -32,6 +34,7 @@ Examples:
   tetfront check out/sphere/sphere.msh --surface decks/data/sphere.stl
   tetfront quality out/sphere/sphere.vtu --json q.json --svg q.svg
   tetfront convert out/sphere/sphere.msh out/sphere/sphere.mesh
+  tetfront refine out/river/river.msh --box 0,0,-10,500,400,1 --levels 2 -o river-fine.msh
   tetfront compare out/sphere/sphere.msh golden/sphere.msh --tol-distance 1e-6
   tetfront section out/bay/bay.msh --plane y=450 --stretch 20 --svg bay-cut.svg
 
@@ -121,8 +124,10 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Mesh one or more decks");
   run->add_option("deck", decks, "Deck files (YAML)")->required();
   run->add_option("-o,--output,--output-dir", output_dir, "Output folder (created if missing); default: current folder");
-  run->add_option("--until", until, "Stop after this stage: surface, order, size, seed, front, repair, smooth, write")
-      ->check(CLI::IsMember({"surface", "order", "size", "seed", "front", "repair", "smooth", "write"}));
+  std::vector<std::string> stage_names;
+  for (Stage stage : kAllStages) stage_names.emplace_back(stage_name(stage));
+  run->add_option("--until", until, "Stop after this stage: " + fmt::format("{}", fmt::join(stage_names, ", ")))
+      ->check(CLI::IsMember(stage_names));
   run->add_flag("--dump-stages", run_options.dump_stages, "Write each stage's result into OUTDIR/stages/");
   run->add_flag("--check", run_options.check, "Run the full mesh validator after every mesh stage");
   BatchOptions batch_options;
@@ -221,6 +226,33 @@ int main(int argc, char** argv) {
   convert->add_option("out", out_file, "Output mesh file; the format follows the extension")->required();
   convert->add_option("--format", format, "msh22 (default for .msh), msh41, vtu, medit, tetgen");
 
+  RefineRequest refine_request;
+  std::vector<std::string> refine_boxes, refine_spheres, refine_settings;
+  std::string refine_deck, refine_elements, refine_report_file, refine_format;
+  double refine_above = 0.0, refine_scale = 0.0;
+  bool no_improve = false;
+  auto* refine_cmd = app.add_subcommand(
+      "refine", "Divide an existing mesh locally (1:8 splits with closure), then repair and smooth the divided zone");
+  refine_cmd->add_option("mesh", refine_request.mesh_file, "Mesh file to refine (tags kept)")->required()->check(CLI::ExistingFile);
+  refine_cmd->add_option("-o,--output", refine_request.output_file, "Mesh file to write; the format follows the extension")->required();
+  refine_cmd->add_option("--deck", refine_deck, "Deck whose refine block (and repair, smooth, sizing, vertical_scale) applies")
+      ->check(CLI::ExistingFile);
+  refine_cmd->add_option("--set", refine_settings, "KEY.PATH=VALUE: override a deck value (repeatable)");
+  refine_cmd->add_option("--box", refine_boxes, "Divide the tets whose centroid lies in xmin,ymin,zmin,xmax,ymax,zmax (repeatable)");
+  refine_cmd->add_option("--sphere", refine_spheres, "Divide the tets whose centroid lies in the sphere x,y,z,radius (repeatable)");
+  refine_cmd->add_option("--boundary", refine_request.boundaries, "Divide the tets touching this boundary tag (repeatable)");
+  refine_cmd->add_option("--elements", refine_elements, "File of tet numbers (1 = first tet), or with --above of one value per tet")
+      ->check(CLI::ExistingFile);
+  auto* above_option = refine_cmd->add_option("--above", refine_above, "With --elements: divide the tets whose value exceeds this");
+  refine_cmd->add_option("--levels", refine_request.levels, "Divisions for --box, --sphere, --boundary, --elements (default 1)")
+      ->check(CLI::Range(1, 8));
+  refine_cmd->add_flag("--no-improve", no_improve, "Write the divided mesh without repair and smoothing");
+  auto* scale_option = refine_cmd->add_option("--vertical-scale", refine_scale,
+                                              "z stretch for the division's repair and smoothing (default: the deck's domain.vertical_scale, or 1)")
+      ->check(CLI::PositiveNumber);
+  refine_cmd->add_option("--format", refine_format, "msh22 (default for .msh), msh41, vtu, medit, tetgen");
+  refine_cmd->add_option("--report", refine_report_file, "JSON report: figures per level, quality before and after");
+
   // The first word that is not an option must name a command: say which word is unknown (CLI11
   // alone says only that a subcommand is required). The global flags (-q, -v) take no value.
   for (int i = 1; i < argc; ++i) {
@@ -233,7 +265,7 @@ int main(int argc, char** argv) {
       known = false;
     }
     if (!known) {
-      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, check, quality, section, plan, compare, convert\n"
+      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, refine, check, quality, section, plan, compare, convert\n"
                            "Run with --help for more information.\n", printable(word).c_str());
       return static_cast<int>(ExitCode::BadInput);
     }
@@ -289,6 +321,45 @@ int main(int argc, char** argv) {
       const CompareOutcome outcome = compare_mesh_files(mesh_file, golden_file, tolerances, exact);
       std::fputs(outcome.text.c_str(), stdout);
       return outcome.same ? 0 : static_cast<int>(ExitCode::Different);
+    }
+    if (*refine_cmd) {
+      refine_request.deck_file = refine_deck;
+      for (const std::string& setting : refine_settings) refine_request.overrides.push_back(deck::parse_override(setting));
+      auto numbers = [](const std::string& option, const std::string& text, std::size_t count) {
+        std::vector<double> values;
+        std::size_t at = 0;
+        while (at <= text.size()) {
+          const std::size_t comma = std::min(text.find(',', at), text.size());
+          try {
+            std::size_t used = 0;
+            const std::string word = text.substr(at, comma - at);
+            values.push_back(std::stod(word, &used));
+            if (used != word.size() || !std::isfinite(values.back())) throw std::invalid_argument(word);
+          } catch (const std::exception&) {
+            throw InputError(location_in(option), fmt::format("expected {} comma-separated numbers, got '{}'", count, text));
+          }
+          at = comma + 1;
+        }
+        if (values.size() != count)
+          throw InputError(location_in(option), fmt::format("expected {} comma-separated numbers, got '{}'", count, text));
+        return values;
+      };
+      for (const std::string& box : refine_boxes) {
+        const auto v = numbers("--box", box, 6);
+        refine_request.boxes.push_back({v[0], v[1], v[2], v[3], v[4], v[5]});
+      }
+      for (const std::string& sphere : refine_spheres) {
+        const auto v = numbers("--sphere", sphere, 4);
+        refine_request.spheres.push_back({v[0], v[1], v[2], v[3]});
+      }
+      refine_request.elements_file = refine_elements;
+      if (*above_option) refine_request.above = refine_above;
+      if (*scale_option) refine_request.vertical_scale = refine_scale;
+      refine_request.improve = !no_improve;
+      refine_request.format = refine_format;
+      refine_request.report_file = refine_report_file;
+      std::fputs(refine_mesh_file(refine_request).c_str(), stdout);
+      return 0;
     }
     if (*convert) {
       std::fputs(convert_mesh_file(in_file, out_file, format).c_str(), stdout);

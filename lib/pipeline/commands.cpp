@@ -13,6 +13,7 @@
 #include "io/write_mesh.hpp"
 #include "pipeline/coastal_stage.hpp"
 #include "pipeline/outputs.hpp"
+#include "pipeline/stages.hpp"
 #include "quality/quality_report.hpp"
 #include "quality/section.hpp"
 #include "quality/validate.hpp"
@@ -21,10 +22,6 @@ namespace tetfront {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// quality and convert need tets: a file of points or triangles only is bad input for them
-// (check reads it and calls it invalid instead).
 TetMesh read_mesh_with_tets(const fs::path& mesh_file) {
   TetMesh mesh = read_tet_mesh(mesh_file);
   if (mesh.tets.empty())
@@ -34,7 +31,6 @@ TetMesh read_mesh_with_tets(const fs::path& mesh_file) {
                      "a tet mesh is needed");
   return mesh;
 }
-}  // namespace
 
 std::string validate_deck_file(const fs::path& deck_file, const fs::path& output_dir,
                                const std::vector<deck::DeckOverride>& overrides) {
@@ -45,6 +41,7 @@ std::string validate_deck_file(const fs::path& deck_file, const fs::path& output
   if (const auto* coastal = std::get_if<deck::CoastalOptions>(&deck.domain.source); coastal && coastal->crs && *coastal->crs != "utm")
     coastal::named_target_crs(stages::crs_request(deck));
   check_output_targets(deck, output_dir, true);
+  stages::check_refine_for_run(deck);
   std::string text = deck::describe_deck(deck);
   for (const std::string& warning : deck::deck_warnings(deck)) text += "\nwarning: " + warning;
   return text;

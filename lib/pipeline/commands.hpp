@@ -2,10 +2,13 @@
 // app only prints: library code never writes to stdout (style.md section 5).
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "deck/deck.hpp"
+#include "mesh/tet_mesh.hpp"
 #include "quality/compare.hpp"
 #include <string>
 
@@ -28,6 +31,34 @@ std::string validate_deck_file(const std::filesystem::path& deck_file, const std
 // writes in progress before the process ends; SIGXFSZ becomes a write error
 // (io/atomic_file.hpp).
 void remove_temporaries_on_signals_for_program();
+
+// Reads a tet mesh file (tags and names kept) for the commands that need tets (quality,
+// convert, refine): a file of points or triangles only is an InputError for them (check reads
+// it and calls it invalid instead).
+TetMesh read_mesh_with_tets(const std::filesystem::path& mesh_file);
+
+// `tetfront refine`: an existing mesh divided where the request says (refine/targets.hpp: the
+// deck's refine block plus the command line's regions), then repaired and smoothed in the
+// divided zone and one ring of tets around it (smooth/improve_within.hpp) unless `improve` is
+// false, checked, and written. The deck (optional) gives the refine block, the vertical scale
+// and the repair, smooth and sizing options; without one, their defaults.
+struct RefineRequest {
+  std::filesystem::path mesh_file, output_file;
+  std::string format;                      // output format; empty: from the output's extension
+  std::filesystem::path deck_file;         // optional
+  std::vector<deck::DeckOverride> overrides;
+  std::vector<std::array<double, 6>> boxes;    // xmin ymin zmin xmax ymax zmax
+  std::vector<std::array<double, 4>> spheres;  // x y z radius
+  std::vector<std::string> boundaries;     // boundary tag names
+  std::filesystem::path elements_file;     // tet numbers, or values with `above`
+  std::optional<double> above;
+  int levels = 1;                          // of the command line's regions, boundaries, elements
+  bool improve = true;
+  std::optional<double> vertical_scale;    // overrides the deck's domain.vertical_scale
+  std::filesystem::path report_file;       // JSON quality report of the result; empty: none
+};
+// Returns the text to print (what was divided, quality before and after, the file written).
+std::string refine_mesh_file(const RefineRequest& request);
 
 // Reads a tet mesh (and optionally the surface it must be bounded by) and validates it.
 CheckOutcome check_mesh_file(const std::filesystem::path& mesh_file, const std::filesystem::path& surface_file,

@@ -121,6 +121,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   spdlog::info("deck {} ({}), seed {}", deck.name, deck.deck_file.string(), deck.seed);
   spdlog::debug("{}", deck::describe_deck(deck));
   for (const std::string& warning : deck::deck_warnings(deck)) spdlog::warn("{}", warning);
+  stages::check_refine_for_run(deck);
   check_memory(deck, estimate_from_deck(deck), options.max_memory_bytes, "estimated from the shapes and the spacing");
   if (options.threads > 1) spdlog::info("--threads {}: the stages are serial in this version; running on one", options.threads);
 
@@ -178,15 +179,32 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Front, in_true_z(mesh)));
   if (stages.stop_after(Stage::Front)) return result;
 
+  // The surface every later mesh must be bounded by: the ordered one, or after refinement its
+  // subdivision (each new face inside a facet of the ordered surface, by construction).
+  SurfaceMesh bounding = ordered.mesh;
+  if (deck.refine) {
+    mesh = stages.run(Stage::Refine, [&](StageReport& r) {
+      refine::TargetInputs inputs;
+      inputs.vertical_scale = scale;
+      inputs.sizing = &sizing;
+      return stages::refine_stage(deck, mesh, std::move(inputs), r);
+    });
+    bounding = boundary_surface(mesh);
+    check_mesh(Stage::Refine, mesh, bounding, options.check);
+    log_quality(Stage::Refine, mesh);
+    if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Refine, in_true_z(mesh)));
+  }
+  if (stages.stop_after(Stage::Refine)) return result;
+
   mesh = stages.run(Stage::Repair, [&](StageReport& r) { return stages::repair_stage(deck.repair, std::move(mesh), r); });
-  check_mesh(Stage::Repair, mesh, ordered.mesh, options.check);
+  check_mesh(Stage::Repair, mesh, bounding, options.check);
   if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Repair, in_true_z(mesh)));
   if (stages.stop_after(Stage::Repair)) return result;
 
   mesh = stages.run(Stage::Smooth, [&](StageReport& r) {
     return stages::smooth_stage(deck.smooth, deck.repair, std::move(mesh), r);
   });
-  check_mesh(Stage::Smooth, mesh, ordered.mesh, options.check);
+  check_mesh(Stage::Smooth, mesh, bounding, options.check);
   // The sliver rule applies where the tets were shaped, the meshing space; positions are given
   // in true coordinates.
   result.slivers_left = repair::find_slivers(mesh, deck.repair.min_dihedral_deg);
@@ -196,7 +214,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
     spdlog::info("final quality in the stretched space (z x {}), where repair and smoothing shaped the tets:\n{}", scale,
                  format_quality_table(*result.quality_stretched));
     mesh = in_true_z(std::move(mesh));
-    check_mesh(Stage::Smooth, mesh, in_true_z(ordered.mesh), false);  // exact by construction; cheap
+    check_mesh(Stage::Smooth, mesh, in_true_z(bounding), false);  // exact by construction; cheap
   }
   result.quality = compute_quality(mesh);
   spdlog::info("final quality{}:\n{}", stretched ? ", in true coordinates" : "", format_quality_table(*result.quality));

@@ -8,14 +8,14 @@
 
 namespace tetfront {
 
-enum class Stage { Surface, Order, Size, Seed, Front, Repair, Smooth, Write };
+enum class Stage { Surface, Order, Size, Seed, Front, Refine, Repair, Smooth, Write };
 
-inline constexpr std::array<Stage, 8> kAllStages = {Stage::Surface, Stage::Order,  Stage::Size,   Stage::Seed,
-                                                    Stage::Front,   Stage::Repair, Stage::Smooth, Stage::Write};
+inline constexpr std::array<Stage, 9> kAllStages = {Stage::Surface, Stage::Order,  Stage::Size,   Stage::Seed,  Stage::Front,
+                                                    Stage::Refine,  Stage::Repair, Stage::Smooth, Stage::Write};
 
 constexpr std::string_view stage_name(Stage stage) {
-  constexpr std::array<std::string_view, 8> names = {"surface", "order",  "size",   "seed",
-                                                     "front",   "repair", "smooth", "write"};
+  constexpr std::array<std::string_view, 9> names = {"surface", "order",  "size",   "seed",  "front",
+                                                     "refine",  "repair", "smooth", "write"};
   return names[static_cast<int>(stage)];
 }
 

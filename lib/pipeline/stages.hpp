@@ -18,6 +18,7 @@
 #include "mesh/tet_mesh.hpp"
 #include "pipeline/meshing_space.hpp"
 #include "pipeline/stage_options.hpp"
+#include "refine/targets.hpp"
 #include "seed/seed_interior.hpp"
 #include "sizing/sizing_field.hpp"
 #include "surface/orient.hpp"
@@ -59,6 +60,16 @@ TetMesh front_stage(const FrontOptions& options, const SurfaceMesh& ordered, con
 }  // namespace tetfront::stages
 
 namespace tetfront::stages {
+
+// refine: the deck's refine block (which must be set) applied to `mesh` (in the meshing space;
+// `inputs` says its vertical scale and, for refine.oversize, the sizing field) by octree-type
+// division (refine/divide.hpp). It takes the deck, whose items its errors name. The boundary
+// faces are split with their tets, tags kept.
+TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::TargetInputs inputs, StageReport& report);
+
+// What `tetfront run` (and `validate`) refuse of the refine block before any meshing:
+// refine.elements, which names the tets of an existing mesh (InputError at the item).
+void check_refine_for_run(const deck::Deck& deck);
 
 // repair: slivers and bad tets removed by flips, vertex moves and insertion (repair/repair.hpp),
 // in the meshing space; the boundary is kept bit for bit.
