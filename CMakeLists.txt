@@ -24,7 +24,7 @@ find_package(CLI11 REQUIRED)
 
 # Libraries, bottom up: each one links only to those below it (style.md section 1).
 # The order is the dependency order: a module may use only those listed before it.
-set(TETFRONT_MODULES core geom mesh deck io quality plan surface coastal sizing seed front repair smooth pipeline)
+set(TETFRONT_MODULES core geom mesh deck io quality plan surface coastal sizing seed front refine repair smooth pipeline)
 foreach(module IN LISTS TETFRONT_MODULES)
   if(EXISTS ${PROJECT_SOURCE_DIR}/lib/${module}/CMakeLists.txt)
     add_subdirectory(lib/${module})

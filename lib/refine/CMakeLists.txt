@@ -1,0 +1,7 @@
+tetfront_add_library(refine
+  SOURCES divide.cpp detail/split_patterns.cpp
+  DEPS tetfront_core tetfront_geom tetfront_mesh)
+# Midpoints, centroids and the diagonal choice must give the same bits on every machine
+# (determinism, and the two sides of a face choosing the same triangulation): no fused
+# multiply-add.
+target_compile_options(tetfront_refine PRIVATE -ffp-contract=off)
