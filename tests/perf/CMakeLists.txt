@@ -21,3 +21,8 @@ add_executable(front_bench front_bench.cpp ../unit/seed/test_surfaces.cpp)
 target_include_directories(front_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/seed)
 target_link_libraries(front_bench PRIVATE tetfront_front tetfront_seed tetfront_sizing tetfront_warnings)
 target_compile_definitions(front_bench PRIVATE TETFRONT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
+# refine_bench: refine::divide on a ~1M-tet structured mesh (one level everywhere, two in a ball).
+add_executable(refine_bench refine_bench.cpp)
+target_include_directories(refine_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../unit/quality)
+target_link_libraries(refine_bench PRIVATE tetfront_refine tetfront_warnings)

@@ -367,3 +367,26 @@ TEST_CASE("divide: a child made flat by rounding names its input tet", "[refine]
     CHECK(std::string(error.what()).find("input tet 0") != std::string::npos);
   }
 }
+
+TEST_CASE("divide: neighbouring input tets with targets 0 to 3 at random, on a perturbed box", "[refine]") {
+  const TetMesh mesh = test::perturbed_box_mesh(3, 0.3, 5);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto target = [seed](const LeafView& leaf) {
+      std::uint64_t z = (leaf.origin + 1) * 0x9e3779b97f4a7c15ULL + seed;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z ^= z >> 27;
+      return static_cast<int>(z % 4);
+    };
+    DivideReport report;
+    const TetMesh out = refine::divide(mesh, target, DivideOptions{}, report);
+    INFO("seed " << seed);
+    test::require_division_of(out, mesh);
+    std::size_t upgraded = 0, centroidal = 0;
+    for (const auto& step : report.steps) {
+      upgraded += step.upgraded;
+      centroidal += step.centroidal;
+    }
+    CHECK(upgraded > 0);
+    CHECK(centroidal > 0);
+  }
+}
