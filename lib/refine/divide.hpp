@@ -48,6 +48,10 @@ struct DivideReport {
 // conserved, input points first with their ids unchanged, tets that no step touched
 // unchanged (same vertex ids, same order relative to one another), deterministic.
 // Throws MeshingError (core/error.hpp) naming the tet if a child would not be positive.
+// Closure leaves are never divided themselves: a family is re-divided from its parent (re-closed
+// with the parent's new marks, or split 1:8 when one of its leaves is flagged or a neighbour
+// splits an edge the closure made); the children of such a 1:8 split whose edges a finer
+// neighbour has already split are closed in the same step, so every step ends conforming.
 TetMesh divide(const TetMesh& mesh, const TargetDepth& target_depth, const DivideOptions& options,
                DivideReport& report);
 
