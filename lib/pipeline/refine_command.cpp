@@ -159,9 +159,9 @@ std::string refine_mesh_file(const RefineRequest& request) {
     write_file_atomically(request.report_file, json.str());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::string text = fmt::format("refined {} ({} tets) in {:.2f} s: {} levels, {} tets flagged, {} tets\n",
+  std::string text = fmt::format("refined {} ({} tets) in {:.2f} s: {} division steps, {} tets flagged, {} tets\n",
                                  request.mesh_file.string(), input.tets.size(), seconds,
-                                 refine_report.figure("levels"), refine_report.figure("flagged"), mesh.tets.size());
+                                 refine_report.figure("steps"), refine_report.figure("flagged"), mesh.tets.size());
   for (const std::string& note : refine_report.notes) text += note + "\n";
   text += improved;
   text += "quality before:\n" + format_quality_table(quality_before) + "\nquality after:\n" + format_quality_table(quality_after) + "\n";

@@ -39,7 +39,9 @@ TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::Target
   TetMesh divided = refine::divide(mesh, target, divide_options, result);
   for (std::size_t k = 0; k < result.steps.size(); ++k) {
     const refine::StepRecord& step = result.steps[k];
-    const std::string prefix = fmt::format("level{}_", k + 1);
+    // A step divides every tet below its target depth once; the steps past the deepest target
+    // upgrade the closure tets the last one left inside a region (divided from their parent).
+    const std::string prefix = fmt::format("step{}_", k + 1);
     report.add(prefix + "flagged", static_cast<double>(step.flagged));
     report.add(prefix + "split_1to8", static_cast<double>(step.regular));
     report.add(prefix + "closures_upgraded", static_cast<double>(step.upgraded));
@@ -48,7 +50,7 @@ TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::Target
     report.add(prefix + "closure_centroidal", static_cast<double>(step.centroidal));
     report.add(prefix + "tets", static_cast<double>(step.tets_after));
   }
-  report.add("levels", static_cast<double>(result.steps.size()));
+  report.add("steps", static_cast<double>(result.steps.size()));
   report.add("tets_before", static_cast<double>(result.tets_before));
   report.add("tets", static_cast<double>(result.tets_after));
   report.add("points_added", static_cast<double>(result.points_after - result.points_before));

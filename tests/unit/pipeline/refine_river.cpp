@@ -126,15 +126,15 @@ TEST_CASE("refine stage: a reach of the river divided twice, the rest of the fro
   options.until = Stage::Refine;
   const RunResult result = run_deck(river_deck(true), options);
   CHECK(result.last_stage == Stage::Refine);
-  const TetMesh front = read_tet_mesh(dir / "stages/front.vtu");
-  const TetMesh refined = read_tet_mesh(dir / "stages/refine.vtu");
+  const TetMesh front = read_tet_mesh(dir / "stages/05-front.vtu");
+  const TetMesh refined = read_tet_mesh(dir / "stages/06-refine.vtu");
   check_same_domain(refined, front);
 
   const StageReport& stage = result.stages.back();
   REQUIRE(stage.stage == "refine");
-  CHECK(stage.figure("levels") == 2);
-  CHECK(stage.figure("level1_split_1to8") > 0);
-  CHECK(stage.figure("level2_split_1to8") > stage.figure("level1_split_1to8"));
+  CHECK(stage.figure("steps") >= 2);
+  CHECK(stage.figure("step1_split_1to8") > 0);
+  CHECK(stage.figure("step2_split_1to8") > stage.figure("step1_split_1to8"));
 
   // Inside (a margin in from the reach's ends, past the closure): edges a quarter as long.
   const double ratio = mean_edge_in(refined, kReachLo + 100, kReachHi - 100) / mean_edge_in(front, kReachLo + 100, kReachHi - 100);
