@@ -159,12 +159,16 @@ std::string refine_mesh_file(const RefineRequest& request) {
     write_file_atomically(request.report_file, json.str());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::string text = fmt::format("refined {} ({} tets) in {:.2f} s: {} division steps, {} tets flagged, {} tets\n",
+  std::string text = fmt::format("refined {} ({} tets) in {:.2f} s: {} division step(s), {} tets flagged, {} tets\n",
                                  request.mesh_file.string(), input.tets.size(), seconds,
                                  refine_report.figure("steps"), refine_report.figure("flagged"), mesh.tets.size());
   for (const std::string& note : refine_report.notes) text += note + "\n";
   text += improved;
-  text += "quality before:\n" + format_quality_table(quality_before) + "\nquality after:\n" + format_quality_table(quality_after) + "\n";
+  auto summary = [](const QualityStats& q) {
+    return fmt::format("{} tets, mean radius ratio {:.4f}, min {:.4f}, dihedral {:.2f} to {:.2f} deg, {} slivers", q.tet_count,
+                       q.rho_mean, q.rho_min, q.dihedral_min_deg, q.dihedral_max_deg, q.sliver_count);
+  };
+  text += "quality before: " + summary(quality_before) + "\nquality after:  " + summary(quality_after) + "\n";
   text += fmt::format("wrote {} ({}: {} points, {} tets, {} boundary faces; fnv1a64 {})\n", request.output_file.string(),
                       format_extension(format), mesh.points.size(), mesh.tets.size(), mesh.boundary.size(),
                       written.front().fnv1a64_hex());

@@ -136,3 +136,10 @@ foreach(case IN ITEMS d1_empty_ascii_stl d1_empty_binary_stl d1_empty_obj d1_obj
                       d8_default_on_unremeshed_surface d8_duplicate_facets_two_tags d3_beyond_memory)
   cli_test(issue13_${case} ${CMAKE_CURRENT_SOURCE_DIR}/issue13.sh ${exe} ${case})
 endforeach()
+# Issue 14: tetfront refine of a written mesh (valid, deterministic, report, errors with exit 2
+# and no output), and tetfront run refusing refine.elements before any meshing.
+cli_test(refine_mesh_file ${CMAKE_CURRENT_SOURCE_DIR}/refine.sh ${exe} ${PROJECT_SOURCE_DIR}/tests/data/cli/small_sphere_mesh.msh
+         ${work}/refine)
+cli_test(run_refine_elements_refused ${expect} 2 "refine_elements.yaml:8:20: refine.elements names tets of an existing mesh.*tetfront refine MESH"
+         --no-file ${work}/refine_elements
+         -- ${exe} run ${decks}/refine_elements.yaml -o ${work}/refine_elements)
