@@ -143,3 +143,9 @@ cli_test(refine_mesh_file ${CMAKE_CURRENT_SOURCE_DIR}/refine.sh ${exe} ${PROJECT
 cli_test(run_refine_elements_refused ${expect} 2 "refine_elements.yaml:8:20: refine.elements names tets of an existing mesh.*tetfront refine MESH"
          --no-file ${work}/refine_elements
          -- ${exe} run ${decks}/refine_elements.yaml -o ${work}/refine_elements)
+# Issue 15: OpenFOAM (installed by the plain scripts/setup) takes the MSH 2.2 output: gmshToFoam
+# makes one patch per tag, named after it, and checkMesh passes, on a shape and on a coastal sea.
+cli_test(openfoam_sphere ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
+         ${decks}/small_sphere.yaml ${work}/openfoam_sphere wall)
+cli_test(openfoam_harbour ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
+         ${decks}/coastal_harbour.yaml ${work}/openfoam_harbour free_surface seabed open_sea land)
