@@ -67,6 +67,26 @@ bool triangle_contains_coplanar(const Vec3& p, const Vec3& a, const Vec3& b, con
          agrees(orient2d_projected(c, a, p, drop));
 }
 
+// The directions of the hull test: the 26 axis, edge and corner directions of a cube (exact
+// for boxes and slabs) and a Fibonacci sphere of kSphereDirections (a point more than ~0.5 %
+// of its distance from the centre outside a sphere's hull is caught).
+constexpr int kSphereDirections = 230;
+
+std::vector<Vec3> hull_directions() {
+  std::vector<Vec3> directions;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x != 0 || y != 0 || z != 0) directions.push_back(normalized(Vec3{double(x), double(y), double(z)}));
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < kSphereDirections; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / kSphereDirections;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    directions.push_back({r * std::cos(golden * i), r * std::sin(golden * i), z});
+  }
+  return directions;
+}
+
 }  // namespace
 
 NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std::size_t budget) {
@@ -205,6 +225,22 @@ InversePowerInterpolator::InversePowerInterpolator(std::vector<SpacingNode> node
     max_spacing_ = std::max(max_spacing_, node.spacing);
   }
   tree_ = PointKdTree(positions_);
+  directions_ = hull_directions();
+  support_.assign(directions_.size(), -HUGE_VAL);
+  double largest = 0.0;
+  for (const Vec3& x : positions_) {
+    largest = std::max(largest, std::fabs(x.x) + std::fabs(x.y) + std::fabs(x.z));
+    for (std::size_t d = 0; d < directions_.size(); ++d) support_[d] = std::max(support_[d], dot(directions_[d], x));
+  }
+  // Each dot product is within a few ulp of |u| (|x| + |y| + |z|): 1e-12 of that is far beyond.
+  hull_margin_ = 1e-12 * largest;
+}
+
+bool InversePowerInterpolator::provably_outside_hull(const Vec3& p) const {
+  const double margin = hull_margin_ + 1e-12 * (std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z));
+  for (std::size_t d = 0; d < directions_.size(); ++d)
+    if (dot(directions_[d], p) > support_[d] + margin) return true;
+  return false;
 }
 
 double InversePowerInterpolator::weighted_mean(const Vec3& p, std::span<const Index> ids) const {
@@ -236,6 +272,12 @@ double InversePowerInterpolator::coincident_value(const Vec3& p, Index nearest) 
 }
 
 double InversePowerInterpolator::evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome) const {
+  // No tetrahedron of nodes encloses a point outside their hull: the selection would end in
+  // the fallback (after its most expensive searches), so go there directly.
+  if (provably_outside_hull(p)) {
+    if (outcome) *outcome = SelectionOutcome::Fallback;
+    return evaluate_nearest(p);
+  }
   const NodeSelection s = select_enclosing_nodes(p, tree_, search_budget);
   if (outcome) *outcome = s.outcome;
   if (s.outcome == SelectionOutcome::Coincident) return coincident_value(p, s.ids[0]);

@@ -39,6 +39,11 @@
 // Cost per query: five constrained kd-tree searches, O(log N) each for well-spread nodes,
 // more when many nodes lie just outside a rule's region or nearly equidistant from p; each
 // search is capped at search_budget nodes examined (then: Fallback, never a wrong node).
+// A point outside the nodes' convex hull can have no enclosing tetrahedron, and its searches
+// are the most expensive (each one runs to the budget): evaluate() first tests p against the
+// nodes' extent along a fixed set of directions (kHullDirections, O(1) per point; a
+// separating plane found this way proves p outside the hull, with a rounding margin) and
+// then goes straight to the fallback, the value and outcome the selection would have given.
 #pragma once
 
 #include <array>
@@ -109,6 +114,9 @@ class InversePowerInterpolator {
   const Box3& bounds() const { return bounds_; }
 
  private:
+  // True when a plane normal to one of the fixed directions separates p from every node
+  // (so p is outside the nodes' convex hull); false says nothing.
+  bool provably_outside_hull(const Vec3& p) const;
   double weighted_mean(const Vec3& p, std::span<const Index> ids) const;
   double coincident_value(const Vec3& p, Index nearest) const;
 
@@ -117,6 +125,9 @@ class InversePowerInterpolator {
   std::vector<double> spacing_;
   PointKdTree tree_;
   Box3 bounds_;
+  std::vector<Vec3> directions_;  // unit directions u, and the nodes' extent max_i u . x_i
+  std::vector<double> support_;
+  double hull_margin_ = 0.0;      // rounding margin of the separation test
   double min_spacing_ = 0.0, max_spacing_ = 0.0;
 };
 

@@ -227,3 +227,35 @@ TEST_CASE("InversePowerInterpolator: invalid input is rejected", "[sizing]") {
   bad.power = 0;
   CHECK_THROWS_AS(InversePowerInterpolator({{{0, 0, 0}, 1.0}}, bad), InternalError);
 }
+
+TEST_CASE("inverse power: the outside-hull shortcut gives what the selection gives", "[sizing]") {
+  // Nodes on a unit sphere and inside it; points inside, just outside and far outside. The
+  // shortcut must never change a value or an outcome: where the full selection (no shortcut)
+  // falls back, evaluate() returns the fallback; elsewhere the selection's value.
+  std::mt19937 rng(13);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> s(0.1, 0.5), r(0.0, 1.0);
+  std::vector<SpacingNode> nodes;
+  for (int i = 0; i < 600; ++i) {
+    const Vec3 d = normalized(Vec3{g(rng), g(rng), g(rng)});
+    nodes.push_back({i % 3 == 0 ? std::cbrt(r(rng)) * d : d, s(rng)});
+  }
+  const InversePowerInterpolator f(nodes, {});
+  std::size_t outside = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 d = normalized(Vec3{g(rng), g(rng), g(rng)});
+    const double radius = i % 2 == 0 ? 0.9 + 0.2 * r(rng) : 1.0 + 2.0 * r(rng);
+    const Vec3 p = radius * d;
+    SelectionOutcome outcome{};
+    const double value = f.evaluate(p, &outcome);
+    const NodeSelection full = f.select(p);  // the selection alone, never the shortcut
+    if (full.outcome == SelectionOutcome::Fallback) {
+      CHECK(outcome == SelectionOutcome::Fallback);
+      CHECK(value == f.evaluate_nearest(p));
+      if (radius > 1.02) ++outside;
+    } else {
+      CHECK(outcome == full.outcome);
+    }
+  }
+  CHECK(outside > 1000);  // the far points: outside the hull, all fall back
+}
