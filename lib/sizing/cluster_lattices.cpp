@@ -6,13 +6,14 @@
 namespace tetfront {
 
 ClusterLattices::ClusterLattices(std::span<const SpacingNode> clustering, const LatticeLayout& global,
-                                 std::size_t half_cells)
+                                 std::size_t half_cells, double growth, double largest)
     : origin_(global.origin),
       inverse_{1.0 / global.intervals.x, 1.0 / global.intervals.y, 1.0 / global.intervals.z} {
   for (int a = 0; a < 3; ++a) cells_[a] = std::max<std::size_t>(global.counts[a], 2) - 1;
   node_levels_.push_back(0);
   for (const SpacingNode& node : clustering) {
-    for (const LatticeLayout& layout : cluster_lattice_layouts(node, global, half_cells)) {
+    const double reach = clustering_reach(node.spacing, growth, largest);
+    for (const LatticeLayout& layout : cluster_lattice_layouts(node, global, half_cells, 16, reach)) {
       levels_.emplace_back(layout.origin, layout.counts, layout.intervals);
       Box3 box;
       box.add(layout.origin);

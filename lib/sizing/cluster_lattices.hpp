@@ -9,6 +9,7 @@
 // Ties between nodes (same interval): the node listed first in the deck. No allocation.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -25,8 +26,11 @@ class ClusterLattices {
  public:
   ClusterLattices() = default;
   // The levels of every node of `clustering` inside `global` (values 0: fill them through
-  // level()), each reaching `half_cells` intervals from its node.
-  ClusterLattices(std::span<const SpacingNode> clustering, const LatticeLayout& global, std::size_t half_cells);
+  // level()), each reaching `half_cells` intervals from its node, and with growth > 0 not more
+  // than one interval past the node's reach (clustering_reach(s, growth, largest): `largest`
+  // is the largest spacing the field can take).
+  ClusterLattices(std::span<const SpacingNode> clustering, const LatticeLayout& global, std::size_t half_cells,
+                  double growth = 0.0, double largest = HUGE_VAL);
 
   bool empty() const { return levels_.empty(); }
   std::size_t level_count() const { return levels_.size(); }

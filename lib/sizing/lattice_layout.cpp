@@ -55,20 +55,26 @@ LatticeLayout global_lattice_layout(const Box3& box, double requested_interval, 
 }
 
 std::vector<LatticeLayout> cluster_lattice_layouts(const SpacingNode& node, const LatticeLayout& global,
-                                                   std::size_t half_cells, std::size_t max_levels) {
+                                                   std::size_t half_cells, std::size_t max_levels, double reach) {
   std::vector<LatticeLayout> levels;
   const double coarse = std::max(global.intervals.x, std::max(global.intervals.y, global.intervals.z));
   const Vec3 lo = global.origin, hi = global.far_corner();
-  const double reach = static_cast<double>(half_cells);
+  const double most = static_cast<double>(half_cells);
   double interval = node.spacing;
-  for (std::size_t level = 0; level < max_levels && interval < coarse; ++level, interval *= 2.0) {
+  bool covered = false;  // the last level holds the whole reach: coarser ones would never answer
+  for (std::size_t level = 0; level < max_levels && interval < coarse && !covered; ++level, interval *= 2.0) {
     LatticeLayout layout;
+    covered = true;
     for (int a = 0; a < 3; ++a) {
       const double step = std::min(interval, global.intervals[a]);
       const double c = node.position[a];
-      // Whole intervals from c, at most half_cells each way, enough to cover [lo, hi] ∩ reach.
-      const double first = -std::min(reach, std::max(0.0, std::ceil((c - lo[a]) / step)));
-      const double last = std::min(reach, std::max(0.0, std::ceil((hi[a] - c) / step)));
+      // Whole intervals from c, at most half_cells each way and at least one past the reach,
+      // enough to cover [lo, hi] ∩ that.
+      const double to_reach = std::isfinite(reach) ? std::max(1.0, std::ceil(reach / step)) : HUGE_VAL;
+      if (to_reach > most) covered = false;
+      const double cells = std::min(most, to_reach);
+      const double first = -std::min(cells, std::max(0.0, std::ceil((c - lo[a]) / step)));
+      const double last = std::min(cells, std::max(0.0, std::ceil((hi[a] - c) / step)));
       layout.origin[a] = c + first * step;
       layout.counts[a] = static_cast<std::size_t>(last - first) + 1;
       layout.intervals[a] = step;
@@ -76,6 +82,11 @@ std::vector<LatticeLayout> cluster_lattice_layouts(const SpacingNode& node, cons
     levels.push_back(layout);
   }
   return levels;
+}
+
+double clustering_reach(double spacing, double growth, double largest) {
+  if (!(growth > 0.0)) return HUGE_VAL;
+  return std::max(0.0, largest - spacing) / growth * (1.0 + 1e-9);
 }
 
 }  // namespace tetfront

@@ -21,11 +21,19 @@
 // on each side (clipped to the global box, rounded outward to whole intervals), while
 // s 2^k < h. The levels are centred on c, so c itself is a lattice point of every level and
 // the levels' points nest (each level's points on its border are points of the next). The
-// finest level containing p answers; outside all levels the global lattice does. Cost: at
-// most (2 half_cells + 1)^3 points per level, log2(h / s) + 1 levels per node.
+// finest level containing p answers; outside all levels the global lattice does.
+// Reach. With clustering_growth g > 0 the node's cap s + g d exceeds the largest spacing S the
+// field can take (the largest node spacing, or the max clamp) beyond d = (S - s) / g: there the
+// node cannot lower the field below what the interpolation gives anyway, and its levels stop.
+// A level reaches min(half_cells, max(1, ceil(reach / interval))) intervals from c on each
+// side; once a level holds the whole reach, no coarser level is built (it could never be the
+// finest one containing a point). A node whose spacing is near S thus costs a few points,
+// not (2 half_cells + 1)^3 per level. Cost: at most min(2 half_cells + 1,
+// 2 ceil(reach / interval) + 1)^3 points per level, at most log2(h / s) + 1 levels per node.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -56,8 +64,15 @@ LatticeLayout global_lattice_layout(const Box3& box, double requested_interval, 
 
 // The nested lattices around clustering node `node` inside the global lattice `global`
 // (finest first; empty when the node's spacing is not below the global interval). At most
-// `max_levels` levels, each reaching `half_cells` (>= 1) intervals from the node.
+// `max_levels` levels, each reaching `half_cells` (>= 1) intervals from the node, and not more
+// than one interval past `reach` (m; HUGE_VAL: no limit; see "Reach" above).
 std::vector<LatticeLayout> cluster_lattice_layouts(const SpacingNode& node, const LatticeLayout& global,
-                                                   std::size_t half_cells, std::size_t max_levels = 16);
+                                                   std::size_t half_cells, std::size_t max_levels = 16,
+                                                   double reach = HUGE_VAL);
+
+// The distance from a clustering node of spacing `spacing` beyond which its growth cap
+// spacing + growth d exceeds `largest` (the largest spacing the field can take): (largest -
+// spacing) / growth, widened by 1e-9 relative; HUGE_VAL when growth is 0 (no cap: no limit).
+double clustering_reach(double spacing, double growth, double largest);
 
 }  // namespace tetfront

@@ -210,7 +210,12 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
                             std::max(layout.intervals.x, std::max(layout.intervals.y, layout.intervals.z)),
                             options.max_lattice_points));
   field.lattice_ = SpacingLattice(layout.origin, layout.counts, layout.intervals);
-  field.clusters_ = ClusterLattices(growth_sources, layout, static_cast<std::size_t>(options.cluster_half_cells));
+  // The largest spacing the field can take: beyond the distance where a node's growth cap
+  // exceeds it, the node's lattices would change nothing (lattice_layout.hpp, "Reach").
+  double largest = interpolator.max_spacing();
+  if (options.max_spacing > 0.0) largest = std::min(largest, options.max_spacing);
+  field.clusters_ = ClusterLattices(growth_sources, layout, static_cast<std::size_t>(options.cluster_half_cells),
+                                    growth, largest);
 
   // The coarse pass: the global lattice, then the clustering nodes' lattices.
   SizingStats& stats = field.stats_;

@@ -15,7 +15,10 @@
 //           box ("coarse pass"; interval per axis, lattice_layout.hpp), and at the points of
 //           nested lattices centred on each clustering node whose spacing is below the
 //           lattice interval (cluster_lattices.hpp), so that the field keeps the node's own
-//           spacing and its grading at the node's scale, whatever the global interval.
+//           spacing and its grading at the node's scale, whatever the global interval. With
+//           clustering_growth, a node's lattices end one interval past its reach, where its
+//           cap s + g d passes the largest spacing of the field (lattice_layout.hpp, "Reach"):
+//           beyond it the node lowers nothing, and the global lattice answers.
 //   query:  trilinear interpolation in the finest lattice containing p (points outside the
 //           global box are clamped onto it), then min with the spacing of every refinement
 //           region containing p (exact: regions are not sampled), then the global clamps.
@@ -29,7 +32,11 @@
 //     refinement regions, largest / smallest node spacing <= uniform_ratio) every global
 //     point uses the n nearest directly (counted as fallbacks too): the selection could
 //     only move the value within that narrow range.
-//   - clustering lattices: the full selection with interpolation.search_budget (1024).
+//   - clustering lattices: the full selection with interpolation.search_budget (1024);
+//     points provably outside the nodes' hull go straight to the fallback (inverse_power.hpp).
+//     About 15-30 us per point when a node sits deep in a domain whose other nodes are far
+//     (a third of the points exhaust the budget): 125 / 1000 clustering nodes in a unit
+//     sphere (issue 13 D4) 0.31 M / 2.2 M points, 8 s / 33 s on 2 shared cores.
 //   - clustering_growth: min over the clustering nodes within reach of the point's value
 //     (growth_cap.hpp), O(nodes near the point) rather than O(clustering nodes).
 //   Measured (Release, tests/perf/sizing_bench.cpp, 2 shared cores): corpus sphere (6092

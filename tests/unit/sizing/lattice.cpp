@@ -130,3 +130,30 @@ TEST_CASE("ClusterLattices::finest_containing: the finest level of the nearby no
   CHECK(far_one->interval() == 8.0);  // level 0 reaches 16 m, level 1 (8 m) reaches 32 m
   CHECK(lattices.finest_containing({95, 80, 80})->interval() == 4.0);
 }
+
+TEST_CASE("cluster_lattice_layouts: issue 13 D4, the levels end one interval past the node's reach", "[sizing]") {
+  const LatticeLayout global = global_lattice_layout(box_of({0, 0, 0}, {100, 100, 100}), 0.0, 10.0, 1 << 16);
+  const SpacingNode node{{50, 50, 50}, 1.0};
+  // Without a reach: 8 intervals each way on every level (1, 2, 4 m; the global 6.25 m).
+  const auto unlimited = cluster_lattice_layouts(node, global, 8);
+  REQUIRE(unlimited.size() == 3);
+  CHECK(unlimited[0].points() == 17 * 17 * 17);
+  // Growth 0.3 up to a largest spacing of 2.05: the cap passes it 3.5 m from the node.
+  const double reach = clustering_reach(node.spacing, 0.3, 2.05);
+  CHECK(reach == Approx(3.5));
+  const auto levels = cluster_lattice_layouts(node, global, 8, 16, reach);
+  // 1 m: 4 intervals each way, holding the whole reach: no coarser level.
+  REQUIRE(levels.size() == 1);
+  for (const LatticeLayout& level : levels)
+    for (int a = 0; a < 3; ++a) {
+      CHECK(node.position[a] - level.origin[a] <= reach + level.intervals[a]);
+      CHECK(level.far_corner()[a] - node.position[a] <= reach + level.intervals[a]);
+    }
+  CHECK(levels[0].points() == 9 * 9 * 9);
+  // A node whose spacing is the largest: one interval each way.
+  const auto flat = cluster_lattice_layouts({{50, 50, 50}, 2.2}, global, 8, 16, clustering_reach(2.2, 0.3, 2.2));
+  REQUIRE(flat.size() == 1);
+  CHECK(flat[0].points() == 27);
+  // Growth off: no limit.
+  CHECK(clustering_reach(1.0, 0.0, 2.2) == HUGE_VAL);
+}

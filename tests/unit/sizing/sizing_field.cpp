@@ -247,3 +247,78 @@ TEST_CASE("clustering_in_reach: issue 13 D4, a node whose influence cannot reach
     CHECK(clustering_in_reach(std::span(surface).first(100), clustering, options, none).size() == 3);
   }
 }
+
+TEST_CASE("SizingField: issue 13 D4, the clustering lattices grow linearly with small-influence nodes",
+          "[sizing]") {
+  // A 40 m cube of spacing-1 nodes and N clustering nodes of spacing 0.7, far apart, growth
+  // 0.3: each node's cap passes the largest spacing 1 m from it, so its lattices hold a few
+  // dozen points, not (2 x 8 + 1)^3 per level as lattices of a fixed half_cells would.
+  std::vector<SpacingNode> background;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j)
+      for (int k = 0; k <= 10; ++k) background.push_back({{4.0 * i, 4.0 * j, 4.0 * k}, 1.0});
+  SizingOptions options;
+  options.clustering_growth = 0.3;
+  options.coarse_interval = 2.0;
+  for (int n : {8, 27, 64}) {
+    const int side = static_cast<int>(std::lround(std::cbrt(n)));
+    std::vector<SpacingNode> clustering;
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j)
+        for (int k = 0; k < side; ++k) {
+          const double step = 40.0 / side;
+          clustering.push_back({{step * (i + 0.37), step * (j + 0.41), step * (k + 0.43)}, 0.7});
+        }
+    StageReport report;
+    const SizingField field = SizingField::from_nodes(background, {}, options, report, clustering);
+    const SizingStats& stats = field.stats();
+    CHECK(stats.cluster_lattices == clustering.size());  // one level each: it holds the reach
+    CHECK(stats.cluster_lattice_points <= 125 * clustering.size());
+    for (const SpacingNode& c : clustering) CHECK(field.spacing_at(c.position) == Approx(0.7));
+  }
+}
+
+TEST_CASE("SizingField: issue 13 D4, with growth the spacing matches the direct evaluation near the nodes",
+          "[sizing]") {
+  // The field without the lattices: min(inverse-power interpolation, s_c + g |p - c|), evaluated
+  // directly. The lattices keep it within the documented smoothing: at the nodes exactly, and
+  // in the mean within 10 % (sizing_field.hpp, "Limits") inside each node's reach, where its
+  // lattices now end.
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SpacingNode> nodes;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j)
+      for (int k = 0; k <= 8; ++k) nodes.push_back({{0.125 * i, 0.125 * j, 0.125 * k}, 0.1});
+  std::vector<SpacingNode> clustering;
+  for (int i = 0; i < 20; ++i) clustering.push_back({{0.1 + 0.8 * u(rng), 0.1 + 0.8 * u(rng), 0.1 + 0.8 * u(rng)}, 0.01 + 0.04 * u(rng)});
+  SizingOptions options;
+  options.clustering_growth = 0.25;
+  StageReport report;
+  const SizingField field = SizingField::from_nodes(nodes, {}, options, report, clustering);
+  std::vector<SpacingNode> all = nodes;
+  all.insert(all.end(), clustering.begin(), clustering.end());
+  const InversePowerInterpolator interpolation(all, {});
+  auto direct = [&](const Vec3& p) {
+    double v = interpolation.evaluate(p);
+    for (const SpacingNode& c : clustering) v = std::min(v, c.spacing + 0.25 * distance(p, c.position));
+    return v;
+  };
+  double error_sum = 0.0;
+  int samples = 0;
+  double node_error = 0.0;
+  for (const SpacingNode& c : clustering) {
+    node_error += std::fabs(field.spacing_at(c.position) / c.spacing - 1.0);
+    const double reach = clustering_reach(c.spacing, 0.25, interpolation.max_spacing());
+    for (int i = 0; i < 50; ++i) {
+      const Vec3 d{u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5};
+      const Vec3 p = c.position + (reach * u(rng)) * normalized(d);
+      error_sum += std::fabs(field.spacing_at(p) / direct(p) - 1.0);
+      ++samples;
+    }
+  }
+  CHECK(error_sum / samples < 0.1);  // measured: 1.1 %
+  // At a node's own position a finer level of a nearby node may answer (its interpolation
+  // between its own points): measured 7 % in the mean.
+  CHECK(node_error / static_cast<double>(clustering.size()) < 0.15);
+}
