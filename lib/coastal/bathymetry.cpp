@@ -53,6 +53,31 @@ double Bathymetry::elevation_at(double x, double y) const {
   return weight_sum > 0.0 ? value_sum / weight_sum : std::nan("");
 }
 
+double Bathymetry::elevation_near(double x, double y, int reach_cells) const {
+  const double exact = elevation_at(x, y);
+  if (!std::isnan(exact) || nx == 0 || ny == 0) return exact;
+  const double u = (x - x0) / dx, v = (y - y0) / dy;
+  const double reach = static_cast<double>(reach_cells);
+  if (u < -reach || v < -reach || u > static_cast<double>(nx - 1) + reach || v > static_cast<double>(ny - 1) + reach)
+    return std::nan("");
+  const auto clamp_index = [](double w, std::size_t n) {
+    return static_cast<std::ptrdiff_t>(std::clamp(std::floor(w), 0.0, static_cast<double>(n - 1)));
+  };
+  const std::ptrdiff_t ci = clamp_index(u, nx), cj = clamp_index(v, ny);
+  double best = std::nan(""), best_distance = HUGE_VAL;
+  for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(cj - reach_cells, 0);
+       j <= std::min<std::ptrdiff_t>(cj + reach_cells + 1, static_cast<std::ptrdiff_t>(ny) - 1); ++j)
+    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(ci - reach_cells, 0);
+         i <= std::min<std::ptrdiff_t>(ci + reach_cells + 1, static_cast<std::ptrdiff_t>(nx) - 1); ++i) {
+      const double value = at(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+      const double du = static_cast<double>(i) - u, dv = static_cast<double>(j) - v;
+      if (std::isnan(value) || std::max(std::abs(du), std::abs(dv)) > reach) continue;
+      const double distance = du * du * dx * dx + dv * dv * dy * dy;
+      if (distance < best_distance) best = value, best_distance = distance;
+    }
+  return best;
+}
+
 Box2 Bathymetry::box() const {
   return {{x0, y0}, {x0 + static_cast<double>(nx ? nx - 1 : 0) * dx, y0 + static_cast<double>(ny ? ny - 1 : 0) * dy}};
 }

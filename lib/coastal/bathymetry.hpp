@@ -51,6 +51,12 @@ struct Bathymetry {
   // weight zero (exactly on a no-data centre). O(1).
   double elevation_at(double x, double y) const;
 
+  // elevation_at, or where it has no answer, the value of the nearest cell centre with data
+  // within `reach_cells` cells (Chebyshev) of (x, y): the edge of the data, where a shoreline
+  // contour or an open boundary runs half a cell outside the last valid centres. Ties go to the
+  // lower (j, i). NaN when no cell with data is that near. O(reach_cells^2).
+  double elevation_near(double x, double y, int reach_cells) const;
+
   // The hull of the cell centres: the box where elevation_at can answer.
   Box2 box() const;
   std::size_t nodata_count() const;

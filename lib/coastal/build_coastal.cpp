@@ -175,7 +175,7 @@ WallShape measure_walls(const SurfaceMesh& surface, std::size_t first_wall, cons
 }  // namespace
 
 double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
-  const double seabed = bathymetry.elevation_at(x, y);
+  const double seabed = bathymetry.elevation_near(x, y, kDataEdgeReachCells);
   if (std::isnan(seabed)) return min_depth;
   return std::max(free_surface - seabed, min_depth);
 }
@@ -191,13 +191,14 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
   const double fs = options.free_surface;
 
   // Top nodes are 0..n-1, bottom nodes n..2n-1, wall layer nodes after them.
-  std::size_t without_data = 0, raised = 0;
+  std::size_t without_data = 0, at_data_edge = 0, raised = 0;
   surface.points.reserve(2 * n);
   for (const plan::Vec2& p : plan.points) surface.points.push_back({p.x, p.y, fs});
   for (const plan::Vec2& p : plan.points) {
-    const double seabed = bathymetry.elevation_at(p.x, p.y);
+    const double seabed = bathymetry.elevation_near(p.x, p.y, kDataEdgeReachCells);
     if (std::isnan(seabed)) ++without_data;
     else if (seabed > fs - options.min_depth) ++raised;
+    if (!std::isnan(seabed) && std::isnan(bathymetry.elevation_at(p.x, p.y))) ++at_data_edge;
     surface.points.push_back({p.x, p.y, fs - water_depth(bathymetry, p.x, p.y, fs, options.min_depth)});
   }
   const auto bottom_of = [n](Index v) { return static_cast<Index>(v + n); };
@@ -257,6 +258,7 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
 
   report.add("seabed_nodes", static_cast<double>(n));
   report.add("seabed_nodes_without_data", static_cast<double>(without_data));
+  report.add("seabed_nodes_at_data_edge", static_cast<double>(at_data_edge));
   report.add("seabed_nodes_raised_to_min_depth", static_cast<double>(raised));
   report.add("wall_triangles", static_cast<double>(wall_triangles));
   if (options.max_wall_slope > 0.0) {
@@ -270,6 +272,10 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
     report.add("wall min angle deg", walls.min_angle_deg);
     report.add("wall edges within 1.5 of spacing", walls.edges_within_1_5);
   }
+  if (at_data_edge > 0)
+    report.note(fmt::format("{} seabed node(s) lie just outside the bathymetry's data (within {} cells of it, as a "
+                            "shoreline contour or an open boundary at the grid's edge does): they take the depth of "
+                            "the nearest cell with data", at_data_edge, kDataEdgeReachCells));
   if (without_data > 0)
     report.note(fmt::format("{} seabed node(s) lie where the bathymetry has no data; they are {} below the free "
                             "surface (min_depth)", without_data, options.min_depth));

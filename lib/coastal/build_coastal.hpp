@@ -75,8 +75,16 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report);
 
+// How far outside the bathymetry's data a point may lie and still take the nearest valid cell's
+// value (Bathymetry::elevation_near): a shoreline contour runs half a cell outside the last wet
+// centres, an open boundary at the grid's edge half a cell outside the outermost ones, and a grid
+// projected from longitude/latitude has a ragged no-data border. Without this, a sea that reaches
+// the edge of its grid would end in a wall min_depth high, one element from the deep water.
+inline constexpr int kDataEdgeReachCells = 2;
+
 // Still-water depth at (x, y) as the seabed uses it: free_surface - min(seabed, free_surface -
-// min_depth), so >= min_depth; min_depth where the bathymetry has no data.
+// min_depth), so >= min_depth, with the seabed from Bathymetry::elevation_near (the nearest
+// cell with data within kDataEdgeReachCells); min_depth where there is none that near.
 double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
 
 }  // namespace tetfront::coastal
