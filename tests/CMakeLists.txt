@@ -21,3 +21,8 @@ add_subdirectory(fuzz)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# docs/messages.md has an entry for every message the CLI can print, and no stale one.
+add_test(NAME docs.messages_documented
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/messages_documented.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.messages_documented PROPERTIES LABELS docs)
