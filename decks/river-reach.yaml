@@ -14,7 +14,7 @@ domain:
     outline: {file: data/river_outline.csv}
     free_surface: 0.0
     min_depth: 2.0           # the bed is >= 2 m deep at the banks; the soundings stop short of
-                             # the reach's two ends, where no data means min_depth: at 1 m those
+                             # the reach's two ends, where no data (2 cells past the last) means min_depth: at 1 m those
                              # corners had 4 m walls under ~9 m plan edges (23 deg)
     # remesh_seabed (default true): the steep banks' bed remeshed in the meshing space (z x 4),
     # nodes on the bed: 24.7 deg lifted from the plan, 29.0 remeshed (docs/coastal.md).

@@ -175,6 +175,12 @@ WallShape measure_walls(const SurfaceMesh& surface, std::size_t first_wall, cons
 }  // namespace
 
 double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
+  const double seabed = bathymetry.elevation_at(x, y);
+  if (std::isnan(seabed)) return min_depth;
+  return std::max(free_surface - seabed, min_depth);
+}
+
+double seabed_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
   const double seabed = bathymetry.elevation_near(x, y, kDataEdgeReachCells);
   if (std::isnan(seabed)) return min_depth;
   return std::max(free_surface - seabed, min_depth);
@@ -199,7 +205,7 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
     if (std::isnan(seabed)) ++without_data;
     else if (seabed > fs - options.min_depth) ++raised;
     if (!std::isnan(seabed) && std::isnan(bathymetry.elevation_at(p.x, p.y))) ++at_data_edge;
-    surface.points.push_back({p.x, p.y, fs - water_depth(bathymetry, p.x, p.y, fs, options.min_depth)});
+    surface.points.push_back({p.x, p.y, fs - seabed_depth(bathymetry, p.x, p.y, fs, options.min_depth)});
   }
   const auto bottom_of = [n](Index v) { return static_cast<Index>(v + n); };
   const SlopeLimit limited = limit_wall_slopes(plan, options, surface.points, n);

@@ -82,9 +82,16 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
 // the edge of its grid would end in a wall min_depth high, one element from the deep water.
 inline constexpr int kDataEdgeReachCells = 2;
 
-// Still-water depth at (x, y) as the seabed uses it: free_surface - min(seabed, free_surface -
-// min_depth), so >= min_depth, with the seabed from Bathymetry::elevation_near (the nearest
-// cell with data within kDataEdgeReachCells); min_depth where there is none that near.
+// Still-water depth at (x, y) as the sizing uses it: free_surface - min(seabed, free_surface -
+// min_depth), so >= min_depth; min_depth where the bathymetry has no data (dry land next to the
+// water keeps the shore's spacing fine).
 double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
+
+// The depth of the water at a point of the domain (the seabed's nodes, the depth limit of the
+// spacing at a point, a Courant node's depth): water_depth, but a point just outside the data
+// (within kDataEdgeReachCells) takes the nearest cell's value (Bathymetry::elevation_near), so
+// that the bed, and the spacing with it, keep the sea's depth to the edge of the water. The
+// spacing cap's samples at the cell centres keep water_depth: a dry centre is the shore.
+double seabed_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
 
 }  // namespace tetfront::coastal

@@ -66,7 +66,7 @@ CoastalSpacing::CoastalSpacing(const DomainInputs& inputs, const MeshingSpace& s
 
 double CoastalSpacing::depth_limit(double x, double y) const {
   if (cap_.empty()) return std::numeric_limits<double>::infinity();
-  const double depth = coastal::water_depth(*bathymetry_, x, y, free_surface_, min_depth_);
+  const double depth = coastal::seabed_depth(*bathymetry_, x, y, free_surface_, min_depth_);
   return std::min(cap_.at(x, y), ratio_ * depth * scale_);
 }
 

@@ -31,7 +31,7 @@ std::vector<SpacingNode> clustering_nodes(const deck::Deck& deck, const coastal:
         depth = *courant.depth;
       } else if (bathymetry) {
         const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
-        depth = coastal::water_depth(*bathymetry, node.at[0], node.at[1], coastal.free_surface, coastal.min_depth);
+        depth = coastal::seabed_depth(*bathymetry, node.at[0], node.at[1], coastal.free_surface, coastal.min_depth);
       } else {
         throw InputError(deck.locate(node.where), "this Courant clustering node needs its depth h",
                          "give courant.h: only a coastal domain has a bathymetry to take it from");

@@ -109,7 +109,7 @@ bool is_power_of_two(double s) {
 }  // namespace
 
 double seabed_z(const coastal::Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
-  return free_surface - coastal::water_depth(bathymetry, x, y, free_surface, min_depth);
+  return free_surface - coastal::seabed_depth(bathymetry, x, y, free_surface, min_depth);
 }
 
 SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,

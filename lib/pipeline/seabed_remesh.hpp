@@ -12,7 +12,7 @@
 // remeshes only them (RemeshRegion by that tag), keeping every other facet bit for bit and the
 // border edges with the walls, at the plan's spacing evaluated at the stretched point. Nodes are
 // placed by an exact projector (RemeshOptions::exact): vertical, (x, y) kept and
-// z = S x (free_surface - water_depth(x, y)), the very function and min_depth rule the build
+// z = S x (free_surface - seabed_depth(x, y)), the very function and min_depth rule the build
 // uses at its seabed nodes, so that every node lies exactly where the build would have put a
 // seabed node at its (x, y). Vertical rather than closest-point: the bed is a height field,
 // vertical projection is exact, O(1), deterministic and never leaves the bed's domain of
@@ -22,7 +22,7 @@
 // exact projector the bed needs no creases to keep its shape, and on a steep bed the
 // "creases" between sampled facets are artefacts of the sampling, which would pin the nodes to
 // the old plan edges. The result is mapped back to true coordinates (divided by S, exact) and
-// its seabed nodes get z = free_surface - water_depth(x, y) afresh (the same value).
+// its seabed nodes get z = free_surface - seabed_depth(x, y) afresh (the same value).
 //
 // Height field: the remesher runs with keep_normal_z_sign, so no facet tips past the vertical
 // on a cliff (an overhanging chord: 1 on the river, 9 on the archipelago without it).
@@ -104,7 +104,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
                           SeabedRemeshFigures* figures = nullptr);
 
 // The true z of the seabed at (x, y), as build_coastal_surface puts its seabed nodes before the
-// wall slope limit: free_surface - water_depth(x, y).
+// wall slope limit: free_surface - seabed_depth(x, y).
 double seabed_z(const coastal::Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
 
 }  // namespace tetfront::stages

@@ -127,11 +127,12 @@ TEST_CASE("build_coastal_surface: the vertical scale sizes the wall layers", "[c
 TEST_CASE("build_coastal_surface: an island, a shallow shore raised to min_depth, and no data", "[coastal]") {
   coastal::Bathymetry grid = flat_grid(-10.0);
   // The west columns of cells are 0.5 m deep (shallower than min_depth) and the east ones have
-  // no data: both take min_depth.
+  // no data (centres x >= 65, so x = 90 lies 3.5 cells from the last valid one, beyond the
+  // data-edge reach of 2): both take min_depth.
   for (std::size_t j = 0; j < grid.ny; ++j) {
     grid.z[j * grid.nx + 0] = -0.5;
     grid.z[j * grid.nx + 1] = -0.5;
-    for (std::size_t i = 9; i < grid.nx; ++i) grid.z[j * grid.nx + i] = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 7; i < grid.nx; ++i) grid.z[j * grid.nx + i] = std::numeric_limits<double>::quiet_NaN();
   }
   coastal::CoastalSurfaceOptions options;
   options.min_depth = 1.0;
@@ -143,6 +144,7 @@ TEST_CASE("build_coastal_surface: an island, a shallow shore raised to min_depth
   const OrderedSurface ordered = checked(surface);
   CHECK(figure(report, "seabed_nodes_raised_to_min_depth") == 2);  // x = 0
   CHECK(figure(report, "seabed_nodes_without_data") == 2);         // x = 90
+  CHECK(figure(report, "seabed_nodes_at_data_edge") == 0);
   CHECK(figure(report, "wall_layers_min") == 1);
   CHECK(figure(report, "wall_layers_max") == 5);  // the island's west side: 10 / (1 + 30 / 30)
   // The volume of the lifted triangles, summed independently of the surface: each prism of a
@@ -153,7 +155,7 @@ TEST_CASE("build_coastal_surface: an island, a shallow shore raised to min_depth
     const Vec2 a = plan.points[t[0]], b = plan.points[t[1]], c = plan.points[t[2]];
     const double area = 0.5 * plan::cross(b - a, c - a);
     double depth = 0.0;
-    for (Index v : t) depth += coastal::water_depth(grid, plan.points[v].x, plan.points[v].y, 0.0, 1.0);
+    for (Index v : t) depth += coastal::seabed_depth(grid, plan.points[v].x, plan.points[v].y, 0.0, 1.0);
     expected += area * depth / 3.0;
   }
   CHECK(enclosed_volume(ordered) == Approx(expected).epsilon(1e-12));
@@ -278,4 +280,31 @@ TEST_CASE("build_coastal_surface: the wall slope limit raises the seabed at boun
   CHECK(figure(on_report, "wall min angle deg") > figure(off_report, "wall min angle deg"));
   CHECK(figure(on_report, "wall min angle deg") >= 25.0);
   CHECK(figure(off_report, "wall min angle deg") < 25.0);
+}
+
+TEST_CASE("build_coastal_surface: a node just outside the data takes the nearest cell's depth", "[coastal]") {
+  // No data at the centres x >= 85: the nodes at x = 90 lie 1.5 cells from the last valid ones
+  // (x = 75), as an open boundary at a grid's edge does, and keep the sea's 10 m instead of
+  // dropping to min_depth (a 1 m wall one element from 10 m of water).
+  coastal::Bathymetry grid = flat_grid(-10.0);
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 9; i < grid.nx; ++i) grid.z[j * grid.nx + i] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(std::isnan(grid.elevation_at(90.0, 50.0)));
+  CHECK(grid.elevation_near(90.0, 50.0, 2) == -10.0);
+  CHECK(std::isnan(grid.elevation_near(200.0, 50.0, 2)));
+  CHECK(coastal::seabed_depth(grid, 90.0, 50.0, 0.0, 1.0) == 10.0);
+  CHECK(coastal::water_depth(grid, 90.0, 50.0, 0.0, 1.0) == 1.0);  // the sizing keeps the shore's rule
+  coastal::CoastalSurfaceOptions options;
+  options.min_depth = 1.0;
+  StageReport report;
+  const coastal::SpacingAt spacing = [](const Vec3&) { return 5.0; };
+  const SurfaceMesh surface = build_coastal_surface(square_with_island(), grid, spacing, options, report);
+  checked(surface);
+  CHECK(figure(report, "seabed_nodes_at_data_edge") == 2);
+  CHECK(figure(report, "seabed_nodes_without_data") == 0);
+  for (const Vec3& p : surface.points)
+    if (p.x == 90.0 && p.z < 0.0) CHECK(p.z >= -10.0);
+  std::size_t at_sea_depth = 0;
+  for (const Vec3& p : surface.points) at_sea_depth += (p.x == 90.0 && p.z == -10.0) ? 1 : 0;
+  CHECK(at_sea_depth == 2);
 }
