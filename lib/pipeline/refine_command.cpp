@@ -9,6 +9,7 @@
 #include "core/json_writer.hpp"
 #include "io/atomic_file.hpp"
 #include "io/write_mesh.hpp"
+#include "pipeline/boundary_projectors.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/meshing_space.hpp"
 #include "pipeline/stage_options.hpp"
@@ -118,12 +119,21 @@ std::string refine_mesh_file(const RefineRequest& request) {
   inputs.vertical_scale = scale;
   inputs.sizing = sizing ? &*sizing : nullptr;
   const std::size_t input_points = mesh.points.size();
-  mesh = stages::refine_stage(deck, mesh, std::move(inputs), refine_report);
+  // A deck with shapes, a coastal domain or domain.remesh: the new boundary points go onto that
+  // geometry (pipeline/boundary_projectors.hpp); else they stay on the facets.
+  const refine::BoundaryProjectors projectors =
+      request.deck_file.empty() ? refine::BoundaryProjectors{}
+                                : stages::boundary_projectors_from_deck(deck, scale, mesh.boundary_names);
+  mesh = stages::refine_stage(deck, mesh, std::move(inputs), refine_report, projectors);
   spdlog::info("refine  {}", figures_line(refine_report));
   check_valid("division", mesh);
+  // Division conserves the volume; moving new boundary points onto the true geometry changes it
+  // by exactly what the moved stars' tets gained or lost (snap_volume_change, summed by the
+  // pass): the enclosed volume must be the input's plus that, to the same tolerance.
   const double volume_in = enclosed_volume(boundary_surface(input)), volume_out = enclosed_volume(boundary_surface(mesh));
-  if (std::abs(volume_out - volume_in * scale) > 1e-12 * std::abs(volume_in * scale) * 8.0)
-    throw InternalError(fmt::format("refine: the divided mesh encloses {} instead of {}", volume_out, volume_in * scale));
+  const double volume_expected = volume_in * scale + refine_report.figure("snap_volume_change", 0.0);
+  if (std::abs(volume_out - volume_expected) > 1e-12 * std::abs(volume_in * scale) * 8.0)
+    throw InternalError(fmt::format("refine: the divided mesh encloses {} instead of {}", volume_out, volume_expected));
 
   std::string improved;
   if (request.improve) {

@@ -7,6 +7,7 @@
 
 #include "pipeline/stages.hpp"
 #include "refine/divide.hpp"
+#include "refine/snap.hpp"
 #include "refine/targets.hpp"
 
 namespace tetfront::stages {
@@ -19,7 +20,8 @@ void check_refine_for_run(const deck::Deck& deck) {
                      "or oversize here");
 }
 
-TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::TargetInputs inputs, StageReport& report) {
+TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::TargetInputs inputs, StageReport& report,
+                     const refine::BoundaryProjectors& projectors) {
   const deck::RefineSection& options = *deck.refine;
   inputs.mesh = &mesh;
   if (options.elements && inputs.element_levels.empty())
@@ -56,6 +58,21 @@ TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::Target
   report.add("points_added", static_cast<double>(result.points_after - result.points_before));
   report.add("boundary_faces_before", static_cast<double>(result.boundary_before));
   report.add("boundary_faces", static_cast<double>(result.boundary_after));
+  if (projectors.empty()) return divided;
+  // The new boundary points onto the boundary's true geometry (refine/snap.hpp), the moves
+  // guarded by the exact orientation and repair's target quality.
+  refine::SnapOptions snap_options;
+  snap_options.target_quality = deck.repair.target_quality;
+  refine::SnapReport snapped;
+  refine::snap_boundary_points(divided, result.points_before, projectors, snap_options, snapped);
+  report.add("snap_candidates", static_cast<double>(snapped.candidates));
+  report.add("snap_moved", static_cast<double>(snapped.moved));
+  report.add("snap_moved_partly", static_cast<double>(snapped.moved_partly));
+  report.add("snap_left", static_cast<double>(snapped.left));
+  report.add("snap_left_no_target", static_cast<double>(snapped.left_no_target));
+  report.add("snap_largest_move", snapped.largest_move);
+  report.add("snap_largest_miss", snapped.largest_miss);
+  report.add("snap_volume_change", snapped.volume_change);
   return divided;
 }
 

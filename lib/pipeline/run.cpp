@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
+#include "pipeline/boundary_projectors.hpp"
 #include "pipeline/meshing_space.hpp"
 #include "pipeline/estimate.hpp"
 #include "pipeline/outputs.hpp"
@@ -144,8 +145,13 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Surface, surface));
   if (stages.stop_after(Stage::Surface)) return result;
 
+  // With domain.remesh and a refine block, the surface the remesher started from: its smooth
+  // geometry is where the refine stage puts its new boundary points.
+  SurfaceMesh before_remesh;
+  const bool keep_before_remesh = deck.refine && deck.domain.is_surfaces() && deck.domain.remesh.enabled;
   const OrderedSurface ordered = stages.run(Stage::Order, [&](StageReport& r) {
-    return stages::order_stage(domain_inputs, stretched ? stretch_z(surface, scale) : surface, space, r);
+    return stages::order_stage(domain_inputs, stretched ? stretch_z(surface, scale) : surface, space, r,
+                               keep_before_remesh ? &before_remesh : nullptr);
   });
   if (options.dump_stages) result.written.push_back(outputs.dump_surface(Stage::Order, in_true_z(ordered.mesh)));
   if (stages.stop_after(Stage::Order)) return result;
@@ -180,14 +186,18 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   if (stages.stop_after(Stage::Front)) return result;
 
   // The surface every later mesh must be bounded by: the ordered one, or after refinement its
-  // subdivision (each new face inside a facet of the ordered surface, by construction).
+  // subdivision (each new face inside a facet of the ordered surface, by construction), with the
+  // new points of the shapes, seabed or remeshed surfaces moved onto their true geometry
+  // (pipeline/boundary_projectors.hpp): no longer inside the ordered facets there.
   SurfaceMesh bounding = ordered.mesh;
   if (deck.refine) {
     mesh = stages.run(Stage::Refine, [&](StageReport& r) {
       refine::TargetInputs inputs;
       inputs.vertical_scale = scale;
       inputs.sizing = &sizing;
-      return stages::refine_stage(deck, mesh, std::move(inputs), r);
+      const refine::BoundaryProjectors projectors = stages::boundary_projectors(
+          deck, space, mesh.boundary_names, keep_before_remesh ? &before_remesh : nullptr);
+      return stages::refine_stage(deck, mesh, std::move(inputs), r, projectors);
     });
     bounding = boundary_surface(mesh);
     check_mesh(Stage::Refine, mesh, bounding, options.check);

@@ -86,6 +86,39 @@ Box3 shape_bounds(const ShapeSpec& s) {
   return box;
 }
 
+// The deck's shapes as ShapeSpecs, tagged through `tags` (first appearance order).
+std::vector<ShapeSpec> deck_shapes(const DomainInputs& inputs, TagTable& tags) {
+  std::vector<ShapeSpec> shapes;
+  for (const deck::ShapeItem& spec : std::get<std::vector<deck::ShapeItem>>(inputs.domain.source)) {
+    ShapeSpec shape;
+    // The shape's own spacing bounds the deck's field on its surface (0: the field alone).
+    shape.spacing = spec.spacing.value_or(0.0);
+    if (!spec.spacing && inputs.sizing.from_surface()) {
+      throw InputError(inputs.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
+                       "give sizing.default or the shape's own `spacing`");
+    }
+    if (const auto* box = std::get_if<deck::BoxShape>(&spec.geometry)) {
+      shape.kind = ShapeKind::Box;
+      shape.min = deck_point(box->min);
+      shape.max = deck_point(box->max);
+    } else if (const auto* sphere = std::get_if<deck::SphereShape>(&spec.geometry)) {
+      shape.kind = ShapeKind::Sphere;
+      shape.center = deck_point(sphere->center);
+      shape.radius = sphere->radius;
+    } else {
+      const auto& cylinder = std::get<deck::CylinderShape>(spec.geometry);
+      shape.kind = ShapeKind::Cylinder;
+      shape.base = deck_point(cylinder.base);
+      shape.axis = deck_point(cylinder.axis);
+      shape.radius = cylinder.radius;
+    }
+    shape.tag = tags.id_of(spec.tag);
+    shape.name = spec.tag;
+    shapes.push_back(shape);
+  }
+  return shapes;
+}
+
 // domain.shapes: every shape remeshed from its parametric start mesh at the deck's spacing
 // (sizing.default, clustering nodes, growth, refinement regions, clamps; a shape's own spacing an
 // upper bound on its surface), nodes on the exact surface (surface/shapes_sized.hpp). Without
@@ -128,6 +161,12 @@ SurfaceMesh sized_shapes(const DomainInputs& inputs, const std::vector<ShapeSpec
 
 }  // namespace
 
+std::vector<ShapeSpec> deck_shapes(const DomainInputs& inputs) {
+  if (!std::holds_alternative<std::vector<deck::ShapeItem>>(inputs.domain.source)) return {};
+  TagTable tags;
+  return deck_shapes(inputs, tags);
+}
+
 DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
   if (inputs.domain.is_coastal()) {
     DomainSurface built{{}, space.bathymetry};
@@ -146,34 +185,7 @@ DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& spac
       append_surface(all, piece, tags.id_of(spec.tag));
     }
   } else {
-    std::vector<ShapeSpec> shapes;
-    for (const deck::ShapeItem& spec : std::get<std::vector<deck::ShapeItem>>(inputs.domain.source)) {
-      ShapeSpec shape;
-      // The shape's own spacing bounds the deck's field on its surface (0: the field alone).
-      shape.spacing = spec.spacing.value_or(0.0);
-      if (!spec.spacing && inputs.sizing.from_surface()) {
-        throw InputError(inputs.locate(spec.where), "a shape needs a spacing when sizing.default is from_surface",
-                         "give sizing.default or the shape's own `spacing`");
-      }
-      if (const auto* box = std::get_if<deck::BoxShape>(&spec.geometry)) {
-        shape.kind = ShapeKind::Box;
-        shape.min = deck_point(box->min);
-        shape.max = deck_point(box->max);
-      } else if (const auto* sphere = std::get_if<deck::SphereShape>(&spec.geometry)) {
-        shape.kind = ShapeKind::Sphere;
-        shape.center = deck_point(sphere->center);
-        shape.radius = sphere->radius;
-      } else {
-        const auto& cylinder = std::get<deck::CylinderShape>(spec.geometry);
-        shape.kind = ShapeKind::Cylinder;
-        shape.base = deck_point(cylinder.base);
-        shape.axis = deck_point(cylinder.axis);
-        shape.radius = cylinder.radius;
-      }
-      shape.tag = tags.id_of(spec.tag);
-      shape.name = spec.tag;
-      shapes.push_back(shape);
-    }
+    const std::vector<ShapeSpec> shapes = deck_shapes(inputs, tags);
     all = sized_shapes(inputs, shapes, space, report);
   }
   all.tag_names = tags.names();
@@ -238,7 +250,7 @@ OrderedSurface remeshed(const DomainInputs& inputs, const OrderedSurface& ordere
 }  // namespace
 
 OrderedSurface order_stage(const DomainInputs& inputs, const SurfaceMesh& surface, const MeshingSpace& space,
-                           StageReport& report) {
+                           StageReport& report, SurfaceMesh* before_remesh) {
   SurfaceOptions options = inputs.surface_options;
   // A coastal surface is sized by the plan's field, not by the default: the surface stage
   // reports its edges against the local spacing.
@@ -257,6 +269,7 @@ OrderedSurface order_stage(const DomainInputs& inputs, const SurfaceMesh& surfac
     }
   }();
   prepared.ordered.mesh.tag_names = surface.tag_names;
+  if (before_remesh) *before_remesh = prepared.ordered.mesh;
   if (inputs.domain.remesh.enabled) return remeshed(inputs, prepared.ordered, space, report);
   return std::move(prepared.ordered);
 }

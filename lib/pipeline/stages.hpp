@@ -18,10 +18,12 @@
 #include "mesh/tet_mesh.hpp"
 #include "pipeline/meshing_space.hpp"
 #include "pipeline/stage_options.hpp"
+#include "refine/snap.hpp"
 #include "refine/targets.hpp"
 #include "seed/seed_interior.hpp"
 #include "sizing/sizing_field.hpp"
 #include "surface/orient.hpp"
+#include "surface/shapes.hpp"
 
 namespace tetfront::stages {
 
@@ -37,12 +39,20 @@ struct DomainSurface {
 // facets; the surface itself is in true coordinates.
 DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report);
 
+// The deck's domain.shapes as the surface stage meshes them (true coordinates, tag ids 1, 2, ...
+// in order of first appearance, tag names the deck's); empty for other domains. Throws
+// InputError like the surface stage (a shape without spacing when sizing.default is
+// from_surface).
+std::vector<ShapeSpec> deck_shapes(const DomainInputs& inputs);
+
 // order: welded, duplicate facets gone, checked (closed, manifold, no zero-area facet, no
 // self-intersection), every shell oriented out of the material.
 // With domain.remesh, the ordered surface is then remeshed at the deck's spacing
 // (surface/remesh.hpp) and checked and ordered again. `surface` is in the meshing space.
+// before_remesh (optional): set to the ordered surface as it was before remeshing (the one
+// whose smooth geometry the remesher put its nodes on), or the result itself without remeshing.
 OrderedSurface order_stage(const DomainInputs& inputs, const SurfaceMesh& surface, const MeshingSpace& space,
-                           StageReport& report);
+                           StageReport& report, SurfaceMesh* before_remesh = nullptr);
 
 // size: the spacing field from the facet sizes and the space's clustering nodes and regions,
 // in the meshing space.
@@ -64,8 +74,12 @@ namespace tetfront::stages {
 // refine: the deck's refine block (which must be set) applied to `mesh` (in the meshing space;
 // `inputs` says its vertical scale and, for refine.oversize, the sizing field) by octree-type
 // division (refine/divide.hpp). It takes the deck, whose items its errors name. The boundary
-// faces are split with their tets, tags kept.
-TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::TargetInputs inputs, StageReport& report);
+// faces are split with their tets, tags kept. With `projectors` (pipeline/boundary_projectors.hpp:
+// the geometry of the deck's shapes, seabed or remeshed surfaces), the new boundary points are
+// then moved onto it (refine/snap.hpp, guarded by repair.target_quality; figures snap_*); without,
+// they stay on the facets and the figures are the division's alone.
+TetMesh refine_stage(const deck::Deck& deck, const TetMesh& mesh, refine::TargetInputs inputs, StageReport& report,
+                     const refine::BoundaryProjectors& projectors = {});
 
 // What `tetfront run` (and `validate`) refuse of the refine block before any meshing:
 // refine.elements, which names the tets of an existing mesh (InputError at the item).

@@ -9,6 +9,8 @@ tetfront_add_library(surface
     shapes_cylinder.cpp
     shapes_sized.cpp
     detail/shape_geometry.cpp
+    exact_shape.cpp
+    smooth_surface.cpp
     stats.cpp
     prepare.cpp
     remesh.cpp

@@ -1,2 +1,2 @@
-tetfront_add_test(pipeline refine_river.cpp corpus_quality.cpp stage_options.cpp vertical_scale.cpp coastal_surfaces.cpp seabed_remesh.cpp example_surfaces.cpp remesh_surfaces.cpp)
+tetfront_add_test(pipeline refine_river.cpp refine_geometry.cpp corpus_quality.cpp stage_options.cpp vertical_scale.cpp coastal_surfaces.cpp seabed_remesh.cpp example_surfaces.cpp remesh_surfaces.cpp)
 target_link_libraries(test_pipeline PRIVATE tetfront_coastal tetfront_surface tetfront_deck)

@@ -14,6 +14,8 @@
 #include "geom/vec3.hpp"
 #include "io/read_mesh.hpp"
 #include "pipeline/commands.hpp"
+#include "pipeline/meshing_space.hpp"
+#include "pipeline/seabed_remesh.hpp"
 #include "pipeline/run.hpp"
 #include "quality/quality_stats.hpp"
 #include "quality/validate.hpp"
@@ -102,8 +104,10 @@ std::map<Tag, double> area_per_tag(const TetMesh& mesh) {
 }
 
 // Valid (the independent validator, against the mesh's own boundary: a refined boundary is the
-// input's facets subdivided), and bounding the same surface as `reference`: the same area per
-// tag and the same volume.
+// input's facets subdivided, its new seabed points moved onto the bed), and bounding the same
+// surface as `reference`: the same area per tag except the seabed's, which follows the bed
+// (within 1e-3: the new points move by up to ~0.7 m on 2-8 m depths), and the volume within
+// 1 % (the bed between the front's seabed nodes is not their chord).
 void check_same_domain(const TetMesh& mesh, const TetMesh& reference) {
   const SurfaceMesh boundary = boundary_surface(mesh);
   const ValidationReport report = validate_mesh(mesh, &boundary);
@@ -111,9 +115,36 @@ void check_same_domain(const TetMesh& mesh, const TetMesh& reference) {
   REQUIRE(report.valid());
   const auto areas = area_per_tag(mesh), reference_areas = area_per_tag(reference);
   REQUIRE(areas.size() == reference_areas.size());
-  for (const auto& [tag, area] : reference_areas) CHECK(areas.at(tag) == Approx(area).epsilon(1e-11));
-  CHECK(report.tet_volume == Approx(validate_mesh(reference, nullptr).tet_volume).epsilon(1e-11));
+  for (const auto& [tag, area] : reference_areas) {
+    INFO("tag " << tag << " (" << reference.boundary_names.at(tag) << ")");
+    if (reference.boundary_names.at(tag) == "seabed") CHECK(areas.at(tag) == Approx(area).epsilon(1e-3));
+    else CHECK(areas.at(tag) == Approx(area).epsilon(1e-11));
+  }
+  CHECK(report.tet_volume == Approx(validate_mesh(reference, nullptr).tet_volume).epsilon(1e-2));
   CHECK(mesh.boundary_names == reference.boundary_names);
+}
+
+// The new points of `mesh` (ids from first_new) on seabed faces only, and how many of them lie
+// exactly on the bed the surface stage builds (stages::seabed_z of the deck's bathymetry).
+std::pair<std::size_t, std::size_t> new_seabed_points_on_bed(const TetMesh& mesh, std::size_t first_new) {
+  const deck::Deck deck = river_deck(false);
+  const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
+  const stages::MeshingSpace space = stages::meshing_space(deck, 1.0);
+  Tag seabed = 0;
+  for (const auto& [tag, name] : mesh.boundary_names)
+    if (name == coastal.bottom_tag) seabed = tag;
+  REQUIRE(seabed != 0);
+  std::map<Index, std::set<Tag>> tags;
+  for (std::size_t f = 0; f < mesh.boundary.size(); ++f)
+    for (Index v : mesh.boundary[f]) tags[v].insert(mesh.boundary_tags[f]);
+  std::size_t points = 0, on_bed = 0;
+  for (const auto& [v, t] : tags) {
+    if (v < first_new || t.size() != 1 || *t.begin() != seabed) continue;
+    ++points;
+    const Vec3& p = mesh.points[v];
+    on_bed += p.z == stages::seabed_z(*space.bathymetry, p.x, p.y, coastal.free_surface, coastal.min_depth);
+  }
+  return {points, on_bed};
 }
 
 }  // namespace
@@ -135,6 +166,15 @@ TEST_CASE("refine stage: a reach of the river divided twice, the rest of the fro
   CHECK(stage.figure("steps") >= 2);
   CHECK(stage.figure("step1_split_1to8") > 0);
   CHECK(stage.figure("step2_split_1to8") > stage.figure("step1_split_1to8"));
+  // The new seabed points on the bed (true coordinates: the dump divides z by S = 4, exactly),
+  // all but the few whose move the quality guard halved.
+  const auto [seabed_points, on_bed] = new_seabed_points_on_bed(refined, front.points.size());
+  INFO("new seabed points " << seabed_points << ", on the bed " << on_bed << "; snap_moved "
+                            << stage.figure("snap_moved") << ", partly " << stage.figure("snap_moved_partly"));
+  CHECK(seabed_points > 1000);
+  CHECK(stage.figure("snap_candidates") == static_cast<double>(seabed_points));
+  CHECK(static_cast<double>(on_bed) == stage.figure("snap_moved"));
+  CHECK(stage.figure("snap_moved") >= 0.99 * static_cast<double>(seabed_points));
 
   // Inside (a margin in from the reach's ends, past the closure): edges a quarter as long.
   const double ratio = mean_edge_in(refined, kReachLo + 100, kReachHi - 100) / mean_edge_in(front, kReachLo + 100, kReachHi - 100);

@@ -1,0 +1,135 @@
+// The refine stage's new boundary points on the true geometry (refine/snap.hpp,
+// pipeline/boundary_projectors.hpp): a sphere of domain.shapes, the seabed of the example river,
+// and a plain triangulated surface, which the pass must leave exactly as the division made it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "deck/deck.hpp"
+#include "io/read_mesh.hpp"
+#include "pipeline/boundary_projectors.hpp"
+#include "pipeline/coastal_stage.hpp"
+#include "pipeline/meshing_space.hpp"
+#include "pipeline/run.hpp"
+#include "pipeline/seabed_remesh.hpp"
+#include "pipeline/stages.hpp"
+#include "pipeline/vertical_scale.hpp"
+#include "quality/validate.hpp"
+
+using namespace tetfront;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "tetfront_test_refine_geometry" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The front's mesh of `deck` (in the meshing space: the dump is in true coordinates, z / S).
+TetMesh front_mesh(const deck::Deck& deck, const std::string& name) {
+  const fs::path dir = fresh_dir(name);
+  RunOptions options;
+  options.output_dir = dir;
+  options.dump_stages = true;
+  options.until = Stage::Front;
+  run_deck(deck, options);
+  return stretch_z(read_tet_mesh(dir / "stages/05-front.vtu"), exact_vertical_scale(deck.domain.vertical_scale));
+}
+
+struct Refined {
+  TetMesh mesh;
+  StageReport report;
+};
+
+Refined refine_front(const deck::Deck& deck, const TetMesh& front, bool snap) {
+  const double scale = exact_vertical_scale(deck.domain.vertical_scale);
+  Refined out;
+  refine::TargetInputs inputs;
+  inputs.vertical_scale = scale;
+  const refine::BoundaryProjectors projectors =
+      snap ? stages::boundary_projectors(deck, stages::meshing_space(deck, scale), front.boundary_names, nullptr)
+           : refine::BoundaryProjectors{};
+  out.mesh = stages::refine_stage(deck, front, inputs, out.report, projectors);
+  return out;
+}
+
+void require_valid(const TetMesh& mesh) {
+  const SurfaceMesh boundary = boundary_surface(mesh);
+  const ValidationReport report = validate_mesh(mesh, &boundary);
+  INFO(report.summary());
+  REQUIRE(report.valid());
+}
+
+// The new points on faces of tag `tag` only.
+std::set<Index> new_points_of_tag_only(const TetMesh& mesh, std::size_t first_new, Tag tag) {
+  std::map<Index, std::set<Tag>> tags;
+  for (std::size_t f = 0; f < mesh.boundary.size(); ++f)
+    for (Index v : mesh.boundary[f]) tags[v].insert(mesh.boundary_tags[f]);
+  std::set<Index> points;
+  for (const auto& [v, t] : tags)
+    if (v >= first_new && t.size() == 1 && *t.begin() == tag) points.insert(v);
+  return points;
+}
+
+std::string figures(const StageReport& report) {
+  std::string text;
+  for (const auto& [name, value] : report.figures)
+    if (name.rfind("snap_", 0) == 0) text += name + "=" + std::to_string(value) + " ";
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("refine geometry: a sphere's new boundary points on the sphere", "[pipeline][refine]") {
+  const double radius = 1.0;
+  for (const int levels : {1, 2}) {
+    DYNAMIC_SECTION("levels " << levels) {
+      const deck::Deck deck = deck::parse_deck(
+          "tetfront: 1\nname: refined-sphere\nseed: 1\n"
+          "domain:\n  shapes:\n    - {sphere: {center: [0.25, -0.5, 0.125], radius: 1.0}, tag: wall}\n"
+          "sizing:\n  default: 0.3\n"
+          "refine:\n  boundaries: [{tag: wall, levels: " + std::to_string(levels) + "}]\n",
+          fs::path(TETFRONT_SOURCE_DIR) / "decks/refined-sphere.yaml");
+      const TetMesh front = front_mesh(deck, "sphere" + std::to_string(levels));
+      const Refined plain = refine_front(deck, front, false), snapped = refine_front(deck, front, true);
+      INFO(figures(snapped.report));
+      require_valid(snapped.mesh);
+      REQUIRE(snapped.mesh.tets == plain.mesh.tets);
+      REQUIRE(snapped.mesh.boundary == plain.mesh.boundary);
+      const Vec3 centre{0.25, -0.5, 0.125};
+      const std::set<Index> points = new_points_of_tag_only(snapped.mesh, front.points.size(), 1);
+      REQUIRE(points.size() > 100);
+      double worst_plain = 0.0, worst_snapped = 0.0;
+      for (Index v : points) {
+        worst_plain = std::max(worst_plain, std::abs(distance(plain.mesh.points[v], centre) - radius));
+        worst_snapped = std::max(worst_snapped, std::abs(distance(snapped.mesh.points[v], centre) - radius));
+      }
+      INFO("largest distance of a new boundary point to the sphere: " << worst_plain << " at midpoints, " << worst_snapped
+                                                                      << " snapped");
+      CHECK(worst_plain > 1e-3);
+      CHECK(worst_snapped <= 8 * std::numeric_limits<double>::epsilon() * radius);
+      CHECK(snapped.report.figure("snap_candidates") == static_cast<double>(points.size()));
+      CHECK(snapped.report.figure("snap_moved") == static_cast<double>(points.size()));
+      CHECK(snapped.report.figure("snap_moved_partly") == 0.0);
+      CHECK(snapped.report.figure("snap_left") == 0.0);
+      // The volume: closer to the sphere's.
+      const double exact = 4.0 / 3.0 * M_PI * radius * radius * radius;
+      const double volume_front = enclosed_volume(boundary_surface(front));
+      const double volume_plain = enclosed_volume(boundary_surface(plain.mesh));
+      const double volume_snapped = enclosed_volume(boundary_surface(snapped.mesh));
+      INFO("volume error: front " << volume_front - exact << ", divided " << volume_plain - exact << ", snapped "
+                                  << volume_snapped - exact);
+      CHECK(volume_plain == Approx(volume_front).epsilon(1e-12));
+      CHECK(std::abs(volume_snapped - exact) < 0.5 * std::abs(volume_plain - exact));
+      CHECK(volume_snapped - volume_plain == Approx(snapped.report.figure("snap_volume_change")).epsilon(1e-9));
+      WARN("levels " << levels << ": " << figures(snapped.report) << " volume error " << volume_plain - exact << " -> "
+                     << volume_snapped - exact);
+    }
+  }
+}
