@@ -133,3 +133,43 @@ TEST_CASE("refine geometry: a sphere's new boundary points on the sphere", "[pip
     }
   }
 }
+
+TEST_CASE("refine geometry: a plain triangulated surface has no projector; the mesh is the division's, bit for bit",
+          "[pipeline][refine]") {
+  const deck::Deck deck = deck::load_deck(fs::path(TETFRONT_SOURCE_DIR) / "decks/l-prism.yaml",
+                                          {{"refine", "{boundaries: [{tag: wall, levels: 1}]}"}});
+  const TetMesh front = front_mesh(deck, "l-prism");
+  const stages::MeshingSpace space = stages::meshing_space(deck, 1.0);
+  CHECK(stages::boundary_projectors(deck, space, front.boundary_names, nullptr).empty());
+  CHECK(stages::boundary_projectors_from_deck(deck, 1.0, front.boundary_names).empty());
+  const Refined plain = refine_front(deck, front, false), snapped = refine_front(deck, front, true);
+  CHECK(snapped.mesh.points == plain.mesh.points);
+  CHECK(snapped.mesh.tets == plain.mesh.tets);
+  CHECK(snapped.mesh.boundary == plain.mesh.boundary);
+  CHECK(snapped.report.figures == plain.report.figures);  // no snap_ figures either
+  CHECK(snapped.report.figure("snap_candidates", -1.0) == -1.0);
+}
+
+TEST_CASE("refine geometry: a remeshed surface's new boundary points on its smooth geometry", "[pipeline][refine]") {
+  const fs::path dir = fresh_dir("tank");
+  const deck::Deck deck = deck::load_deck(fs::path(TETFRONT_SOURCE_DIR) / "decks/tank-remesh.yaml",
+                                          {{"refine", "{boundaries: [{tag: wall, levels: 1}]}"}});
+  RunOptions options;
+  options.output_dir = dir;
+  options.dump_stages = true;
+  options.until = Stage::Refine;
+  const RunResult result = run_deck(deck, options);
+  const StageReport& stage = result.stages.back();
+  REQUIRE(stage.stage == "refine");
+  INFO(figures(stage));
+  WARN("tank-remesh: " << figures(stage));
+  const TetMesh front = read_tet_mesh(dir / "stages/05-front.vtu");
+  const TetMesh refined = read_tet_mesh(dir / "stages/06-refine.vtu");
+  require_valid(refined);
+  CHECK(stage.figure("snap_candidates") > 100);
+  CHECK(stage.figure("snap_moved") >= 0.9 * stage.figure("snap_candidates") - stage.figure("snap_left_no_target"));
+  CHECK(stage.figure("snap_largest_move") > 0.0);
+  // tetfront refine --deck builds the same kind of projector from the deck alone.
+  refine::BoundaryProjectors projectors = stages::boundary_projectors_from_deck(deck, 1.0, refined.boundary_names);
+  REQUIRE(!projectors.empty());
+}
