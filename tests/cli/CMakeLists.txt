@@ -85,8 +85,8 @@ cli_test(section_plane_misses ${expect} 2 "--plane z=7: the plane misses the mes
 cli_test(freefem_solves_poisson_on_the_medit_output ${CMAKE_CURRENT_SOURCE_DIR}/freefem_poisson.sh ${exe}
          ${decks}/small_sphere.yaml ${work}/freefem)
 set_tests_properties(cli.freefem_solves_poisson_on_the_medit_output PROPERTIES LABELS "cli;interop")
-cli_test(guide_coastal_deck_validates ${CMAKE_CURRENT_SOURCE_DIR}/guide_deck.sh ${exe}
-         ${PROJECT_SOURCE_DIR}/docs/guide.md ${PROJECT_SOURCE_DIR}/decks ${work}/guide)
+cli_test(guide_coastal_tutorial ${CMAKE_CURRENT_SOURCE_DIR}/guide_deck.sh ${exe}
+         ${PROJECT_SOURCE_DIR}/docs/guide.md ${PROJECT_SOURCE_DIR}/decks ${work}/guide ${PROJECT_SOURCE_DIR}/scripts/foam-check)
 cli_test(run_batch_summary_extension ${expect} 2 "summary.txt: a summary file must end in .json or .csv"
          --no-file ${work}/batch_ext/small_sphere.msh
          -- ${exe} run ${decks}/small_sphere.yaml --summary ${work}/summary.txt -o ${work}/batch_ext)
