@@ -51,20 +51,9 @@ ShapeItem parse_shape(const Reader& reader, const Section& item) {
     check_box_corners(reader, max_entry, box.min, box.max);
     shape.geometry = box;
   } else if (kind == "sphere") {
-    SphereShape sphere;
-    sphere.center = reader.point(body.require("center"));
-    sphere.radius = reader.number(body.require("radius"));
-    shape.geometry = sphere;
+    shape.geometry = parse_sphere(reader, body);
   } else {
-    CylinderShape cylinder;
-    cylinder.base = reader.point(body.require("base"));
-    const Entry axis_entry = body.require("axis");
-    cylinder.axis = reader.point(axis_entry);
-    if (cylinder.axis == DeckPoint{0.0, 0.0, 0.0})
-      reader.fail(axis_entry, fmt::format("{} must not be zero", axis_entry.display_path),
-                  "axis is the vector from the bottom cap's centre to the top cap's centre");
-    cylinder.radius = reader.number(body.require("radius"));
-    shape.geometry = cylinder;
+    shape.geometry = parse_cylinder(reader, body);
   }
   shape.tag = reader.tag(item.require("tag"));
   if (auto spacing = item.find("spacing")) shape.spacing = reader.number(*spacing);
@@ -224,6 +213,25 @@ void check_shapes_resolvable(const Reader& reader, const DomainOptions& domain, 
                   fmt::format("move the shape towards the origin (coordinates below {:.3g} hold this spacing)",
                               *spacing / kMinSpacingInUlps * std::pow(2.0, 52)));
   }
+}
+
+SphereShape parse_sphere(const Reader& reader, const Section& body) {
+  SphereShape sphere;
+  sphere.center = reader.point(body.require("center"));
+  sphere.radius = reader.number(body.require("radius"));
+  return sphere;
+}
+
+CylinderShape parse_cylinder(const Reader& reader, const Section& body) {
+  CylinderShape cylinder;
+  cylinder.base = reader.point(body.require("base"));
+  const Entry axis_entry = body.require("axis");
+  cylinder.axis = reader.point(axis_entry);
+  if (cylinder.axis == DeckPoint{0.0, 0.0, 0.0})
+    reader.fail(axis_entry, fmt::format("{} must not be zero", axis_entry.display_path),
+                "axis is the vector from the bottom cap's centre to the top cap's centre");
+  cylinder.radius = reader.number(body.require("radius"));
+  return cylinder;
 }
 
 }  // namespace tetfront::deck::detail

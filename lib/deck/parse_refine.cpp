@@ -13,22 +13,9 @@ RefineShapeRegion parse_refine_shape(const Reader& reader, const Section& item) 
   if (kind == "box") {
     region.region = parse_box(reader, item.require("box"));
   } else if (kind == "sphere") {
-    const Section body = reader.section(item.require("sphere"));
-    SphereShape sphere;
-    sphere.center = reader.point(body.require("center"));
-    sphere.radius = reader.number(body.require("radius"));
-    region.region = sphere;
+    region.region = parse_sphere(reader, reader.section(item.require("sphere")));
   } else {
-    const Section body = reader.section(item.require("cylinder"));
-    CylinderShape cylinder;
-    cylinder.base = reader.point(body.require("base"));
-    const Entry axis_entry = body.require("axis");
-    cylinder.axis = reader.point(axis_entry);
-    if (cylinder.axis == DeckPoint{0.0, 0.0, 0.0})
-      reader.fail(axis_entry, fmt::format("{} must not be zero", axis_entry.display_path),
-                  "axis is the vector from the bottom cap's centre to the top cap's centre");
-    cylinder.radius = reader.number(body.require("radius"));
-    region.region = cylinder;
+    region.region = parse_cylinder(reader, reader.section(item.require("cylinder")));
   }
   if (auto e = item.find("levels")) region.levels = reader.integer(*e);
   return region;

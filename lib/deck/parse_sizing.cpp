@@ -45,11 +45,7 @@ RefineRegion parse_refine_region(const Reader& reader, const Section& item) {
     RefineBox box = parse_box(reader, item.require("box"));
     region.region = box;
   } else {
-    const Section body = reader.section(item.require("sphere"));
-    SphereShape sphere;
-    sphere.center = reader.point(body.require("center"));
-    sphere.radius = reader.number(body.require("radius"));
-    region.region = sphere;
+    region.region = parse_sphere(reader, reader.section(item.require("sphere")));
   }
   region.spacing = reader.number(item.require("spacing"));
   return region;

@@ -14,6 +14,10 @@ namespace tetfront::deck::detail {
 DomainOptions parse_domain(const Reader& reader, const Section& domain);
 // A box given as [[xmin, ymin, zmin], [xmax, ymax, zmax]], max > min in every coordinate.
 RefineBox parse_box(const Reader& reader, const Entry& box_entry);
+// A sphere's {center, radius} and a cylinder's {base, axis, radius} (axis not zero), for the
+// domain's shapes and the sizing's and refine's regions alike.
+SphereShape parse_sphere(const Reader& reader, const Section& body);
+CylinderShape parse_cylinder(const Reader& reader, const Section& body);
 // `units` sets the default g of Courant clustering nodes.
 SizingSection parse_sizing(const Reader& reader, const Section& sizing,
                            const DomainOptions& domain, const std::string& units);
