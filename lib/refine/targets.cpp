@@ -92,7 +92,9 @@ Tag tag_named(const deck::Deck& deck, const TetMesh& mesh, const deck::RefineBou
     if (name == boundary.tag) return tag;
     known += (known.empty() ? "" : ", ") + name;
   }
-  throw InputError(deck.locate(boundary.where), fmt::format("refine.boundaries: the mesh has no boundary tag '{}'", boundary.tag),
+  // The location says where the tag was asked for: a refine.boundaries item of the deck, or
+  // "(command line)" for tetfront refine --boundary.
+  throw InputError(deck.locate(boundary.where), fmt::format("the mesh has no boundary tag '{}' to refine at", boundary.tag),
                    known.empty() ? std::string("the mesh has no named boundary tags") : "its tags are " + known);
 }
 
