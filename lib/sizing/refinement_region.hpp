@@ -3,6 +3,8 @@
 // region: points on the boundary count as inside).
 #pragma once
 
+#include <algorithm>
+
 #include "geom/vec3.hpp"
 
 namespace tetfront {
@@ -20,6 +22,15 @@ struct RefinementRegion {
   }
   static RefinementRegion sphere(Vec3 center, double radius, double spacing) {
     return {Shape::Sphere, {}, {}, center, radius, spacing};
+  }
+  // Whether the region meets the closed box (exact for both shapes).
+  bool touches(const Box3& box) const {
+    if (shape == Shape::Box)
+      return lo.x <= box.hi.x && hi.x >= box.lo.x && lo.y <= box.hi.y && hi.y >= box.lo.y && lo.z <= box.hi.z &&
+             hi.z >= box.lo.z;
+    const Vec3 nearest{std::clamp(center.x, box.lo.x, box.hi.x), std::clamp(center.y, box.lo.y, box.hi.y),
+                       std::clamp(center.z, box.lo.z, box.hi.z)};
+    return squared_distance(nearest, center) <= radius * radius;
   }
   bool contains(const Vec3& p) const {
     if (shape == Shape::Sphere) return squared_distance(p, center) <= radius * radius;

@@ -67,6 +67,30 @@ void fill_lattice(SpacingLattice& lattice, const InversePowerInterpolator& inter
   }
 }
 
+Box3 bounds_of(std::span<const SpacingNode> nodes) {
+  Box3 box;
+  for (const SpacingNode& n : nodes) box.add(n.position);
+  return box;
+}
+
+// Smallest and largest value of the lattice's points within one interval of `domain` (the
+// points a query inside the domain interpolates between).
+void add_bounds_within(const SpacingLattice& lattice, const Box3& domain, double& minimum, double& maximum) {
+  const auto& counts = lattice.counts();
+  const Vec3 pad = lattice.intervals();
+  for (std::size_t k = 0; k < counts[2]; ++k)
+    for (std::size_t j = 0; j < counts[1]; ++j)
+      for (std::size_t i = 0; i < counts[0]; ++i) {
+        const Vec3 p = lattice.point(i, j, k);
+        if (p.x < domain.lo.x - pad.x || p.x > domain.hi.x + pad.x || p.y < domain.lo.y - pad.y ||
+            p.y > domain.hi.y + pad.y || p.z < domain.lo.z - pad.z || p.z > domain.hi.z + pad.z)
+          continue;
+        const double v = lattice.value(i, j, k);
+        minimum = std::min(minimum, v);
+        maximum = std::max(maximum, v);
+      }
+}
+
 }  // namespace
 
 SizingField SizingField::uniform(double spacing) {
@@ -99,8 +123,9 @@ SizingField SizingField::build(const SurfaceMesh& surface, std::span<const Spaci
   const std::size_t surface_count = nodes.size();
   for (const SpacingNode& c : clustering) check_positive(c.spacing, "clustering node spacing");
   const std::vector<SpacingNode> kept = clustering_in_reach(nodes, clustering, options, report);
+  const Box3 domain = bounds_of(nodes);
   nodes.insert(nodes.end(), kept.begin(), kept.end());
-  SizingField field = make(std::move(nodes), kept, regions, options, report);
+  SizingField field = make(std::move(nodes), kept, regions, domain, options, report);
   field.stats_.surface_nodes = surface_count;
   field.stats_.clustering_nodes = kept.size();
   report.add("surface nodes", static_cast<double>(surface_count));
@@ -164,16 +189,17 @@ std::vector<SpacingNode> clustering_in_reach(std::span<const SpacingNode> surfac
 SizingField SizingField::from_nodes(std::vector<SpacingNode> nodes, std::span<const RefinementRegion> regions,
                                     const SizingOptions& options, StageReport& report,
                                     std::span<const SpacingNode> clustering) {
+  const Box3 domain = bounds_of(nodes);
   for (const SpacingNode& c : clustering) {
     check_positive(c.spacing, "clustering node spacing");
     nodes.push_back(c);
   }
-  return make(std::move(nodes), clustering, regions, options, report);
+  return make(std::move(nodes), clustering, regions, domain, options, report);
 }
 
 SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const SpacingNode> growth_sources,
-                              std::span<const RefinementRegion> regions, const SizingOptions& options,
-                              StageReport& report) {
+                              std::span<const RefinementRegion> regions, const Box3& domain,
+                              const SizingOptions& options, StageReport& report) {
   require_option(options.min_spacing >= 0.0, "sizing", "min_spacing", options.min_spacing, "[0, max_spacing]");
   require_option(options.max_spacing >= 0.0 && (options.max_spacing == 0.0 || options.min_spacing <= options.max_spacing),
                  "sizing", "max_spacing", options.max_spacing, "0 (none) or [min_spacing, inf)");
@@ -244,16 +270,17 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
     fill_lattice(level, interpolator, cluster_rule, cap_or_null, stats, progress_over(level.size()));
   }
   stats.growth_terms = cap ? cap->terms() : 0;
-  const auto& values = field.lattice_.values();
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  double minimum = *lo, maximum = *hi;
-  for (std::size_t l = 0; l < field.clusters_.level_count(); ++l) {
-    const auto& level = field.clusters_.level(l).values();
-    const auto [level_lo, level_hi] = std::minmax_element(level.begin(), level.end());
-    minimum = std::min(minimum, *level_lo);
-    maximum = std::max(maximum, *level_hi);
-  }
-  for (const RefinementRegion& r : regions) minimum = std::min(minimum, r.spacing);
+  // The bounds over the domain (the spacing nodes' box without the clustering nodes): a
+  // clustering node far outside it (its own lattice holds its spacing at its position) must not
+  // set the smallest spacing, from which the seed stage takes its interrogation interval.
+  double minimum = HUGE_VAL, maximum = 0.0;
+  const Box3 everywhere{{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, {HUGE_VAL, HUGE_VAL, HUGE_VAL}};
+  const Box3& within = domain.empty() ? everywhere : domain;  // a field of clustering nodes alone
+  add_bounds_within(field.lattice_, within, minimum, maximum);
+  for (std::size_t l = 0; l < field.clusters_.level_count(); ++l)
+    add_bounds_within(field.clusters_.level(l), within, minimum, maximum);
+  for (const RefinementRegion& r : regions)
+    if (r.touches(within)) minimum = std::min(minimum, r.spacing);
   field.minimum_ = field.clamp(minimum);
   field.maximum_ = field.clamp(maximum);
 

@@ -164,7 +164,7 @@ class SizingField {
  private:
   SizingField() = default;
   static SizingField make(std::vector<SpacingNode> nodes, std::span<const SpacingNode> growth_sources,
-                          std::span<const RefinementRegion> regions, const SizingOptions& options,
+                          std::span<const RefinementRegion> regions, const Box3& domain, const SizingOptions& options,
                           StageReport& report);
   double clamp(double s) const;
 

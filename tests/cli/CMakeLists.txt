@@ -133,7 +133,7 @@ foreach(case IN ITEMS d1_empty_ascii_stl d1_empty_binary_stl d1_empty_obj d1_obj
                       d9_unknown_surface_format d9_output_subfolder_missing d9_unwritable_folder d9_long_name d9_second_deck_checked_first
                       d10_deep_yaml d10_control_bytes_escaped d10_binary_stl_named_solid d10_proc_sys_exists
                       d10_far_sphere d10_huge_sphere d10_unknown_command d8_spacing_cannot_resolve_shape
-                      d8_default_on_unremeshed_surface d8_duplicate_facets_two_tags d3_beyond_memory)
+                      d8_default_on_unremeshed_surface d8_duplicate_facets_two_tags d3_beyond_memory d4_far_clustering_node)
   cli_test(issue13_${case} ${CMAKE_CURRENT_SOURCE_DIR}/issue13.sh ${exe} ${case})
 endforeach()
 # Issue 14: tetfront refine of a written mesh (valid, deterministic, report, errors with exit 2

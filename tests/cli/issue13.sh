@@ -283,6 +283,17 @@ PY
     sphere_deck s.yaml 0.3
     expect 0 "wrote" "$T" run s.yaml -o out --max-memory 0.5 ;;
 
+  # D4: the repro, a clustering node far outside a small sphere (too few surface nodes for
+  # it to be dropped): its own lattice holds 1e-6, which must not become the field's smallest
+  # spacing (the seed stage's interval came from it: minutes and gigabytes, then nothing).
+  d4_far_clustering_node)
+    sphere_deck d.yaml 0.2 "  growth: 1.3" "  clustering:" "    - {at: [50, 0, 0], spacing: 1.0e-6}"
+    sed -i 's/^sizing: {default: 0.2}$/sizing:\n  default: 0.2/' d.yaml
+    start=$(date +%s)
+    expect 0 "seed .*interval=0\.0[0-9]+" timeout 60 "$T" run d.yaml -o out
+    (( $(date +%s) - start < 30 )) || fail "took more than 30 s"
+    "$T" -q check out/*.msh > /dev/null || fail "the mesh is invalid" ;;
+
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok"

@@ -322,3 +322,23 @@ TEST_CASE("SizingField: issue 13 D4, with growth the spacing matches the direct 
   // between its own points): measured 7 % in the mean.
   CHECK(node_error / static_cast<double>(clustering.size()) < 0.15);
 }
+
+TEST_CASE("SizingField: issue 13 D4, a clustering node far outside the domain does not set its smallest spacing",
+          "[sizing]") {
+  // A small surface (fewer nodes than the search budget, so the node is kept): its lattice
+  // around (50, 0, 0) holds 1e-6, but no query inside the domain can reach it.
+  const SurfaceMesh surface = box_surface({0, 0, 0}, {1, 1, 1}, 4);
+  SizingOptions options;
+  options.clustering_growth = 0.3;
+  StageReport report;
+  const std::vector<SpacingNode> far{{{50.0, 0.0, 0.0}, 1e-6}};
+  const SizingField field = SizingField::build(surface, far, {}, options, report);
+  CHECK(field.minimum() > 0.1);
+  CHECK(field.spacing_at({0.5, 0.5, 0.5}) >= field.minimum());
+  // A node inside the domain still sets it.
+  const std::vector<SpacingNode> inside{{{0.5, 0.5, 0.5}, 1e-3}};
+  StageReport inside_report;
+  const SizingField near = SizingField::build(surface, inside, {}, options, inside_report);
+  CHECK(near.minimum() == Approx(1e-3).epsilon(0.5));
+  CHECK(near.minimum() <= near.spacing_at({0.5, 0.5, 0.5}));
+}
