@@ -39,16 +39,37 @@ bool box_meets_halfspace(const Box3& box, const Vec3& n, double offset) {
   return lowest <= offset + 1e-9 * scale;
 }
 
-// True unless the box lies entirely outside the circular cone with apex p, unit axis w and
-// half-angle theta (radians): conservative, through the box's bounding sphere.
-bool box_meets_cone(const Box3& box, const Vec3& p, const Vec3& w, double theta) {
+// A circular cone with apex p, unit axis w and half-angle theta (radians), with theta's cosine
+// and sine for box_meets_cone's quick decisions.
+struct Cone {
+  Vec3 p, w;
+  double theta, cos_theta, sin_theta;
+};
+
+// True unless the box lies entirely outside the cone: conservative, through the box's
+// bounding sphere (centre at angle phi from the axis, seen under the half-angle beta):
+// phi <= theta + beta + 1e-9. The angles cost an acos and an asin; the same decision follows
+// from cosines, cos phi against cos(theta + beta), wherever the two differ by more than
+// kBand (far beyond the rounding of either form: cos is 1-Lipschitz, so a cosine gap of kBand
+// is an angle gap of at least kBand, and both forms err by ~1e-15): only boxes within the band,
+// or with theta + beta near pi, take the angles. Same decisions as the angles alone.
+bool box_meets_cone(const Box3& box, const Cone& cone) {
   const Vec3 centre = 0.5 * (box.lo + box.hi);
   const double radius = 0.5 * distance(box.lo, box.hi);
-  const Vec3 v = centre - p;
+  const Vec3 v = centre - cone.p;
   const double length = norm(v);
   if (length <= radius) return true;
-  const double phi = std::acos(std::clamp(dot(v, w) / length, -1.0, 1.0));
-  return phi <= theta + std::asin(radius / length) + 1e-9;
+  const double cos_phi = std::clamp(dot(v, cone.w) / length, -1.0, 1.0);
+  const double sin_beta = radius / length, cos_beta = std::sqrt(std::max(0.0, 1.0 - sin_beta * sin_beta));
+  const double sin_sum = cone.sin_theta * cos_beta + cone.cos_theta * sin_beta;  // sin(theta + beta)
+  constexpr double kBand = 1e-7;
+  if (sin_sum > kBand) {  // theta + beta clearly below pi: cos is decreasing there
+    const double cos_sum = cone.cos_theta * cos_beta - cone.sin_theta * sin_beta;
+    if (cos_phi > cos_sum + kBand) return true;
+    if (cos_phi < cos_sum - kBand) return false;
+  }
+  const double phi = std::acos(cos_phi);
+  return phi <= cone.theta + std::asin(sin_beta) + 1e-9;
 }
 
 // Closed containment of p in the triangle abc, p on its plane: exact, in the projection that
@@ -89,7 +110,8 @@ std::vector<Vec3> hull_directions() {
 
 }  // namespace
 
-NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std::size_t budget) {
+NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std::size_t budget,
+                                     PointKdTree::SearchCounters* counters) {
   NodeSelection result;
   if (tree.size() == 0) return result;
 
@@ -104,7 +126,7 @@ NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std
     for (const auto& n : near)
       if (accept(n.id)) return n;
     if (list_is_everything) return {kNoIndex, HUGE_VAL};
-    return tree.nearest_if(p, accept, may_contain, budget);
+    return tree.nearest_if(p, accept, may_contain, budget, counters);
   };
 
   // Rule 1: the nearest node.
@@ -132,12 +154,13 @@ NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree, std
   const double sum12_norm = norm(sum12);
   const Vec3 cone_axis = sum12_norm > 0.0 ? -sum12 / sum12_norm : Vec3{1, 0, 0};
   const double cone_angle = sum12_norm > 0.0 ? std::acos(std::min(1.0, 0.5 * sum12_norm)) : M_PI;
+  const Cone cone{p, cone_axis, cone_angle, std::cos(cone_angle), std::sin(cone_angle)};
   const PointKdTree::Neighbour n3 = find(
       [&](Index id) {
         return id != n1.id && id != n2.id && squared_norm(sum12 + normalized(tree.point(id) - p)) <= 1.0;
       },
       [&](const Box3& box) {
-        return box_meets_halfspace(box, sum12, dot(sum12, p)) && box_meets_cone(box, p, cone_axis, cone_angle);
+        return box_meets_halfspace(box, sum12, dot(sum12, p)) && box_meets_cone(box, cone);
       });
   if (n3.id == kNoIndex) return result;
   const Vec3& c = tree.point(n3.id);
@@ -271,14 +294,15 @@ double InversePowerInterpolator::coincident_value(const Vec3& p, Index nearest) 
   return value;
 }
 
-double InversePowerInterpolator::evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome) const {
+double InversePowerInterpolator::evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome,
+                                          PointKdTree::SearchCounters* counters) const {
   // No tetrahedron of nodes encloses a point outside their hull: the selection would end in
   // the fallback (after its most expensive searches), so go there directly.
   if (provably_outside_hull(p)) {
     if (outcome) *outcome = SelectionOutcome::Fallback;
     return evaluate_nearest(p);
   }
-  const NodeSelection s = select_enclosing_nodes(p, tree_, search_budget);
+  const NodeSelection s = select_enclosing_nodes(p, tree_, search_budget, counters);
   if (outcome) *outcome = s.outcome;
   if (s.outcome == SelectionOutcome::Coincident) return coincident_value(p, s.ids[0]);
   if (s.outcome != SelectionOutcome::Fallback) return weighted_mean(p, std::span<const Index>(s.ids.data(), 4));

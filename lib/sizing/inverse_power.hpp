@@ -81,8 +81,11 @@ struct NodeSelection {
 // Rules 1-4 over the nodes held by `tree` (ids are the tree's). Returns Coincident when the
 // nearest node is at distance 0, Fallback when the rules find no enclosing set. Pure function;
 // the enclosure decisions are exact.
+// `counters`, when given, receives the constrained searches run (those the fast list of nearest
+// nodes did not answer), their steps and the ones that ran out of budget.
 NodeSelection select_enclosing_nodes(const Vec3& p, const PointKdTree& tree,
-                                     std::size_t search_budget = static_cast<std::size_t>(-1));
+                                     std::size_t search_budget = static_cast<std::size_t>(-1),
+                                     PointKdTree::SearchCounters* counters = nullptr);
 
 class InversePowerInterpolator {
  public:
@@ -96,8 +99,10 @@ class InversePowerInterpolator {
     return evaluate(p, static_cast<std::size_t>(options_.search_budget), outcome);
   }
   // As evaluate(p, outcome), with the rule searches capped at `search_budget` (>= 1) nodes
-  // examined instead of the options' budget: a smaller budget falls back sooner.
-  double evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome) const;
+  // examined instead of the options' budget: a smaller budget falls back sooner. `counters`,
+  // when given, receives the selection's searches (select_enclosing_nodes).
+  double evaluate(const Vec3& p, std::size_t search_budget, SelectionOutcome* outcome,
+                  PointKdTree::SearchCounters* counters = nullptr) const;
 
   // The fallback alone: inverse-power weighting of the `points` nearest nodes (no selection);
   // at a node's position, that node's spacing (the smallest if several share it).

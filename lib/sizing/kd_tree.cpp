@@ -12,13 +12,17 @@ bool closer(const PointKdTree::Neighbour& a, const PointKdTree::Neighbour& b) {
          (a.squared_distance == b.squared_distance && a.id < b.id);
 }
 
-// Inserts `candidate` into the sorted list `best` of at most k entries.
+// Offers `candidate` to `best`, a max-heap (by closer) of the at most k nearest so far: O(log k).
 void offer(std::vector<PointKdTree::Neighbour>& best, std::size_t k,
            const PointKdTree::Neighbour& candidate) {
-  if (best.size() == k && !closer(candidate, best.back())) return;
-  auto at = std::upper_bound(best.begin(), best.end(), candidate, closer);
-  best.insert(at, candidate);
-  if (best.size() > k) best.pop_back();
+  if (best.size() < k) {
+    best.push_back(candidate);
+    std::push_heap(best.begin(), best.end(), closer);
+  } else if (closer(candidate, best.front())) {
+    std::pop_heap(best.begin(), best.end(), closer);
+    best.back() = candidate;
+    std::push_heap(best.begin(), best.end(), closer);
+  }
 }
 
 }  // namespace
@@ -35,9 +39,13 @@ PointKdTree::PointKdTree(std::vector<Vec3> points) : points_(std::move(points)) 
 }
 
 void PointKdTree::build(std::size_t lo, std::size_t hi) {
-  if (hi - lo <= kLeafSize) return;
+  if (hi == lo) return;
   Box3 box;
   for (std::size_t i = lo; i < hi; ++i) box.add(points_[order_[i]]);
+  if (hi - lo <= kLeafSize) {  // a leaf: its box only, at its middle index (no median there)
+    boxes_[lo + (hi - lo) / 2] = box;
+    return;
+  }
   const Vec3 extent = box.hi - box.lo;
   const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
   const std::size_t mid = lo + (hi - lo) / 2;
@@ -55,17 +63,23 @@ void PointKdTree::build(std::size_t lo, std::size_t hi) {
 void PointKdTree::nearest(const Vec3& q, std::size_t k, std::vector<Neighbour>& out) const {
   out.clear();
   if (k == 0 || points_.empty()) return;
-  out.reserve(k + 1);
+  out.reserve(k);
   search(q, 0, points_.size(), k, out);
+  std::sort_heap(out.begin(), out.end(), closer);  // nearest first; (distance, id) is a total order
 }
 
 void PointKdTree::search(const Vec3& q, std::size_t lo, std::size_t hi, std::size_t k,
                          std::vector<Neighbour>& best) const {
+  if (hi == lo) return;
+  const std::size_t mid = lo + (hi - lo) / 2;
+  // The subrange's tight box is farther than the k-th distance: nothing in it can enter the list
+  // (an equal distance can, with a smaller id). With points on a closed surface and q deep
+  // inside, the splitting planes pass near q and their distance prunes little; the boxes do.
+  if (best.size() == k && detail::squared_distance_to_box(q, boxes_[mid]) > best.front().squared_distance) return;
   if (hi - lo <= kLeafSize) {
     for (std::size_t i = lo; i < hi; ++i) offer(best, k, {order_[i], squared_distance(q, sorted_[i])});
     return;
   }
-  const std::size_t mid = lo + (hi - lo) / 2;
   const int axis = axis_[mid];
   offer(best, k, {order_[mid], squared_distance(q, sorted_[mid])});
   const double diff = q[axis] - sorted_[mid][axis];
@@ -74,7 +88,7 @@ void PointKdTree::search(const Vec3& q, std::size_t lo, std::size_t hi, std::siz
   else search(q, mid + 1, hi, k, best);
   // The far side can only hold a closer point (or an equal one with a smaller id) when the
   // splitting plane is within the current k-th distance.
-  if (best.size() < k || diff * diff <= best.back().squared_distance) {
+  if (best.size() < k || diff * diff <= best.front().squared_distance) {
     if (left_first) search(q, mid + 1, hi, k, best);
     else search(q, lo, mid, k, best);
   }

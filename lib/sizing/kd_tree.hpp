@@ -3,12 +3,14 @@
 // A balanced implicit kd-tree: the points are permuted so that every subrange [lo, hi) has its
 // median at lo + (hi - lo) / 2, split on the subrange's widest axis; ranges of at most
 // kLeafSize points are scanned. Build O(N log N), query O(log N + k) expected for well spread
-// points, memory ~40 bytes per point. Results are exact (squared distances in double) and ties
+// points, memory ~90 bytes per point. Results are exact (squared distances in double) and ties
 // are broken by the smaller id, so the answer does not depend on the build's permutation.
 //
-// Each subrange also keeps its points' tight bounding box (48 bytes per 8 points or so), which
-// the best-first searches below use: with points on a closed surface and q deep inside, the
+// Each subrange, leaves included, also keeps its points' tight bounding box (48 bytes), which
+// both searches use to skip subtrees: with points on a closed surface and q deep inside, the
 // splitting cells contain q's whole neighbourhood while the tight boxes stay near the surface.
+// nearest() is depth-first, near side first, with a bounded max-heap of the k best (O(log k)
+// per insertion), pruned by the splitting plane and by the box.
 //
 // nearest_if() is a best-first traversal (subtrees in order of their box distance) returning
 // the nearest point that passes a test, skipping subtrees whose box a caller-supplied test
@@ -40,6 +42,13 @@ class PointKdTree {
     double squared_distance = 0;  // |q - point|^2
   };
 
+  // What nearest_if() did, summed over the calls given the same counters (a caller's stats).
+  struct SearchCounters {
+    std::size_t searches = 0;   // calls
+    std::size_t steps = 0;      // points and boxes examined (what the budget counts)
+    std::size_t exhausted = 0;  // calls that ran out of budget (and returned no point)
+  };
+
   PointKdTree() = default;
   explicit PointKdTree(std::vector<Vec3> points);
 
@@ -53,11 +62,11 @@ class PointKdTree {
   // The nearest point p (ties: smaller id) with accept(id) true, or {kNoIndex, inf} if none.
   // may_contain(box) must return true for every box holding an accepted point (it may return
   // true for others: it only prunes). At most `budget` points and boxes are examined; when the budget
-  // runs out first, `*exhausted` (if given) is set and {kNoIndex, inf} is returned, so the
-  // answer is never a wrong "nearest".
+  // runs out first, {kNoIndex, inf} is returned (counted in `counters`, if given, as exhausted),
+  // so the answer is never a wrong "nearest".
   template <class Accept, class MayContain>
   Neighbour nearest_if(const Vec3& q, Accept&& accept, MayContain&& may_contain,
-                       std::size_t budget = static_cast<std::size_t>(-1), bool* exhausted = nullptr) const;
+                       std::size_t budget = static_cast<std::size_t>(-1), SearchCounters* counters = nullptr) const;
 
  private:
   static constexpr std::size_t kLeafSize = 8;
@@ -70,17 +79,13 @@ class PointKdTree {
   std::vector<Index> order_;        // tree order -> caller's id
   std::vector<Vec3> sorted_;        // points_ in tree order (cache-friendly scans)
   std::vector<unsigned char> axis_; // split axis of the subrange whose median is at i
-  std::vector<Box3> boxes_;         // tight bounding box of the subrange whose median is at i
-                                    //   (subranges of more than kLeafSize points)
+  std::vector<Box3> boxes_;         // tight bounding box of the subrange whose middle index
+                                    //   (lo + (hi - lo) / 2) is i: the median of an inner
+                                    //   subrange, the middle of a leaf
   Box3 bounds_;
 
-  // The tight bounding box of the subrange [lo, hi) of the tree order.
-  Box3 range_box(std::size_t lo, std::size_t hi) const {
-    if (hi - lo > kLeafSize) return boxes_[lo + (hi - lo) / 2];
-    Box3 box;
-    for (std::size_t i = lo; i < hi; ++i) box.add(sorted_[i]);
-    return box;
-  }
+  // The tight bounding box of the non-empty subrange [lo, hi) of the tree order.
+  const Box3& range_box(std::size_t lo, std::size_t hi) const { return boxes_[lo + (hi - lo) / 2]; }
 };
 
 namespace detail {
@@ -96,17 +101,22 @@ inline double squared_distance_to_box(const Vec3& q, const Box3& b) {
 
 template <class Accept, class MayContain>
 PointKdTree::Neighbour PointKdTree::nearest_if(const Vec3& q, Accept&& accept, MayContain&& may_contain,
-                                               std::size_t budget, bool* exhausted) const {
-  struct Pending {
+                                               std::size_t budget, SearchCounters* counters) const {
+  struct Pending {  // a subrange [lo, hi) and its box's distance (the box: range_box)
     double d2;
     std::uint32_t lo, hi;
-    Box3 box;
     bool operator<(const Pending& o) const { return d2 > o.d2; }  // min-heap on distance
   };
   Neighbour best{kNoIndex, HUGE_VAL};
-  if (exhausted) *exhausted = false;
   if (points_.empty()) return best;
   std::size_t examined = 0;
+  struct Count {  // adds this call's work to the caller's counters on every return
+    SearchCounters* counters;
+    const std::size_t& examined;
+    ~Count() {
+      if (counters) ++counters->searches, counters->steps += examined;
+    }
+  } count{counters, examined};
   auto consider = [&](std::size_t i) {
     ++examined;
     const double d2 = squared_distance(q, sorted_[i]);
@@ -114,27 +124,27 @@ PointKdTree::Neighbour PointKdTree::nearest_if(const Vec3& q, Accept&& accept, M
       best = {order_[i], d2};
   };
   std::priority_queue<Pending> queue;
-  queue.push({detail::squared_distance_to_box(q, bounds_), 0, static_cast<std::uint32_t>(points_.size()), bounds_});
+  queue.push({detail::squared_distance_to_box(q, bounds_), 0, static_cast<std::uint32_t>(points_.size())});
   while (!queue.empty()) {
     const Pending top = queue.top();
     queue.pop();
     if (top.d2 > best.squared_distance) break;  // every remaining box is farther
     if (++examined >= budget) {  // boxes visited count as work too
-      if (exhausted) *exhausted = true;
+      if (counters) ++counters->exhausted;
       return {kNoIndex, HUGE_VAL};
     }
-    if (!may_contain(top.box)) continue;
+    if (!may_contain(range_box(top.lo, top.hi))) continue;
     if (top.hi - top.lo <= kLeafSize) {
       for (std::size_t i = top.lo; i < top.hi; ++i) consider(i);
       continue;
     }
     const std::size_t mid = top.lo + (top.hi - top.lo) / 2;
     consider(mid);
-    const Box3 left = range_box(top.lo, mid), right = range_box(mid + 1, top.hi);
     if (mid > top.lo)
-      queue.push({detail::squared_distance_to_box(q, left), top.lo, static_cast<std::uint32_t>(mid), left});
+      queue.push({detail::squared_distance_to_box(q, range_box(top.lo, mid)), top.lo, static_cast<std::uint32_t>(mid)});
     if (top.hi > mid + 1)
-      queue.push({detail::squared_distance_to_box(q, right), static_cast<std::uint32_t>(mid + 1), top.hi, right});
+      queue.push({detail::squared_distance_to_box(q, range_box(mid + 1, top.hi)), static_cast<std::uint32_t>(mid + 1),
+                  top.hi});
   }
   return best;
 }

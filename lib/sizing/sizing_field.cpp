@@ -43,7 +43,7 @@ struct PointRule {
 // `cap`: the clustering_growth bound, or null when off.
 template <class Progress>
 void fill_lattice(SpacingLattice& lattice, const InversePowerInterpolator& interpolator, const PointRule& rule,
-                  GrowthCap* cap, SizingStats& stats, Progress&& progress) {
+                  GrowthCap* cap, SizingStats& stats, PointKdTree::SearchCounters& searches, Progress&& progress) {
   const auto& counts = lattice.counts();
   for (std::size_t k = 0; k < counts[2]; ++k) {
     for (std::size_t j = 0; j < counts[1]; ++j)
@@ -56,7 +56,7 @@ void fill_lattice(SpacingLattice& lattice, const InversePowerInterpolator& inter
           ++stats.nearest_only;
         } else {
           SelectionOutcome outcome{};
-          value = interpolator.evaluate(p, rule.search_budget, &outcome);
+          value = interpolator.evaluate(p, rule.search_budget, &outcome, &searches);
           if (outcome == SelectionOutcome::Fallback) ++stats.fallbacks;
           if (outcome == SelectionOutcome::EnclosingCoplanar) ++stats.coplanar;
         }
@@ -238,11 +238,17 @@ SizingField SizingField::make(std::vector<SpacingNode> nodes, std::span<const Sp
   std::optional<GrowthCap> cap;
   if (growth > 0.0 && !growth_sources.empty()) cap.emplace(growth_sources, growth);
   GrowthCap* const cap_or_null = cap ? &*cap : nullptr;
-  fill_lattice(field.lattice_, interpolator, global_rule, cap_or_null, stats, progress_over(field.lattice_.size()));
+  fill_lattice(field.lattice_, interpolator, global_rule, cap_or_null, stats, stats.global_searches,
+               progress_over(field.lattice_.size()));
   for (std::size_t l = 0; l < field.clusters_.level_count(); ++l) {
     SpacingLattice& level = field.clusters_.level(l);
-    fill_lattice(level, interpolator, cluster_rule, cap_or_null, stats, progress_over(level.size()));
+    fill_lattice(level, interpolator, cluster_rule, cap_or_null, stats, stats.cluster_searches,
+                 progress_over(level.size()));
   }
+  spdlog::debug("size: selection searches: global lattice {} ({} steps, {} out of budget), clustering lattices {} "
+                "({} steps, {} out of budget)",
+                stats.global_searches.searches, stats.global_searches.steps, stats.global_searches.exhausted,
+                stats.cluster_searches.searches, stats.cluster_searches.steps, stats.cluster_searches.exhausted);
   stats.growth_terms = cap ? cap->terms() : 0;
   const auto& values = field.lattice_.values();
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());

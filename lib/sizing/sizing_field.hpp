@@ -114,6 +114,9 @@ struct SizingStats {
   std::size_t fallbacks = 0;          // lattice points interpolated from the n nearest
   std::size_t nearest_only = 0;       //   of which by the uniform-field shortcut
   std::size_t coplanar = 0;           // lattice points that needed the two-sided perturbation
+  PointKdTree::SearchCounters global_searches;   // the selection's constrained kd searches
+  PointKdTree::SearchCounters cluster_searches;  //   (inverse_power.hpp) at the global lattice's
+                                      //   points and at the clustering lattices' points
   std::size_t growth_terms = 0;       // (clustering node, lattice point) terms of the growth cap
                                       //   evaluated (growth_cap.hpp: only nodes near a point)
   bool uniform_shortcut = false;      // the global lattice used the n nearest only
