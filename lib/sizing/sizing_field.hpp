@@ -34,9 +34,10 @@
 //     only move the value within that narrow range.
 //   - clustering lattices: the full selection with interpolation.search_budget (1024);
 //     points provably outside the nodes' hull go straight to the fallback (inverse_power.hpp).
-//     About 15-30 us per point when a node sits deep in a domain whose other nodes are far
-//     (a third of the points exhaust the budget): 125 / 1000 clustering nodes in a unit
-//     sphere (issue 13 D4) 0.31 M / 2.2 M points, 8 s / 33 s on 2 shared cores.
+//     About 10 us per point on 2 shared cores: 125 clustering nodes in a unit sphere, half on
+//     its surface (issue 13 D4), 0.35 M points, ~3.8 s; ~0.8 rule searches per point beyond
+//     the 32 nearest, ~140 kd steps each, none out of budget (SizingStats::cluster_searches),
+//     and a 32-nearest query (~170 points offered) per point.
 //   - clustering_growth: min over the clustering nodes within reach of the point's value
 //     (growth_cap.hpp), O(nodes near the point) rather than O(clustering nodes).
 //   Measured (Release, tests/perf/sizing_bench.cpp, 2 shared cores): corpus sphere (6092

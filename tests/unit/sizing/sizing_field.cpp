@@ -322,3 +322,34 @@ TEST_CASE("SizingField: issue 13 D4, with growth the spacing matches the direct 
   // between its own points): measured 7 % in the mean.
   CHECK(node_error / static_cast<double>(clustering.size()) < 0.15);
 }
+
+TEST_CASE("SizingField: issue 13 D4, clustering lattice points inside the hull never exhaust the search budget",
+          "[sizing]") {
+  // Nodes on a unit sphere (spacing 0.05) and clustering nodes, half on it and half inside
+  // (spacings 0.01-0.05, growth 0.25): the deck of issue 13 D4, smaller. Every rule search at a
+  // clustering lattice point must end within its budget, in a bounded number of steps: counted
+  // by SizingStats, not timed. A search that explores until the budget runs out (the cost the
+  // issue measured) fails here.
+  std::mt19937 rng(43);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<SpacingNode> surface;
+  for (int i = 0; i < 2000; ++i) surface.push_back({normalized(Vec3{g(rng), g(rng), g(rng)}), 0.05});
+  std::vector<SpacingNode> clustering;
+  for (int i = 0; i < 40; ++i) {
+    const Vec3 d = normalized(Vec3{g(rng), g(rng), g(rng)});
+    clustering.push_back({i % 2 == 0 ? d : (0.1 + 0.85 * u(rng)) * d, 0.01 + 0.04 * u(rng)});
+  }
+  SizingOptions options;
+  options.clustering_growth = 0.25;
+  StageReport report;
+  const SizingField field = SizingField::from_nodes(surface, {}, options, report, clustering);
+  const SizingStats& stats = field.stats();
+  const PointKdTree::SearchCounters& searches = stats.cluster_searches;
+  REQUIRE(stats.cluster_lattice_points > 10000);
+  CHECK(searches.searches > 1000);
+  CHECK(searches.exhausted == 0);
+  // Measured: ~140 steps per search (32 k searches at 55 k points); the budget is 1024.
+  CHECK(static_cast<double>(searches.steps) / static_cast<double>(searches.searches) < 300.0);
+  CHECK(searches.steps < 300 * stats.cluster_lattice_points);
+}
