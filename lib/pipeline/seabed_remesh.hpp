@@ -27,10 +27,20 @@
 // Height field: the remesher runs with keep_normal_z_sign, so no facet tips past the vertical
 // on a cliff (an overhanging chord: 1 on the river, 9 on the archipelago without it).
 // Check: the exact intersection test (check.hpp) decides whether the surface crosses itself;
-// if so the remeshing is run again with a stricter guard, and if that crosses too the lifted
-// plan is kept, with a warning.
+// if so the remeshing is run again with a stricter guard.
+// Keep the better of the two, per region: the lifted seabed is cut into regions (patches of
+// about region_facets facets grown over shared edges, never across water bodies); each facet
+// of the remeshed seabed belongs to the region whose lifted facet holds its centroid in plan.
+// A region whose remeshed facets have a smaller minimum angle than its lifted facets, or that
+// holds a facet of a crossing pair (after both guards), keeps its lifted facets: they get a
+// tag of their own, so that the next round's remesher copies them bit for bit and keeps their
+// border edges (the seams conform), and the other regions are remeshed again. The kept set
+// only grows; after max_rounds rounds, or when every region is kept, the lifted plan is kept
+// whole, with a warning. So the bed's minimum angle is never below the lifted plan's, region
+// by region.
 // Cost: that of the remesher on the whole surface (analysis and locator over all facets, the
-// passes over the seabed only), O(F) per iteration, plus one intersection test per attempt:
+// passes over the seabed only), O(F) per iteration, plus one intersection test per attempt,
+// per round (rounds: 1 when no region is worse, 2-3 on the example decks otherwise):
 // 0.4 s for the bay's 18.8k facets, 1.2 s for the archipelago's 52k (Release).
 // Limits: the walls' bottom edges are kept, so the seabed triangles along the shore keep the
 // border's edges (the wall slope limit keeps those near the spacing); the bed between nodes is
@@ -62,6 +72,12 @@ struct SeabedRemeshOptions {
   // The remesher's fold guard (RemeshOptions::max_normal_change_deg) of the second attempt,
   // when the first (the remesher's default, 60) makes the surface cross itself. (0, 90].
   double retry_normal_change_deg = 30.0;
+  // Regions of the seabed for the keep-better rule: patches of about this many lifted facets,
+  // grown over shared edges within a water body. >= 1.
+  std::size_t region_facets = 128;
+  // Rounds of (remesh the regions not kept, keep those worse than lifted) before every region
+  // still open is kept too. >= 1.
+  int max_rounds = 6;
 };
 
 struct SeabedRemeshFigures {
@@ -83,9 +99,16 @@ struct SeabedRemeshFigures {
   std::size_t crossing_pairs = 0;       // facet pairs that cross (last attempt; 0 when accepted)
   // The input seabed is returned: both attempts crossed, or the remeshed seabed's minimum angle
   // (remeshed_min_angle_deg) was below the lifted plan's (the remesh never makes it worse).
-  bool kept_plan = false;
-  bool kept_plan_for_angle = false;
-  double remeshed_min_angle_deg = 0.0;  // of the last attempt, kept or not
+  bool kept_plan = false;             // every region kept (the input surface is returned)
+  bool kept_plan_for_angle = false;   // ... for the angle rule, not a crossing
+  // Smallest angle of the remeshed seabed in the regions it was kept (180 when none).
+  double remeshed_min_angle_deg = 0.0;
+  std::size_t regions = 0, regions_kept = 0, regions_kept_for_crossing = 0;
+  std::size_t facets_kept = 0;        // lifted facets in the kept regions
+  std::size_t water_bodies = 0;       // connected components of the seabed
+  std::size_t water_bodies_kept = 0;      // ... every region of which was kept as lifted
+  std::size_t water_bodies_remeshed = 0;  // ... none of which was
+  std::size_t rounds = 0;             // remesh rounds (each of one or two attempts)
 };
 
 // The seabed facets are surface.triangles[first_facet, first_facet + facet_count) (the
@@ -93,10 +116,11 @@ struct SeabedRemeshFigures {
 // oriented. `spacing` is the target edge length at a point of the meshing space. Returns the
 // surface in true coordinates with the seabed remeshed (tagged `bottom_tag`) and every other
 // facet and node unchanged; the output order is the remesher's (kept facets in their order).
-// Figures go to `report` with the prefix "seabed_remesh_". When the remeshed surface crosses
-// itself with both fold guards (exact test), or its seabed's minimum angle is below the lifted
-// plan's, the input surface is returned unchanged, with a warning (figure
-// seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
+// Figures go to `report` with the prefix "seabed_remesh_" (regions, regions_kept,
+// regions_kept_for_crossing, facets_kept, water_bodies, water_bodies_kept (every region kept),
+// water_bodies_remeshed (none kept), rounds), and a note per kept region (its water body,
+// centre and the two minima; the first 20). When every region is kept, the input surface is
+// returned unchanged, with a warning (figure seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
 // power of two or the facet range is out of the surface, InputError for bad remesher options.
 SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,
                           Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,

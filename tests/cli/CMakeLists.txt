@@ -48,10 +48,11 @@ cli_test(run_coast_outline_elsewhere ${expect} 2 "the outline outline.csv .*no C
          -- ${exe} run ${decks}/coast_outline_elsewhere.yaml -o ${work}/coast_elsewhere)
 cli_test(run_coast_fjord_projected ${CMAKE_CURRENT_SOURCE_DIR}/coast_crs.sh ${exe} ${decks}/coast_fjord_coarse.yaml
          ${work}/coast_fjord EPSG:32632)
-# The seabed remesh never makes the bed worse than the lifted plan: on the fjord at z x 8 it would
-# (0.7 deg remeshed), and the plan lifted onto the bed (19.3 deg) is kept.
+# The seabed remesh never makes the bed worse than the lifted plan, per region: on the fjord at
+# z x 8 it would in three regions (0.7-11.3 deg remeshed there), which keep the plan lifted onto the
+# bed (19.3 deg); the others are remeshed.
 cli_test(run_coast_fjord_bed_never_worse
-         ${expect} 0 "seabed remeshed .* minimum angle of 0.7 deg, below the lifted plan's 19.3 deg: the seabed is kept"
+         ${expect} 0 "seabed region 29 .*lifted plan kept, min angle 19.3 deg lifted, 3.9 deg remeshed"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_bed)
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.

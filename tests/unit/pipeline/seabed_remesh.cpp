@@ -183,3 +183,50 @@ TEST_CASE("remesh_seabed: its preconditions", "[pipeline][coastal][seabed]") {
                                         *off.domain.bathymetry, spacing, options, report),
                   InternalError);
 }
+
+// Keep the better of the two per region: a spacing that drops from 80 to 4 across a line at
+// x = 800 (a transition no remesh grades well) makes the remeshed bed worse than the flat
+// lifted plan there; those regions keep the lifted plan, the others (the cliff among them) are
+// remeshed, the seams conform (the surface stays closed) and the bed is never worse than lifted.
+TEST_CASE("remesh_seabed: the lifted plan is kept per region where the remesh is worse", "[pipeline][coastal][seabed]") {
+  const Built off = build("regions", "    remesh_seabed: false\n");
+  const SurfaceMesh& lifted = off.domain.surface;
+  std::size_t top = 0;
+  for (Tag t : lifted.tags) top += t == coastal::kTopTag;
+  stages::SeabedRemeshOptions options;
+  options.min_depth = 2.0;
+  options.vertical_scale = kScale;
+  options.region_facets = 16;
+  const SurfaceSpacing spacing = [](const Vec3& p) { return p.x > 800.0 && p.x < 830.0 ? 4.0 : 80.0; };
+  StageReport report;
+  stages::SeabedRemeshFigures f;
+  const SurfaceMesh out =
+      stages::remesh_seabed(lifted, top, top, coastal::kBottomTag, *off.domain.bathymetry, spacing, options, report, &f);
+  INFO("regions " << f.regions << ", kept " << f.regions_kept << ", rounds " << f.rounds << ", bed "
+                  << f.min_angle_deg_before << " -> " << f.min_angle_deg_after << " deg (remeshed "
+                  << f.remeshed_min_angle_deg << ")");
+  CHECK(f.regions > 10);
+  CHECK(f.water_bodies == 1);
+  CHECK(f.regions_kept > 0);
+  CHECK(f.regions_kept < f.regions);
+  CHECK_FALSE(f.kept_plan);
+  CHECK(f.min_angle_deg_after >= f.min_angle_deg_before);
+  CHECK(f.min_angle_deg_after == Approx(seabed_min_angle_deg(out)));
+  CHECK(report.figure("seabed_remesh_regions_kept") == static_cast<double>(f.regions_kept));
+  // Every kept lifted facet is in the output, bit for bit.
+  std::vector<std::array<Vec3, 3>> bed_out;
+  for (Index t = 0; t < out.size(); ++t)
+    if (out.tags[t] == coastal::kBottomTag) bed_out.push_back(out.corners(t));
+  std::size_t found = 0;
+  for (Index t = static_cast<Index>(top); t < static_cast<Index>(2 * top); ++t)
+    found += std::any_of(bed_out.begin(), bed_out.end(),
+                         [&](const std::array<Vec3, 3>& c) { return same(c, lifted.corners(t)); });
+  CHECK(found >= f.facets_kept);
+  CHECK(f.facets_kept > 0);
+  // Closed and outward: the seams between kept and remeshed regions conform.
+  StageReport order_report;
+  const OrderedSurface ordered = stages::order_stage(stages::domain_inputs(off.deck), out,
+                                                     stages::meshing_space(off.deck, 1.0), order_report);
+  REQUIRE(ordered.shells.size() == 1);
+  CHECK(ordered.facets_flipped == 0);
+}
