@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -16,6 +17,7 @@
 #include "pipeline/stage_options.hpp"
 #include "plan/arrange.hpp"
 #include "plan/mesh_plan.hpp"
+#include "plan/narrow_passages.hpp"
 
 namespace tetfront::stages {
 namespace {
@@ -71,14 +73,15 @@ double CoastalSpacing::depth_limit(double x, double y) const {
 }
 
 double CoastalSpacing::at(const Vec3& p) const {
-  const double s = field_.spacing_at(p);
-  if (cap_.empty()) return s;
-  return std::max(floor_, std::min(s, depth_limit(p.x, p.y)));
+  double s = field_.spacing_at(p);
+  if (!cap_.empty()) s = std::max(floor_, std::min(s, depth_limit(p.x, p.y)));
+  return passages_.empty() ? s : passages_.at({p.x, p.y}, s);
 }
 
 double CoastalSpacing::minimum() const {
-  if (cap_.empty()) return field_.minimum();
-  return std::min(field_.minimum(), std::max(floor_, std::min(cap_.minimum(), ratio_ * min_depth_ * scale_)));
+  double m = field_.minimum();
+  if (!cap_.empty()) m = std::min(m, std::max(floor_, std::min(cap_.minimum(), ratio_ * min_depth_ * scale_)));
+  return passages_.empty() ? m : std::min(m, passages_.minimum());
 }
 
 coastal::Bathymetry read_deck_bathymetry(const deck::CoastalOptions& coastal) {
@@ -106,7 +109,7 @@ SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& spac
   report.add("bathymetry_nodata_cells", static_cast<double>(bathymetry.nodata_count()));
   // The plan's spacing: the deck's rules on the free surface (in the meshing space), depth-limited.
   const double z = coastal.free_surface * vertical_scale;
-  const CoastalSpacing sizing(inputs, space);
+  CoastalSpacing sizing(inputs, space);
   if (sizing.depth_limited()) {
     report.add("depth_spacing_cap_min", sizing.cap().minimum());
     report.add("depth_spacing_cap_max", sizing.cap().maximum());
@@ -147,6 +150,29 @@ SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& spac
   report.add("islands", static_cast<double>(islands));
 
   const plan::PlanSpacing plan_spacing = [&sizing, z](plan::Vec2 p) { return sizing.at({p.x, p.y, z}); };
+  // Narrow passages get two elements across: the spacing (plan, walls and seabed alike) is
+  // limited to half their width there, graded by sizing.growth.
+  {
+    const plan::NarrowPassages narrow = plan::find_narrow_passages(domain, plan_spacing);
+    std::size_t floored = 0;
+    double narrowest = std::numeric_limits<double>::infinity();
+    for (const plan::NarrowPassage& p : narrow.passages) {
+      floored += p.floored;
+      narrowest = std::min(narrowest, p.width);
+      const std::string line = fmt::format(
+          "narrow passage in water body {} at ({:.0f}, {:.0f}): {:.0f} wide (to ({:.0f}, {:.0f})) over {:.0f}, under "
+          "the spacing {:.0f}: the spacing is limited to {:.0f} there ({})",
+          p.region, p.at.x, p.at.y, p.width, p.across.x, p.across.y, p.length, p.spacing, p.target,
+          p.floored ? "the floor of 1/8 of the spacing: fewer than two elements across" : "two elements across");
+      report.note(line);
+    }
+    report.add("plan_narrow_passages", static_cast<double>(narrow.passages.size()));
+    if (!narrow.passages.empty()) {
+      report.add("plan_narrow_passage_min_width", narrowest);
+      report.add("plan_narrow_passages_floored", static_cast<double>(floored));
+      sizing.limit_passages(plan::PassageLimit(narrow.samples, inputs.sizing.growth - 1.0));
+    }
+  }
   const plan::PlanMesh plan = plan::mesh_plan(domain, plan_spacing, plan::PlanMeshOptions{}, report);
 
   coastal::CoastalSurfaceOptions options;

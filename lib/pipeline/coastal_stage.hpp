@@ -9,6 +9,7 @@
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/meshing_space.hpp"
+#include "plan/narrow_passages.hpp"
 #include "pipeline/stage_options.hpp"
 #include "mesh/surface_mesh.hpp"
 #include "sizing/sizing_field.hpp"
@@ -44,11 +45,15 @@ class CoastalSpacing {
   double depth_limit(double x, double y) const;
   const SizingField& field() const { return field_; }
   const SpacingCap& cap() const { return cap_; }
+  // Narrow passages (plan/narrow_passages.hpp): from now on at() is also at most the passages'
+  // limit, which may go below sizing.min (two elements across a channel narrower than it).
+  void limit_passages(plan::PassageLimit limit) { passages_ = std::move(limit); }
 
  private:
   const coastal::Bathymetry* bathymetry_;
   SizingField field_;
   SpacingCap cap_;
+  plan::PassageLimit passages_;
   double ratio_ = 0.0, scale_ = 1.0, floor_ = 0.0, free_surface_ = 0.0, min_depth_ = 1.0;
 };
 

@@ -2,15 +2,19 @@
 
 #include <chrono>
 #include <fmt/format.h>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "plan/detail/advancing_front_2d.hpp"
 #include "plan/detail/improve_2d.hpp"
 #include "plan/detail/segment_contacts.hpp"
+#include "plan/detail/triangle_2d.hpp"
 #include "plan/plan_quality.hpp"
 
 namespace tetfront::plan {
 namespace {
+
+constexpr double kSharpCornerDeg = 50.0;  // measure_plan_mesh's default
 
 struct RingRef {
   const Ring* ring;
@@ -168,6 +172,35 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   if (repairs > 0)
     report.note(fmt::format("plan: {} boundary chains kept their input vertices so as not to cut a narrow passage",
                             repairs));
+  // Corners the outline forces (a water-side angle under 50 deg, plan_quality.hpp) where a
+  // triangle stays under 25 deg: named with their position and angles.
+  {
+    std::size_t forced = 0;
+    double forced_min = 180.0;
+    std::vector<double> corner_angle(mesh.points.size(), 360.0);
+    for (const BoundaryLoop& loop : mesh.loops) {
+      const auto angles = loop_interior_angles_deg(mesh, loop);
+      for (std::size_t k = 0; k < angles.size(); ++k) corner_angle[loop.nodes[k]] = angles[k];
+    }
+    std::vector<double> worst(mesh.points.size(), 180.0);
+    for (const auto& t : mesh.triangles) {
+      const double angle =
+          detail::min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]) * 180.0 / std::numbers::pi;
+      for (Index v : t)
+        if (corner_angle[v] < kSharpCornerDeg) worst[v] = std::min(worst[v], angle);
+    }
+    for (Index v = 0; v < mesh.points.size(); ++v)
+      if (worst[v] < 25.0) {
+        forced_min = std::min(forced_min, worst[v]);
+        if (forced++ < 20)
+          report.note(fmt::format("plan: a corner of the outline at ({:.0f}, {:.0f}) has a water-side angle of {:.1f} "
+                                  "deg: its triangles keep {:.1f} deg (forced by the outline)",
+                                  mesh.points[v].x, mesh.points[v].y, corner_angle[v], worst[v]));
+      }
+    if (forced > 20) report.note(fmt::format("plan: ... and {} more forced corners under 25 deg", forced - 20));
+    report.add("plan_forced_corners", static_cast<double>(forced));
+    if (forced > 0) report.add("plan_forced_corner_min_angle_deg", forced_min);
+  }
   report.add("front seconds", front_seconds);
   report.add("improve seconds", improve_seconds);
   report.add("seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

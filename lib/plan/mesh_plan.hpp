@@ -62,8 +62,11 @@ struct PlanMesh {
 // Report figures: "plan nodes", "plan triangles", "boundary nodes", "loops", "min angle deg",
 // "min angle away from sharp corners deg", "edges within 1.5 of spacing" (fraction),
 // "triangles at sharp corners", "fallback triangles", "deferred edges", "boundary chains
-// re-discretized", "swaps", "smoothing moves", "front seconds", "improve seconds", "seconds"
-// (all of mesh_plan, quality figures included).
+// re-discretized", "swaps", "smoothing moves", "plan_forced_corners" (boundary nodes whose
+// water-side angle is under 50 deg with a triangle under 25 deg: the outline forces it; each
+// named in a note with its position and angles, the first 20) and
+// "plan_forced_corner_min_angle_deg" (when there is one), "front seconds", "improve seconds",
+// "seconds" (all of mesh_plan, quality figures included).
 PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
                    StageReport& report);
 
