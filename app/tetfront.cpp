@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
       known = false;
     }
     if (!known) {
-      std::fprintf(stderr, "unknown command '%s': the commands are run, validate, refine, check, quality, section, plan, compare, convert\n"
+      std::fprintf(stderr, "[error] unknown command '%s': the commands are run, validate, refine, check, quality, section, plan, compare, convert\n"
                            "Run with --help for more information.\n", printable(word).c_str());
       return static_cast<int>(ExitCode::BadInput);
     }
