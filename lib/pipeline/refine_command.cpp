@@ -28,6 +28,9 @@ namespace fs = std::filesystem;
 // The deck to take the refine block and the options from: the file's, or the defaults.
 deck::Deck request_deck(const RefineRequest& request) {
   if (!request.deck_file.empty()) return deck::load_deck(request.deck_file, request.overrides);
+  if (!request.overrides.empty())
+    throw InputError(location_in(request.overrides.front().text()), "there is no deck to set a value in",
+                     "give the deck with --deck FILE, or use refine's own options (--box, --levels, ...)");
   deck::Deck deck;
   deck.name = request.mesh_file.stem().string();
   deck.deck_file = "(command line)";

@@ -41,6 +41,7 @@ expect 2 "--box: expected 6 comma-separated numbers, got '0,0,0,1,1,x'" --box 0,
 expect 2 "--box.*max 1,1,0 must exceed its min 0,0,0" --box 0,0,0,1,1,0
 expect 2 "--sphere.*radius -1 must be > 0" --sphere 0,0,0,-1
 expect 2 "the mesh has no boundary tag 'shore'.*its tags are wall" --boundary shore
+expect 2 "--set repair.max_rounds=2: there is no deck to set a value in" --box 0,-2,-2,2,2,2 --set repair.max_rounds=2
 printf '1 2\n3 x7\n' > "$work/ids.txt"
 expect 2 "ids.txt:2:3: 'x7' is not a number" --elements "$work/ids.txt"
 printf '1 2 99999\n' > "$work/far.txt"
