@@ -1,33 +1,13 @@
 #include "smooth/improve_within.hpp"
 
 #include <algorithm>
-#include <unordered_map>
+#include <span>
 
 #include "core/error.hpp"
+#include "mesh/adjacency.hpp"
 #include "repair/repair.hpp"
 
 namespace tetfront::smooth {
-namespace {
-
-// A face by its sorted corners, for matching the two sides of a face.
-struct FaceKey {
-  std::array<Index, 3> v;
-  bool operator==(const FaceKey&) const = default;
-};
-struct FaceKeyHash {
-  std::size_t operator()(const FaceKey& k) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (Index x : k.v) h = (h ^ x) * 1099511628211ull;
-    return static_cast<std::size_t>(h);
-  }
-};
-FaceKey key_of(TriangleIds f) {
-  std::array<Index, 3> v{f[0], f[1], f[2]};
-  std::sort(v.begin(), v.end());
-  return {v};
-}
-
-}  // namespace
 
 std::vector<bool> tets_around_points(const TetMesh& mesh, const std::vector<bool>& points) {
   std::vector<bool> near(mesh.points.size(), false);
@@ -65,35 +45,33 @@ TetMesh improve_within(TetMesh mesh, const std::vector<bool>& part, const deck::
   report.tets_chosen = sub.tets.size();
   if (sub.tets.empty()) return mesh;
 
-  // Its boundary: the faces its tets use once, tagged as in the mesh, or as the interface.
-  std::unordered_map<FaceKey, std::size_t, FaceKeyHash> boundary_tag_of;
-  for (std::size_t f = 0; f < mesh.boundary.size(); ++f) boundary_tag_of.emplace(key_of(mesh.boundary[f]), f);
-  std::unordered_map<FaceKey, std::pair<TriangleIds, int>, FaceKeyHash> uses;
-  for (const TetIds& t : sub.tets)
-    for (int i = 0; i < 4; ++i) {
-      const TriangleIds face = tet_face(t, i);
-      auto [it, added] = uses.try_emplace(key_of(face), face, 0);
-      ++it->second.second;
-    }
+  // Its boundary: the faces its tets use once (for_each_face), in the order of the part's tets
+  // and their local faces, tagged as in the mesh or as the interface.
+  std::vector<Index> once;  // 4 * tet + local face
+  for_each_face(sub, [&](const FaceKey&, std::span<const Index> entries) {
+    if (entries.size() == 1) once.push_back(entries[0]);
+  });
+  std::sort(once.begin(), once.end());
+  std::vector<std::pair<FaceKey, Index>> outer;  // the mesh's boundary faces by key, sorted
+  outer.reserve(mesh.boundary.size());
+  for (std::size_t f = 0; f < mesh.boundary.size(); ++f) outer.emplace_back(face_key(mesh.boundary[f]), static_cast<Index>(f));
+  std::sort(outer.begin(), outer.end());
   Tag interface_tag = 1;
   for (const auto& [tag, name] : mesh.boundary_names) interface_tag = std::max(interface_tag, tag + 1);
   for (Tag tag : mesh.boundary_tags) interface_tag = std::max(interface_tag, tag + 1);
   sub.boundary_names[interface_tag] = "interface";
-  // In the order of the part's tets, so that the sub-mesh does not depend on hash order.
-  for (const TetIds& t : sub.tets)
-    for (int i = 0; i < 4; ++i) {
-      const TriangleIds face = tet_face(t, i);
-      if (uses.at(key_of(face)).second != 1) continue;
-      const TriangleIds in_mesh{global[face[0]], global[face[1]], global[face[2]]};
-      const auto outer = boundary_tag_of.find(key_of(in_mesh));
-      sub.boundary.push_back(face);
-      if (outer != boundary_tag_of.end()) {
-        sub.boundary_tags.push_back(mesh.boundary_tags[outer->second]);
-      } else {
-        sub.boundary_tags.push_back(interface_tag);
-        ++report.interface_faces;
-      }
+  for (Index entry : once) {
+    const TriangleIds face = tet_face(sub.tets[entry / 4], static_cast<int>(entry % 4));
+    const FaceKey in_mesh = face_key({global[face[0]], global[face[1]], global[face[2]]});
+    const auto found = std::lower_bound(outer.begin(), outer.end(), std::pair<FaceKey, Index>{in_mesh, 0});
+    sub.boundary.push_back(face);
+    if (found != outer.end() && found->first == in_mesh) {
+      sub.boundary_tags.push_back(mesh.boundary_tags[found->second]);
+    } else {
+      sub.boundary_tags.push_back(interface_tag);
+      ++report.interface_faces;
     }
+  }
 
   const std::vector<TriangleIds> sub_boundary_in = sub.boundary;
   if (repair_options.enabled) sub = repair::repair_mesh(std::move(sub), repair_options, report.repair);
