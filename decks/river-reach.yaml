@@ -1,6 +1,6 @@
 # The river of decks/river.yaml with one reach refined after the front, in the manner of the
 # paper's Figure 10(c): the tets of x in [1000, 1600] m divided twice (1:8 each time, the
-# neighbours closed), then repaired and smoothed with the rest. The same division of a mesh
+# neighbours closed), and the tets at the inflow once, then repaired and smoothed with the rest. The same division of a mesh
 # already written: tetfront refine river.msh --box 1000,-400,-50,1600,400,10 --levels 2
 #   --deck decks/river.yaml -o river-fine.msh
 tetfront: 1
@@ -27,6 +27,8 @@ refine:
   regions:
     - box: [[1000, -400, -50], [1600, 400, 10]]   # the whole width and depth of the reach
       levels: 2                                    # edges a quarter of the reach's spacing
+  boundaries:
+    - {tag: inflow, levels: 1}                     # the tets at the inflow, halved once
 
 output:
   - river-reach.msh
