@@ -190,7 +190,7 @@ const KeyInfo kSchema[] = {
   {"smooth.tolerance", Number, "-", "0.002", closed(0, 1), "",
    "passes stop when the geometric mean radius ratio rises by less than this fraction"},
   {"smooth.flip_below_quality", Number, "-", "0.7", closed(0, 1), "",
-   "after each pass, edge and face removal at every tet below this quality (0 = none): the moves open flips that raise the mean"},
+   "after each pass, edge and face removal at every tet below this quality (0 = none): the moves open flips that raise the mean; passes after the second move only these tets' vertices"},
 
   {"refine", Map, "-", "none (no division)", any(), "",
    "local division after the front: each flagged tet split 1:8 at its mid-edge nodes, its neighbours closed 1:2, 1:4 or by a centroid node, level after level; repair and smooth follow"},

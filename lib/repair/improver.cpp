@@ -140,25 +140,31 @@ bool Improver::remove_edge(Index a, Index b, Index tet) {
   // (r_i, r_k, r_j, b) and (r_i, r_j, r_k, a).
   std::array<std::array<double, kMaxRing>, kMaxRing> best{};
   std::array<std::array<unsigned char, kMaxRing>, kMaxRing> split{};
+  // Only a triangulation whose worst beats old_min can be kept: a sub-polygon at or below that
+  // bar is as good as infeasible, so the tets that would use it are not measured (the choice
+  // among the others is the same).
+  const double bar = old_min + kGain;
   const Vec3 pa = complex_.point(a), pb = complex_.point(b);
   for (std::size_t i = 0; i + 1 < n; ++i) best[i][i + 1] = 2.0;
   for (std::size_t length = 2; length < n; ++length) {
     for (std::size_t i = 0; i + length < n; ++i) {
       const std::size_t j = i + length;
-      double best_here = kInvertedQuality - 1.0;
+      double best_here = bar;
       unsigned char best_k = 0;
       for (std::size_t k = i + 1; k < j; ++k) {
         double q = std::min(best[i][k], best[k][j]);
         if (q <= best_here) continue;
         const Vec3 ri = complex_.point(ring_[i]), rk = complex_.point(ring_[k]), rj = complex_.point(ring_[j]);
-        q = std::min({q, tet_quality(ri, rk, rj, pb), tet_quality(ri, rj, rk, pa)});
+        q = std::min(q, tet_quality(ri, rk, rj, pb));
+        if (q <= best_here) continue;
+        q = std::min(q, tet_quality(ri, rj, rk, pa));
         if (q > best_here) best_here = q, best_k = static_cast<unsigned char>(k);
       }
       best[i][j] = best_here;
       split[i][j] = best_k;
     }
   }
-  if (!(best[0][n - 1] > old_min + kGain)) return false;
+  if (!(best[0][n - 1] > bar)) return false;
 
   std::vector<TetIds> added;
   added.reserve(2 * (n - 2));

@@ -9,21 +9,28 @@ namespace tetfront::repair {
 namespace {
 
 // The permutation of a tet's local indices that puts (i, j) first with the same orientation:
-// returns the other two locals (k, l) such that (i, j, k, l) is an even permutation of 0..3.
-std::array<int, 2> other_two(int i, int j) {
-  int rest[2];
-  int n = 0;
-  for (int k = 0; k < 4; ++k)
-    if (k != i && k != j) rest[n++] = k;
-  // Parity of the permutation (i, j, rest0, rest1) of (0, 1, 2, 3): count inversions.
-  const int perm[4] = {i, j, rest[0], rest[1]};
-  int inversions = 0;
-  for (int x = 0; x < 4; ++x)
-    for (int y = x + 1; y < 4; ++y)
-      if (perm[x] > perm[y]) ++inversions;
-  if (inversions % 2 == 0) return {rest[0], rest[1]};
-  return {rest[1], rest[0]};
+// kOtherTwo[i][j] = the other two locals (k, l) such that (i, j, k, l) is an even permutation
+// of 0..3. A table, from the parity of each permutation: edge_ring asks it at every tet of
+// every ring.
+using LocalPair = std::array<int, 2>;
+constexpr std::array<std::array<LocalPair, 4>, 4> make_other_two() {
+  std::array<std::array<LocalPair, 4>, 4> table{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      if (i == j) continue;
+      int rest[2] = {0, 0}, n = 0;
+      for (int k = 0; k < 4; ++k)
+        if (k != i && k != j) rest[n++] = k;
+      const int perm[4] = {i, j, rest[0], rest[1]};
+      int inversions = 0;
+      for (int x = 0; x < 4; ++x)
+        for (int y = x + 1; y < 4; ++y)
+          if (perm[x] > perm[y]) ++inversions;
+      table[i][j] = inversions % 2 == 0 ? LocalPair{rest[0], rest[1]} : LocalPair{rest[1], rest[0]};
+    }
+  return table;
 }
+constexpr auto kOtherTwo = make_other_two();
 
 }  // namespace
 
@@ -131,11 +138,11 @@ bool TetComplex::edge_ring(Index a, Index b, Index start_tet, std::vector<Index>
   Index t = start_tet;
   const int ia0 = local_index(t, a), ib0 = local_index(t, b);
   if (ia0 < 0 || ib0 < 0) return false;
-  const auto [k0, l0] = other_two(ia0, ib0);
+  const auto [k0, l0] = kOtherTwo[ia0][ib0];
   ring.push_back(mesh_.tets[t][k0]);
   for (;;) {
     const int ia = local_index(t, a), ib = local_index(t, b);
-    const auto [k, l] = other_two(ia, ib);
+    const auto [k, l] = kOtherTwo[ia][ib];
     const Index x = mesh_.tets[t][k];
     const Index y = mesh_.tets[t][l];
     if (x != ring.back()) return false;  // inconsistent orientation: not a rotation

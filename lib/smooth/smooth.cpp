@@ -19,6 +19,20 @@ double geometric_mean_radius_ratio(const TetMesh& mesh) {
   return mesh.tets.empty() ? 0.0 : std::exp(log_sum / static_cast<double>(mesh.tets.size()));
 }
 
+namespace {
+
+// Which vertices pass `pass` visits: Improver::smooth_pass's threshold (above 1: every free
+// vertex). The first kFullPasses passes visit every free vertex, which lifts the mean; later ones
+// only the vertices of the tets below smooth.flip_below_quality, where moves and flips still
+// gain. On the corpus the later full passes moved about a third of the vertices each for a
+// gain in the geometric mean of 0.002 and 0.0007 (sphere), at the cost of a whole pass each.
+constexpr int kFullPasses = 2;
+double pass_bar(const deck::SmoothOptions& options, int pass) {
+  return pass < kFullPasses || !(options.flip_below_quality > 0.0) ? 2.0 : options.flip_below_quality;
+}
+
+}  // namespace
+
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
                     SmoothReport& report, const std::function<void(double)>& progress) {
   repair::Improver improver(std::move(mesh), repair_options.target_quality);
@@ -37,7 +51,7 @@ TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck
       clock = now;
       return seconds;
     };
-    record.vertices_moved = improver.smooth_pass(rule, 2.0).vertex_moves;
+    record.vertices_moved = improver.smooth_pass(rule, pass_bar(options, pass)).vertex_moves;
     record.move_seconds = lap();
     if (options.flip_below_quality > 0.0) record.repair.operations += improver.flip_pass(options.flip_below_quality);
     record.flip_seconds = lap();

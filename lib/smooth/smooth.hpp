@@ -1,14 +1,16 @@
-// The smooth stage: passes over every free vertex (not on a boundary or region-interface face),
+// The smooth stage: passes over the free vertices (not on a boundary or region-interface face),
 // each vertex moved by the deck's method and the move kept only when no tet of its star inverts
-// (exact orient3d) and the star's worst quality does not drop (repair/improver.hpp). After each
-// pass, flips at every tet below smooth.flip_below_quality (a higher bar than the repair target:
-// the moves open new flips that raise the mean) and a repair round (flips, moves and insertion at
-// the tets below the repair target), so smoothing and repair alternate. Passes stop when the paper's measure,
-// the geometric mean of the radius ratios prod rho_i^(1/n), rises by less than the tolerance,
-// or when a pass moves nothing.
+// (exact orient3d) and the star's worst quality does not drop (repair/improver.hpp). The first
+// two passes visit every free vertex, later ones only the vertices of the tets below
+// smooth.flip_below_quality (smooth.cpp, pass_bar); a vertex whose star has not changed since
+// its last try is skipped. After each pass, flips at every tet below smooth.flip_below_quality
+// (a higher bar than the repair target: the moves open new flips that raise the mean) and a
+// repair round (flips, moves and insertion at the tets below the repair target), so smoothing
+// and repair alternate. Passes stop when the paper's measure, the geometric mean of the radius
+// ratios prod rho_i^(1/n), rises by less than the tolerance, or when a pass moves nothing.
 //
-// Cost per pass: one star evaluation per free vertex (about 24 tets, 2-3 candidate positions),
-// plus the ascent on the stars whose worst tet is poor; linear in the mesh.
+// Cost per pass: one star evaluation per visited vertex (about 24 tets, 2-3 candidate
+// positions), plus the ascent on the stars whose worst tet is poor; linear in the mesh.
 #pragma once
 
 #include <cstddef>

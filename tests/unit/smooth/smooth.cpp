@@ -47,3 +47,26 @@ TEST_CASE("smooth_mesh: iterations bound the passes; the Kuhn box is a fixed poi
   smooth::smooth_mesh(input, options, deck::RepairOptions{}, one);
   CHECK(one.passes.size() == 1);
 }
+
+TEST_CASE("smooth_mesh: passes after the second visit only the vertices of the tets below flip_below_quality",
+          "[smooth]") {
+  const TetMesh input = test::perturbed_box_mesh(6, 0.4, 5);
+  deck::SmoothOptions options;
+  options.tolerance = 0.0;  // only the schedule ends the passes
+  // A bar no tet is below after two passes: the third pass has no vertex to visit, moves
+  // nothing, and ends the smoothing.
+  options.flip_below_quality = 0.05;
+  smooth::SmoothReport low;
+  smooth::smooth_mesh(input, options, deck::RepairOptions{}, low);
+  REQUIRE(low.passes.size() == 3);
+  CHECK(low.passes[1].worst_quality > options.flip_below_quality);
+  CHECK(low.passes[0].vertices_moved > 0);
+  CHECK(low.passes[2].vertices_moved == 0);
+
+  // Flips off (0): every pass visits every free vertex, and the third still moves some.
+  options.flip_below_quality = 0.0;
+  smooth::SmoothReport all;
+  smooth::smooth_mesh(input, options, deck::RepairOptions{}, all);
+  REQUIRE(all.passes.size() >= 3);
+  CHECK(all.passes[2].vertices_moved > 0);
+}
