@@ -1,10 +1,11 @@
 #include "coastal/build_coastal.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
-#include <utility>
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -48,23 +49,27 @@ struct Column {
   double height = 0.0;
 };
 
+// The best ladder of a wall strip between columns a and b (their nodes top to bottom, in the
+// meshing space): the steps top to bottom, each advancing one column (true: a), and the
+// smallest angle of its triangles.
+struct Ladder {
+  double min_angle_deg = 180.0;
+  std::vector<bool> advances_a;
+};
 
-// The triangles of the wall strip between columns a and b (water on the left of a -> b in plan,
-// so the wall faces right), as (first, second, third) ids in the surface's orientation.
 // Every triangulation of the strip that uses only the columns' nodes is a monotone path from
 // the top edge (a[0], b[0]) to the bottom edge (a[na], b[nb]), each step advancing one column;
-// the path chosen maximises the smallest angle in the meshing space (dynamic programming over
-// the (na + 1) x (nb + 1) states, O(na nb)). Between columns of very different heights (a
-// steep seabed at the shore) the old rule - advance the column behind in relative height -
-// made needles where a better diagonal exists. Ties: advance a.
-template <class Stretched>
-std::vector<std::array<Index, 3>> zip_strip(const Column& a, const Column& b, const Stretched& stretched) {
-  const std::size_t na = a.points.size() - 1, nb = b.points.size() - 1;
+// the path chosen maximises the smallest angle (dynamic programming over the (na + 1) x (nb +
+// 1) states, O(na nb)). Between columns of very different heights (a steep seabed at the shore)
+// the old rule - advance the column behind in relative height - made needles where a better
+// diagonal exists. Ties: advance a.
+Ladder best_ladder(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  const std::size_t na = a.size() - 1, nb = b.size() - 1;
   const auto angle_a = [&](std::size_t i, std::size_t j) {  // triangle a[i], a[i+1], b[j]
-    return triangle_min_angle_deg(stretched(a.points[i]), stretched(a.points[i + 1]), stretched(b.points[j]));
+    return triangle_min_angle_deg(a[i], a[i + 1], b[j]);
   };
   const auto angle_b = [&](std::size_t i, std::size_t j) {  // triangle a[i], b[j+1], b[j]
-    return triangle_min_angle_deg(stretched(a.points[i]), stretched(b.points[j + 1]), stretched(b.points[j]));
+    return triangle_min_angle_deg(a[i], b[j + 1], b[j]);
   };
   // best[i][j]: the largest smallest angle of a path from (0, 0) to (i, j); from_a: its last
   // step advanced a.
@@ -81,19 +86,199 @@ std::vector<std::array<Index, 3>> zip_strip(const Column& a, const Column& b, co
       from_a[i * width + j] = via_a >= via_b;
       best[i * width + j] = std::max(via_a, via_b);
     }
-  std::vector<std::array<Index, 3>> triangles;
+  Ladder ladder;
+  ladder.min_angle_deg = best.back();
   for (std::size_t i = na, j = nb; i > 0 || j > 0;) {
-    if (from_a[i * width + j]) {
-      --i;
+    const bool step_a = from_a[i * width + j];
+    ladder.advances_a.push_back(step_a);
+    (step_a ? i : j) -= 1;
+  }
+  std::reverse(ladder.advances_a.begin(), ladder.advances_a.end());  // top to bottom
+  return ladder;
+}
+
+// The triangles of the wall strip between columns a and b along `ladder` (water on the left of
+// a -> b in plan, so the wall faces right), as (first, second, third) ids in the surface's
+// orientation, top to bottom.
+std::vector<std::array<Index, 3>> strip_triangles(const Column& a, const Column& b, const Ladder& ladder) {
+  std::vector<std::array<Index, 3>> triangles;
+  std::size_t i = 0, j = 0;
+  for (const bool step_a : ladder.advances_a) {
+    if (step_a) {
       triangles.push_back({a.points[i], a.points[i + 1], b.points[j]});
+      ++i;
     } else {
-      --j;
       triangles.push_back({a.points[i], b.points[j + 1], b.points[j]});
+      ++j;
     }
   }
-  std::reverse(triangles.begin(), triangles.end());  // top to bottom
   return triangles;
 }
+
+// A column keeps the spacing's equal layers while its strips are at least this good, and a
+// strip still under it is named in the report (one between a column and a neighbour a short
+// plan segment away has no better ladder): issue 12's bound. Another layering costs edge
+// lengths away from the spacing and changes the mesh; 30 deg was measured too: the Oslofjord's
+// walls 30.1 deg instead of 26.0, but 13 of Chesapeake's columns relayered for no gain of its
+// walls' minimum and its final min dihedral 17.7 deg instead of 19.8.
+constexpr double kWallAngleGoal = 25.0;
+
+// A wall column's layering: the true z of its nodes, top to bottom (the top first, the bottom
+// last).
+using Levels = std::vector<double>;
+
+// `upper` equal layers from top down to anchor, then `lower` equal layers down to bottom
+// (anchor = bottom and lower = 0: `upper` equal layers).
+Levels layered(double top, double anchor, double bottom, std::size_t upper, std::size_t lower) {
+  Levels z;
+  for (std::size_t k = 0; k < upper; ++k)
+    z.push_back(top - (top - anchor) * static_cast<double>(k) / static_cast<double>(upper));
+  for (std::size_t k = 0; k < lower; ++k)
+    z.push_back(anchor - (anchor - bottom) * static_cast<double>(k) / static_cast<double>(lower));
+  z.push_back(bottom);
+  return z;
+}
+
+// The spacing's number of layers for a height (true units) of the column at (x, y): the
+// height in the meshing space over the spacing at the column's mid-height, rounded, >= 1.
+struct LayerCount {
+  double scale = 1.0, spacing = 1.0;
+  LayerCount(const SpacingAt& spacing_at, const Vec3& top, const Vec3& bottom, double vertical_scale)
+      : scale(vertical_scale), spacing(spacing_at({top.x, top.y, 0.5 * (top.z + bottom.z) * vertical_scale})) {}
+  std::size_t operator()(double height) const {
+    return static_cast<std::size_t>(std::max(1.0, std::round(height * scale / spacing)));
+  }
+  // The count rounded the other way (the layers still within a factor 2 of the spacing), or 0
+  // when the height is a whole number of layers or under one.
+  std::size_t rounded_otherwise(double height) const {
+    const double wanted = height * scale / spacing;
+    const double other = std::round(wanted) > wanted ? std::floor(wanted) : std::ceil(wanted);
+    return other >= 1.0 && other != std::round(wanted) ? static_cast<std::size_t>(other) : 0;
+  }
+};
+
+// The layerings a column may take, the default first. Where the seabed falls along the shore
+// by d over a segment of length L (d <= L under the slope limit), the part of the strip below
+// the shorter column's foot is a right triangle with legs L and d, fanned from that foot over
+// the taller column's nodes: a node of the taller column a fraction of a layer below the foot
+// leaves a corner of atan(d / L) - atan(rest / L) there (Oslofjord: 45 - 22.3 = 22.7 deg). So,
+// besides the spacing's equal layers and their count rounded the other way, a column may put a
+// node at the foot of each shorter neighbour (`feet`, true z strictly inside the column), the
+// layers above it and below it each at the spacing rounded either way: the fan's best for d
+// <= L is one layer below the foot (a corner of atan(d / L)), which the rounding allows where
+// the drop is under 1.5 layers; the layers stay within a factor 2 of the spacing.
+std::vector<Levels> candidate_layerings(double top, double bottom, const std::vector<double>& feet,
+                                        const LayerCount& layers_for) {
+  const std::size_t layers = layers_for(top - bottom);
+  std::vector<Levels> candidates{layered(top, bottom, bottom, layers, 0)};
+  if (const std::size_t other = layers_for.rounded_otherwise(top - bottom); other > 0)
+    candidates.push_back(layered(top, bottom, bottom, other, 0));
+  for (const double foot : feet) {
+    if (!(foot < top && foot > bottom)) continue;
+    for (const std::size_t upper : {layers_for(top - foot), layers_for.rounded_otherwise(top - foot)})
+      for (const std::size_t lower : {layers_for(foot - bottom), layers_for.rounded_otherwise(foot - bottom)})
+        if (upper > 0 && lower > 0) candidates.push_back(layered(top, foot, bottom, upper, lower));
+  }
+  return candidates;
+}
+
+// A column's nodes in the meshing space (z x scale).
+std::vector<Vec3> stretched_column(const Vec3& top, const Levels& z, double scale) {
+  std::vector<Vec3> column;
+  column.reserve(z.size());
+  for (const double level : z) column.push_back({top.x, top.y, level * scale});
+  return column;
+}
+
+// The layering of every boundary column (indexed by plan node; empty off the boundary), from
+// the top and bottom nodes in `points` (top v, bottom v + n). Every column starts at the
+// spacing's equal layers; then, in order of increasing height (ties: node id), each keeps them
+// while both its strips are >= kWallAngleGoal, else takes the candidate whose worse strip is
+// best (ties: the earlier candidate, the default first). A strip to a neighbour already chosen
+// is scored against its layering; one to a neighbour still to come, against that neighbour's
+// best candidate, since it will adapt in turn: two equal columns whose layers are too thin for
+// the segment between them (a corner under atan(layer / segment) at the far column) both drop
+// a layer, which neither would do alone. A strip's shorter column is thus final when its taller
+// one, whose layering decides the strip's foot, is chosen. Deterministic; O(boundary nodes x
+// candidates^2 x strip cost).
+class LayeringChooser {
+ public:
+  LayeringChooser(const plan::PlanMesh& plan, const std::vector<Vec3>& points, const SpacingAt& spacing, double scale)
+      : points_(points), spacing_(spacing), scale_(scale), n_(plan.points.size()), before_(n_), after_(n_),
+        current_(n_), chosen_(n_, false) {
+    for (const plan::BoundaryLoop& loop : plan.loops)
+      for (std::size_t k = 0, m = loop.nodes.size(); k < m; ++k) {
+        const Index v = loop.nodes[k];
+        before_[v] = loop.nodes[(k + m - 1) % m];
+        after_[v] = loop.nodes[(k + 1) % m];
+        boundary_.push_back(v);
+      }
+    for (const Index v : boundary_) current_[v] = candidates(v).front();
+  }
+
+  std::vector<Levels> choose(std::size_t& relayered) {
+    std::vector<Index> order = boundary_;
+    const auto height = [&](Index v) { return points_[v].z - points_[v + n_].z; };
+    std::sort(order.begin(), order.end(),
+              [&](Index u, Index v) { return std::make_pair(height(u), u) < std::make_pair(height(v), v); });
+    relayered = 0;
+    for (const Index v : order) {
+      const std::vector<Levels> options = candidates(v);
+      std::size_t pick = 0;
+      const double kept = worse_strip(v, options[0]);
+      double best = kept;
+      for (std::size_t c = 1; c < options.size() && kept < kWallAngleGoal; ++c)
+        if (const double worse = worse_strip(v, options[c]); worse > best) {
+          best = worse;
+          pick = c;
+        }
+      relayered += pick != 0;
+      current_[v] = options[pick];
+      chosen_[v] = true;
+    }
+    return current_;
+  }
+
+ private:
+  // v's candidate layerings, with its neighbours' current feet (only a shorter one's lies
+  // strictly inside the column).
+  std::vector<Levels> candidates(Index v) const {
+    const Vec3 top = points_[v], bottom = points_[v + n_];
+    std::vector<double> feet;
+    for (const Index u : {before_[v], after_[v]})
+      if (!current_[u].empty()) feet.push_back(current_[u].back());
+    return candidate_layerings(top.z, bottom.z, feet, LayerCount(spacing_, top, bottom, scale_));
+  }
+
+  // The smallest angle of the best ladder of the strip from column a to column b.
+  double strip(Index a, const Levels& za, Index b, const Levels& zb) const {
+    return best_ladder(stretched_column(points_[a], za, scale_), stretched_column(points_[b], zb, scale_)).min_angle_deg;
+  }
+
+  // The worse of v's two strips with layering z: against a neighbour's layering once chosen,
+  // else against the best of its candidates (v's foot as z's).
+  double worse_strip(Index v, const Levels& z) {
+    const Levels kept = current_[v];
+    current_[v] = z;  // the neighbours' candidates see this foot
+    const auto against = [&](Index u, bool u_first) {
+      if (chosen_[u]) return u_first ? strip(u, current_[u], v, z) : strip(v, z, u, current_[u]);
+      double best = -1.0;
+      for (const Levels& zu : candidates(u)) best = std::max(best, u_first ? strip(u, zu, v, z) : strip(v, z, u, zu));
+      return best;
+    };
+    const double worse = std::min(against(before_[v], true), against(after_[v], false));
+    current_[v] = kept;
+    return worse;
+  }
+
+  const std::vector<Vec3>& points_;
+  const SpacingAt& spacing_;
+  double scale_;
+  std::size_t n_;
+  std::vector<Index> before_, after_, boundary_;  // before_[v] -> v -> after_[v] along v's loop
+  std::vector<Levels> current_;                   // each boundary column's layering so far
+  std::vector<bool> chosen_;
+};
 
 // The wall slope limit (CoastalSurfaceOptions::max_wall_slope): along every boundary loop, the
 // wall height H (true units) is lowered to min over the loop's nodes u of H(u) + slope x
@@ -172,6 +357,19 @@ WallShape measure_walls(const SurfaceMesh& surface, std::size_t first_wall, cons
   return shape;
 }
 
+// The poor wall strips named in the report, at most.
+constexpr std::size_t kStripsNamed = 10;
+
+// A report line for a wall strip under kWallAngleGoal: where, how bad, and the columns'
+// figures that explain it (the plan segment's length against the layers' heights).
+std::string poor_strip_note(const SurfaceMesh& surface, const Column& a, const Column& b, const Ladder& ladder, double scale) {
+  const Vec3 pa = surface.points[a.points.front()], pb = surface.points[b.points.front()];
+  return fmt::format("wall strip from ({:.0f}, {:.0f}) to ({:.0f}, {:.0f}): smallest angle {:.1f} deg in the meshing space "
+                     "(z x {:g}), the columns {:.1f} and {:.1f} high there with {} and {} layers, {:.1f} apart",
+                     pa.x, pa.y, pb.x, pb.y, ladder.min_angle_deg, scale, a.height * scale, b.height * scale,
+                     a.points.size() - 1, b.points.size() - 1, std::hypot(pa.x - pb.x, pa.y - pb.y));
+}
+
 }  // namespace
 
 double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
@@ -224,26 +422,31 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
     const Vec3& p = surface.points[v];
     return Vec3{p.x, p.y, p.z * options.vertical_scale};
   };
+  std::size_t relayered = 0;
+  const std::vector<Levels> layerings =
+      LayeringChooser(plan, surface.points, spacing, options.vertical_scale).choose(relayered);
   std::vector<Column> columns(n);
-  std::size_t min_layers = SIZE_MAX, max_layers = 0, wall_triangles = 0;
+  std::size_t min_layers = SIZE_MAX, max_layers = 0, wall_triangles = 0, strips_reported = 0;
   auto column_of = [&](Index v) -> const Column& {
     Column& column = columns[v];
     if (!column.points.empty()) return column;
-    const Vec3 top = surface.points[v], bottom = surface.points[bottom_of(v)];
-    column.height = top.z - bottom.z;
-    const Vec3 middle{top.x, top.y, 0.5 * (top.z + bottom.z) * options.vertical_scale};
-    const double layers_wanted = column.height * options.vertical_scale / spacing(middle);
-    const auto layers = static_cast<std::size_t>(std::max(1.0, std::round(layers_wanted)));
-    min_layers = std::min(min_layers, layers);
-    max_layers = std::max(max_layers, layers);
+    const Vec3 top = surface.points[v];
+    const Levels& levels = layerings[v];
+    column.height = top.z - levels.back();
+    min_layers = std::min(min_layers, levels.size() - 1);
+    max_layers = std::max(max_layers, levels.size() - 1);
     column.points.push_back(v);
-    for (std::size_t k = 1; k < layers; ++k) {
+    for (std::size_t k = 1; k + 1 < levels.size(); ++k) {
       column.points.push_back(static_cast<Index>(surface.points.size()));
-      const double z = top.z - column.height * static_cast<double>(k) / static_cast<double>(layers);
-      surface.points.push_back({top.x, top.y, z});
+      surface.points.push_back({top.x, top.y, levels[k]});
     }
     column.points.push_back(bottom_of(v));
     return column;
+  };
+  const auto stretched_points = [&](const Column& column) {
+    std::vector<Vec3> nodes;
+    for (const Index v : column.points) nodes.push_back(stretched(v));
+    return nodes;
   };
 
   for (const plan::BoundaryLoop& loop : plan.loops) {
@@ -253,7 +456,10 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
       const Column& a = column_of(loop.nodes[k]);
       const Column& b = column_of(loop.nodes[(k + 1) % m]);
       const Tag tag = tags.wall(loop.segment_tags[k]);
-      for (const std::array<Index, 3>& t : zip_strip(a, b, stretched)) {
+      const Ladder ladder = best_ladder(stretched_points(a), stretched_points(b));
+      if (ladder.min_angle_deg < kWallAngleGoal && strips_reported++ < kStripsNamed)
+        report.note(poor_strip_note(surface, a, b, ladder, options.vertical_scale));
+      for (const std::array<Index, 3>& t : strip_triangles(a, b, ladder)) {
         surface.triangles.push_back({t[0], t[1], t[2]});
         surface.tags.push_back(tag);
         ++wall_triangles;
@@ -272,6 +478,10 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
     report.add("wall_largest_raise", limited.largest_raise);
   }
   if (max_layers > 0) {
+    report.add("wall_columns_relayered", static_cast<double>(relayered));
+    report.add("wall_strips_under_25_deg", static_cast<double>(strips_reported));
+    if (strips_reported > kStripsNamed)
+      report.note(fmt::format("{} more wall strip(s) under {:g} deg", strips_reported - kStripsNamed, kWallAngleGoal));
     report.add("wall_layers_min", static_cast<double>(min_layers));
     report.add("wall_layers_max", static_cast<double>(max_layers));
     const WallShape walls = measure_walls(surface, first_wall, spacing, options.vertical_scale);

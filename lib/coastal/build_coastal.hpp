@@ -10,11 +10,16 @@
 //            max(1, round(height_v x vertical_scale / spacing_v)) layers of equal height
 //            (spacing_v is the target spacing at the column's mid-height, in the stretched
 //            space in which the volume will be meshed), so the walls' triangles are near the
-//            target size; two neighbouring columns are zipped together by the ladder of
-//            triangles (each one an edge of a column and a node of the other) whose smallest
-//            angle in the stretched space is the largest (dynamic programming over the two
-//            columns' layers; ties: the left column advances). Each wall triangle takes its
-//            segment's tag.
+//            target size, unless one of its strips would be under 25 deg: then it may take
+//            the count rounded the other way, or a node at a shorter neighbour's foot (the
+//            layers above and below it at the spacing, rounded either way), whichever makes its
+//            worse strip best (columns chosen shortest first; figure "wall_columns_relayered";
+//            strips still under 25 deg are named in the report's notes, figure
+//            "wall_strips_under_25_deg"); two neighbouring columns are zipped together by the
+//            ladder of triangles (each one an edge of a column and a node of the other)
+//            whose smallest angle in the stretched space is the largest (dynamic programming
+//            over the two columns' layers; ties: the left column advances). Each wall
+//            triangle takes its segment's tag.
 //
 // Wall slope limit: along every boundary loop the seabed at the boundary nodes is raised where
 // it falls faster than max_wall_slope in the meshing space (figures "wall_nodes_raised_by_slope_
@@ -23,7 +28,7 @@
 // Top and bottom share the plan's boundary nodes with the walls and the walls share their
 // columns with each other, so the surface is closed and manifold by construction, with no
 // welding. Cost O(plan triangles + sum over wall strips of
-// layers_a x layers_b). The seabed is sampled at the plan nodes
+// layers_a x layers_b x (the ~10 layerings tried per column where a strip is under 25 deg)^2). The seabed is sampled at the plan nodes
 // only: features of the bathymetry finer than the spacing are smoothed away.
 #pragma once
 

@@ -4,8 +4,10 @@
 // spacing in the stretched space.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "coastal/build_coastal.hpp"
 #include "surface/check.hpp"
@@ -276,10 +278,12 @@ TEST_CASE("build_coastal_surface: the wall slope limit raises the seabed at boun
     const double run = std::hypot(plan.points[a].x - plan.points[b].x, plan.points[a].y - plan.points[b].y);
     CHECK(8.0 * std::fabs(on.points[n + a].z - on.points[n + b].z) <= run * (1.0 + 1e-12));
   }
-  // The walls: better than without, and >= 25 deg.
+  // The walls: better than without, and >= 25 deg. Without the limit they were under 25 deg
+  // (24.3) until the columns aligned a node with a shorter neighbour's foot (the steep-foot
+  // test below): a foot of slope 1.6 over a 1.6-layer drop takes one layer below the node.
   CHECK(figure(on_report, "wall min angle deg") > figure(off_report, "wall min angle deg"));
   CHECK(figure(on_report, "wall min angle deg") >= 25.0);
-  CHECK(figure(off_report, "wall min angle deg") < 25.0);
+  CHECK(figure(off_report, "wall min angle deg") >= 25.0);
 }
 
 TEST_CASE("build_coastal_surface: a node just outside the data takes the nearest cell's depth", "[coastal]") {
@@ -307,4 +311,90 @@ TEST_CASE("build_coastal_surface: a node just outside the data takes the nearest
   std::size_t at_sea_depth = 0;
   for (const Vec3& p : surface.points) at_sea_depth += (p.x == 90.0 && p.z == -10.0) ? 1 : 0;
   CHECK(at_sea_depth == 2);
+}
+
+namespace {
+
+// The square [0, 240]^2 (two triangles, one loop, every side land) over a seabed that falls
+// eastwards from 37.5 m at x = 240 to 67.5 m at x = 0: in the meshing space (x 8) the south
+// and north walls are strips between a column 540 high and one 300 high 240 apart, a foot
+// sloping at exactly the slope limit of 1. At spacing 150 the tall column gets 4 equal layers
+// of 135 and the short one 2 of 150: the tall column's node at 270 lies 30 above the short
+// one's foot (300) and the next 105 below it, the coarse-layer 45-degree foot (Oslofjord).
+struct SteepFoot {
+  plan::PlanMesh plan;
+  coastal::Bathymetry grid;
+};
+
+SteepFoot steep_foot() {
+  SteepFoot case_;
+  case_.plan.points = {{0, 0}, {240, 0}, {240, 240}, {0, 240}};
+  case_.plan.triangles = {{0, 1, 2}, {0, 2, 3}};
+  case_.plan.triangle_region = {0, 0};
+  plan::BoundaryLoop loop;
+  loop.nodes = {0, 1, 2, 3};
+  loop.segment_tags = {1, 1, 1, 1};
+  case_.plan.loops.push_back(loop);
+  case_.plan.tag_names = {{1, "land"}};
+  case_.grid.x0 = case_.grid.y0 = -20.0;  // centres -20 .. 260: the plan inside, bilinear exact
+  case_.grid.dx = case_.grid.dy = 20.0;
+  case_.grid.nx = case_.grid.ny = 15;
+  for (std::size_t j = 0; j < case_.grid.ny; ++j)
+    for (std::size_t i = 0; i < case_.grid.nx; ++i) case_.grid.z.push_back(-(67.5 - case_.grid.centre(i, j).x / 8.0));
+  case_.grid.source = "steep foot";
+  return case_;
+}
+
+}  // namespace
+
+TEST_CASE("build_coastal_surface: a coarse-layered column aligns a node with its shorter neighbour's foot", "[coastal]") {
+  const SteepFoot steep = steep_foot();
+  coastal::CoastalSurfaceOptions options;
+  options.min_depth = 1.0;
+  options.vertical_scale = 8.0;
+  StageReport report;
+  const coastal::SpacingAt spacing = [](const Vec3&) { return 150.0; };
+  const SurfaceMesh surface = build_coastal_surface(steep.plan, steep.grid, spacing, options, report);
+  checked(surface);
+  const std::vector<Vec3> tall = column_at(surface, 0.0, 0.0, 8.0), short_ = column_at(surface, 240.0, 0.0, 8.0);
+  REQUIRE(tall.back().z == Approx(-540.0));
+  REQUIRE(short_.back().z == Approx(-300.0));
+  // Equal layers leave 21.4 deg at the short column's foot, whatever the ladder.
+  CHECK(best_ladder({{0, 0, 0}, {0, 0, -135}, {0, 0, -270}, {0, 0, -405}, {0, 0, -540}},
+                    {{240, 0, 0}, {240, 0, -150}, {240, 0, -300}}) < 22.0);
+  // The tall column has a node at the short one's foot, the drop below it one layer: a right
+  // triangle 240 x 240 there, and every wall triangle >= 30 deg.
+  CHECK(std::any_of(tall.begin(), tall.end(), [&](const Vec3& p) { return p.z == short_.back().z; }));
+  CHECK(tall[tall.size() - 2].z == short_.back().z);
+  CHECK(figure(report, "wall min angle deg") >= 30.0);
+  CHECK(figure(report, "wall_strips_under_25_deg") == 0);
+  CHECK(figure(report, "wall_columns_relayered") >= 1);
+  CHECK(report.notes.empty());
+}
+
+TEST_CASE("build_coastal_surface: a wall strip no layering can make good is named in the report", "[coastal]") {
+  // The square with its south-east corner cut by a segment 1.41 long: the strip there, between
+  // two columns 80 high in the meshing space of one layer each (the spacing), has a triangle of
+  // at most atan(1.41 / 80) ~ 1 deg, whatever the ladder (a segment far shorter than the
+  // layers); the other strips, 99 and 100 long, are near squares.
+  plan::PlanMesh plan;
+  plan.points = {{0, 0}, {99, 0}, {100, 1}, {100, 100}, {0, 100}};
+  plan.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}};
+  plan.triangle_region = {0, 0, 0};
+  plan::BoundaryLoop loop;
+  loop.nodes = {0, 1, 2, 3, 4};
+  loop.segment_tags = {1, 1, 1, 1, 1};
+  plan.loops.push_back(loop);
+  plan.tag_names = {{1, "land"}};
+  coastal::CoastalSurfaceOptions options;
+  options.vertical_scale = 8.0;
+  StageReport report;
+  const coastal::SpacingAt spacing = [](const Vec3&) { return 80.0; };
+  const SurfaceMesh surface = build_coastal_surface(plan, flat_grid(-10.0), spacing, options, report);
+  checked(surface);
+  CHECK(figure(report, "wall min angle deg") < 2.0);
+  CHECK(figure(report, "wall_layers_max") == 1);
+  CHECK(figure(report, "wall_strips_under_25_deg") == 1);
+  REQUIRE(report.notes.size() == 1);
+  CHECK(report.notes[0].find("wall strip from (99, 0) to (100, 1)") != std::string::npos);
 }
