@@ -114,10 +114,28 @@ struct GridLayout {
     }
     return reach;
   }
+  // How far from q (a point of cell c) every item of the grid not yet met after rings 0..ring
+  // lies, at least: the distance from q to the outside of the cube of cells within Chebyshev
+  // distance `ring` of c, on each side of each axis where the grid has cells beyond the cube
+  // (where it has none, nothing lies beyond). A nearest-item search can stop once its best
+  // distance is below this; >= ring * cell, and usually a good part of a cell more (a query
+  // near the surface then stops after ring 0 instead of searching the 26 cells of ring 1).
+  // Lowered by 1e-7 cells for the rounding of the cell coordinates.
+  double ring_clearance(const Vec3& q, const std::array<long, 3>& c, long ring) const {
+    double clearance = HUGE_VAL;
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] - ring > 0)
+        clearance = std::min(clearance, q[a] - (origin[a] + static_cast<double>(c[a] - ring) * cell));
+      if (c[a] + ring < static_cast<long>(dims[a]) - 1)
+        clearance = std::min(clearance, origin[a] + static_cast<double>(c[a] + ring + 1) * cell - q[a]);
+    }
+    return clearance - 1e-7 * cell;
+  }
+
   // Calls f(cell) for every cell of the grid at Chebyshev distance exactly `ring` from cell `c`
   // (signed coordinates, possibly outside the grid), z, then y, then x. A nearest-item search
-  // walks rings 0, 1, ... and may stop after ring r once its best distance is <= r * cell: any
-  // item of a farther ring lies farther from a point of cell c (or of its clamped slab).
+  // walks rings 0, 1, ... and may stop after ring r once its best distance is below
+  // ring_clearance (>= r * cell): any item of a farther ring lies farther from q.
   template <class F>
   void for_each_cell_in_ring(const std::array<long, 3>& c, long ring, F&& f) const {
     const long nx = static_cast<long>(dims[0]), ny = static_cast<long>(dims[1]), nz = static_cast<long>(dims[2]);

@@ -48,9 +48,10 @@ Index PointGrid::nearest(const Vec3& p, Index exclude, double& squared_distance_
         if (d2 < best_d2 || (d2 == best_d2 && q < best)) best = q, best_d2 = d2;
       });
     });
-    // Any point in a farther ring is at least ring * cell away (p lies in cell c).
-    const double reach = static_cast<double>(ring) * layout_.cell;
-    if (best != kNoIndex && best_d2 <= reach * reach) break;
+    // Every point not met yet lies at least the ring's clearance away (p lies in cell c, or in
+    // its clamped slab).
+    const double clearance = layout_.ring_clearance(p, c, ring);
+    if (best != kNoIndex && clearance > 0.0 && best_d2 < clearance * clearance) break;
   }
   squared_distance_out = best_d2;
   return best;

@@ -65,7 +65,7 @@ void RemeshLocator::search(Grid& grid, const Vec3& q, double& best, Visit&& visi
         visit(item);
       }
     });
-    if (best <= static_cast<double>(r) * layout.cell) return;
+    if (best < layout.ring_clearance(q, c, r)) return;
   }
 }
 

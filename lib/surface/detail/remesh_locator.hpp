@@ -5,7 +5,8 @@
 // Two uniform grids (facets, feature edges) as CellLists (geom/cell_lists.hpp): cell side = the
 // mean largest extent of the items' boxes, raised until the grid has at most 8 n + 64 cells. A
 // query visits the cells ring by ring (GridLayout::for_each_cell_in_ring) and stops once the best
-// distance is <= r * side: nothing in a farther ring can be closer. Items met twice are skipped
+// distance is below the ring's clearance (GridLayout::ring_clearance, >= r * side): nothing in a
+// farther ring can be closer. Items met twice are skipped
 // by a stamp per item (the only mutable state, owned by the object; not thread-safe).
 // Cost: O(n) to build; a query near the surface visits O(1) cells expected.
 #pragma once
