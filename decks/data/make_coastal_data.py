@@ -12,6 +12,11 @@ a fixed-seed generator of its own.
   archipelago.asc      a 4 km x 3.2 km grid of elevations with five islands, two narrow channels
                        (60 m and 40 m wide: three and two cells), islets of 2 x 2 cells, and a NODATA
                        land mass along the north: the shoreline is derived from the grid.
+  reservoir.asc        a 16.2 km x 12 km terrain grid of 90 m cells (as SRTM comes): hills cut by a
+                       dendritic valley network (a main valley and three generations of side
+                       valleys, floors rising upstream), closed by a rim; flooded below 160 m it
+                       is a reservoir of many arms, with islands where spurs stand out of the
+                       water and inlets that end in sharp tips.
 """
 import math
 
@@ -107,7 +112,65 @@ def archipelago(x, y):
     return e
 
 
+def lcg(seed):
+    """The fixed-seed generator of these files: uniform numbers in [0, 1)."""
+    state = seed
+    def uniform():
+        nonlocal state
+        state = (1103515245 * state + 12345) % 2 ** 31
+        return state / 2 ** 31
+    return uniform
+
+
+def valley_network():
+    """Polylines of (x, y, floor elevation) in 300 m steps: the main valley from the dam upstream
+    (east), side valleys leaving their parent every few steps, each rising upstream."""
+    uniform = lcg(2024)
+    lines = []
+    def grow(x, y, heading, floor, length, generation):
+        points = [(x, y, floor)]
+        for _ in range(int(length / 300.0)):
+            heading += (uniform() - 0.5) * 0.45
+            x += 300.0 * math.cos(heading)
+            y += 300.0 * math.sin(heading)
+            floor += 300.0 * (0.004 + 0.003 * uniform())
+            points.append((x, y, floor))
+        lines.append(points)
+        if generation < 3:
+            for k in range(2, len(points) - 2, 4 if generation == 0 else 5):
+                if uniform() < 0.75:
+                    side = 1.0 if uniform() < 0.5 else -1.0
+                    grow(points[k][0], points[k][1], heading + side * (0.7 + 0.6 * uniform()), points[k][2] + 2.0,
+                         length * (0.35 + 0.2 * uniform()), generation + 1)
+    grow(1800.0, 6200.0, 0.05, 100.0, 13200.0, 0)
+    return lines
+
+
+VALLEYS = valley_network()
+RESERVOIR_NX, RESERVOIR_NY, RESERVOIR_CELL = 180, 133, 90.0
+
+
+def reservoir(x, y):
+    e = 190.0 + 0.004 * x
+    e += (18.0 * math.sin(x / 1700.0 + 1.3) * math.cos(y / 1300.0 - 0.4)
+          + 9.0 * math.sin(x / 610.0 - 0.7) * math.sin(y / 830.0 + 2.1) + 4.0 * math.cos(x / 270.0 + y / 350.0))
+    # A rim along the grid's edges: the lake is closed by land all round.
+    edge = min(x, y, RESERVOIR_NX * RESERVOIR_CELL - x, RESERVOIR_NY * RESERVOIR_CELL - y)
+    rim = 80.0 * max(0.0, 1.0 - edge / 1200.0)
+    for points in VALLEYS:
+        for (ax, ay, af), (bx, by, bf) in zip(points, points[1:]):
+            dx, dy = bx - ax, by - ay
+            t = max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+            d = math.hypot(x - ax - t * dx, y - ay - t * dy)
+            if d > 1500.0:
+                continue
+            # A V-shaped valley with a rounded floor, side slopes of about 0.12.
+            e = min(e, af + t * (bf - af) + 0.12 * math.sqrt(d * d + 150.0 ** 2) - 18.0)
+    return round(e + rim, 1)
+
+
 if __name__ == "__main__":
     write_asc("bay.asc", 160, 120, 0.0, 0.0, 25.0, bay_depth)
     river()
     write_asc("archipelago.asc", 200, 160, 0.0, 0.0, 20.0, archipelago)
+    write_asc("reservoir.asc", RESERVOIR_NX, RESERVOIR_NY, 0.0, 0.0, RESERVOIR_CELL, reservoir)

@@ -70,6 +70,54 @@ Vec2 point_at(const Ring& ring, const Chain& chain, double target, std::size_t& 
   return p + t * (q - p);
 }
 
+// The turning angle at vertex i (angle between the incoming and outgoing directions), radians.
+double turning_angle(const Ring& ring, std::size_t i) {
+  const std::size_t n = ring.points.size();
+  const Vec2 in = ring.points[i] - ring.points[(i + n - 1) % n];
+  const Vec2 out = ring.points[(i + 1) % n] - ring.points[i];
+  return std::atan2(std::fabs(cross(in, out)), dot(in, out));
+}
+
+// Drops the angle corners that lie closer than kMinCornerGap x the local spacing (along the
+// ring) to a kept corner, the least sharp first: a shoreline traced from a raster turns at
+// every cell, and two corners a few metres apart made a chain of one edge that short, whose
+// wall strip (12 m high against 4 m) and plan triangles kept angles near 19 deg (the reservoir
+// deck). The chain through a dropped corner follows the input polyline (its nodes lie on it),
+// within half a spacing of the corner. Tag-change and forced corners always stay.
+constexpr double kMinCornerGap = 0.5;
+void merge_close_corners(const Ring& ring, const PlanSpacing& spacing, const std::vector<bool>& fixed,
+                         std::vector<bool>& corner) {
+  const std::size_t n = ring.points.size();
+  std::vector<double> arc(n + 1, 0.0);  // arc length from vertex 0 to vertex i
+  for (std::size_t i = 0; i < n; ++i) arc[i + 1] = arc[i] + length(ring.points[(i + 1) % n] - ring.points[i]);
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < n; ++i)
+    if (corner[i]) kept.push_back(i);
+  if (kept.size() < 2) return;
+  // A circular list of the corners in ring order.
+  const std::size_t m = kept.size();
+  std::vector<std::size_t> prev(m), next(m);
+  for (std::size_t k = 0; k < m; ++k) prev[k] = (k + m - 1) % m, next[k] = (k + 1) % m;
+  const auto gap = [&](std::size_t a, std::size_t b) {  // along the ring from corner a to corner b
+    const double d = arc[kept[b]] - arc[kept[a]];
+    return d > 0.0 ? d : d + arc[n];
+  };
+  std::vector<std::pair<double, std::size_t>> order;  // droppable corners, least sharp first
+  for (std::size_t k = 0; k < m; ++k)
+    if (!fixed[kept[k]]) order.emplace_back(turning_angle(ring, kept[k]), k);
+  std::sort(order.begin(), order.end());
+  std::size_t alive = m;
+  for (const auto& [angle, k] : order) {
+    if (alive < 2) break;
+    const double reach = kMinCornerGap * checked_spacing(spacing, ring.points[kept[k]]);
+    if (gap(prev[k], k) >= reach && gap(k, next[k]) >= reach) continue;
+    corner[kept[k]] = false;
+    next[prev[k]] = next[k];
+    prev[next[k]] = prev[k];
+    --alive;
+  }
+}
+
 }  // namespace
 
 double checked_spacing(const PlanSpacing& spacing, Vec2 x) {
@@ -90,9 +138,7 @@ std::vector<bool> corner_vertices(const Ring& ring, double corner_angle_deg) {
       corner[i] = true;
       continue;
     }
-    const Vec2 in = ring.points[i] - ring.points[before];
-    const Vec2 out = ring.points[(i + 1) % n] - ring.points[i];
-    corner[i] = std::atan2(std::fabs(cross(in, out)), dot(in, out)) > threshold;
+    corner[i] = turning_angle(ring, i) > threshold;
   }
   return corner;
 }
@@ -101,8 +147,12 @@ DiscreteRing discretize_ring(const Ring& ring, const PlanSpacing& spacing, const
                              const std::vector<bool>& forced) {
   const std::size_t n = ring.points.size();
   std::vector<bool> corner = corner_vertices(ring, options.corner_angle_deg);
+  // Tag changes and forced vertices stay corners; angle corners too close together merge.
+  std::vector<bool> fixed(n, false);
+  for (std::size_t i = 0; i < n; ++i) fixed[i] = ring.segment_tags[(i + n - 1) % n] != ring.segment_tags[i];
   for (std::size_t i = 0; i < forced.size() && i < n; ++i)
-    if (forced[i]) corner[i] = true;
+    if (forced[i]) corner[i] = fixed[i] = true;
+  merge_close_corners(ring, spacing, fixed, corner);
   std::vector<std::size_t> corners;
   for (std::size_t i = 0; i < n; ++i)
     if (corner[i]) corners.push_back(i);

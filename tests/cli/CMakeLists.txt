@@ -150,3 +150,6 @@ cli_test(openfoam_sphere ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJEC
          ${decks}/small_sphere.yaml ${work}/openfoam_sphere wall)
 cli_test(openfoam_harbour ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${decks}/coastal_harbour.yaml ${work}/openfoam_harbour free_surface seabed open_sea land)
+# The drowned terrain (issue 12's reservoir kind): checkMesh accepts it, skewness included.
+cli_test(openfoam_reservoir ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
+         ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml ${work}/openfoam_reservoir free_surface seabed land)

@@ -87,3 +87,26 @@ TEST_CASE("discretize_ring: a bad spacing is an input error", "[plan]") {
   CHECK_THROWS_AS(discretize_ring(test::rectangle(0, 0, 1, 1), [](Vec2) { return 0.0; }, {}), InputError);
   CHECK_THROWS_AS(discretize_ring(test::rectangle(0, 0, 1, 1), [](Vec2) { return std::nan(""); }, {}), InputError);
 }
+
+TEST_CASE("discretize_ring: angle corners closer than half the spacing merge; tag changes stay", "[plan]") {
+  // A square with a raster jog on its bottom side: two right-angle turns 4 apart, at spacing
+  // 20. Kept as corners they made a 4-long edge (a wall strip 4 wide under a tall column).
+  const Ring ring = test::ring_of({{0, 0}, {500, 0}, {500, 4}, {1000, 4}, {1000, 1000}, {0, 1000}});
+  const DiscreteRing d = discretize_ring(ring, test::uniform_spacing(20.0), DiscretizeOptions{});
+  double shortest = HUGE_VAL;
+  for (std::size_t k = 0; k < d.points.size(); ++k)
+    shortest = std::min(shortest, detail::distance(d.points[k], d.points[(k + 1) % d.points.size()]));
+  CHECK(shortest >= 10.0);
+  // One of the jog's corners stays (the ring's shape there is kept within half a spacing); the
+  // square's four corners all stay.
+  CHECK(has_node(d, {500, 0}) != has_node(d, {500, 4}));
+  for (Vec2 corner : {Vec2{0, 0}, Vec2{1000, 4}, Vec2{1000, 1000}, Vec2{0, 1000}}) CHECK(has_node(d, corner));
+  for (Vec2 p : d.points) CHECK(distance_to_ring(p, ring) < 1e-9);
+
+  // The same jog where the tag changes at both of its corners: both are kept.
+  Ring tagged = ring;
+  tagged.segment_tags = {1, 2, 1, 1, 1, 1};
+  const DiscreteRing t = discretize_ring(tagged, test::uniform_spacing(20.0), DiscretizeOptions{});
+  CHECK(has_node(t, {500, 0}));
+  CHECK(has_node(t, {500, 4}));
+}
