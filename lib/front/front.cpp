@@ -39,6 +39,7 @@ void check_options(const FrontOptions& o) {
   require(o.steiner_attempts >= 0 && o.steiner_attempts <= 30, "steiner_attempts in [0, 30]");
   require(o.max_cavity_radius_factor >= 1.0 && o.max_cavity_radius_factor <= 64.0, "max_cavity_radius_factor in [1, 64]");
   require(o.regeneration_budget >= 0.0 && o.regeneration_budget <= 10.0, "regeneration_budget in [0, 10]");
+  require(o.closure_work_factor >= 0.0 && o.closure_work_factor <= 100.0, "closure_work_factor in [0, 100]");
 }
 
 // The ordinary front: take faces from the queue until it is empty.

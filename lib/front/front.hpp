@@ -90,6 +90,16 @@ struct FrontOptions {
   // in their pocket as it stands, or are returned Unclosed. Unit: 1. Default 0.25, range
   // [0, 10]. Bounds closure's cost to about that many re-advanced tets.
   double regeneration_budget = 0.25;
+  // Budget of closure's work: the candidates it gives the exact checks (what re-advances and
+  // fans cost), at most max(closure_min_work, this x those of the ordinary front). Past it
+  // closure stops at once and every gap left is returned Unclosed: a closure that cannot close
+  // does not run on (a reservoir stretched x 128 checked 40 times the front's candidates in
+  // 50 s and still failed; now it stops after 7 s). Unit: 1. Default 1, range [0, 100].
+  double closure_work_factor = 1.0;
+  // The least work closure may do whatever the ordinary front's, a few seconds: a small mesh
+  // with hard gaps still gets its regenerations and fans (the hardest jagged slab of the front
+  // tests needs 637,000, 37 x its front's). Unit: candidates. Default 1,000,000, range >= 0.
+  std::size_t closure_min_work = 1000000;
   // Allow Steiner points at all; without them a gap that regeneration cannot close is
   // returned as Unclosed. Default true.
   bool allow_steiner = true;

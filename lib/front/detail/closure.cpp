@@ -96,6 +96,11 @@ void Closer::for_each_parked_near(const Vec3& centre, double radius, F&& f) {
 void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
   dig_budget_ = std::max<std::size_t>(
       4096, static_cast<std::size_t>(s_.options.regeneration_budget * static_cast<double>(s_.tets.size())));
+  const std::size_t front_work = s_.counters.candidates_examined;
+  work_limit_ = front_work + std::max(s_.options.closure_min_work,
+                                      static_cast<std::size_t>(s_.options.closure_work_factor *
+                                                               static_cast<double>(front_work)));
+  bool stop_logged = false;
   std::size_t rounds_left = 4 * s_.live_parked().size() + 64;
   last_progress_ = std::chrono::steady_clock::now();
   for (;;) {
@@ -104,7 +109,14 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
     const std::vector<Index> live = s_.live_parked();
     if (live.empty()) return;
     const Index seed = live.front();
-    const bool closed = rounds_left-- > 0 && close_gap(seed);
+    if (out_of_work() && !stop_logged) {
+      spdlog::info("front: closure stopped: it gave {} candidates the exact checks, past its budget of {} ({} x the "
+                   "ordinary front's {}, at least {}); the {} faces left are reported as unclosed",
+                   s_.counters.candidates_examined - front_work, work_limit_ - front_work,
+                   s_.options.closure_work_factor, front_work, s_.options.closure_min_work, live.size());
+      stop_logged = true;
+    }
+    const bool closed = !out_of_work() && rounds_left-- > 0 && close_gap(seed);
     TETFRONT_PARANOID_ASSERT("front", (s_.check_invariants(), true), "after a gap");
     if (closed) {
       ++gaps_closed_;
@@ -170,6 +182,7 @@ bool Closer::close_gap(Index seed) {
     advance_queue_();
     const std::size_t after = parked_near(centre, radius * growth + h);
     if (after == 0) return true;
+    if (out_of_work()) return false;
     if (steiner_in_pocket(radius + h)) return true;  // faces parked elsewhere are gaps of their own
     // The apex choice does not depend on the order faces come in, so a re-advance that did not
     // at least halve the faces parked around the gap will seldom do better in a bigger ball
@@ -178,7 +191,7 @@ bool Closer::close_gap(Index seed) {
     if (radius >= max_radius) break;
     radius = std::min(max_radius, radius * growth);
   }
-  if (!s_.options.allow_steiner) return false;
+  if (!s_.options.allow_steiner || out_of_work()) return false;
 
   // 2. Without (more) regeneration: the pocket as it stands, then dug balls.
   if (steiner_in_pocket(first_radius + h)) return true;
@@ -191,6 +204,7 @@ bool Closer::close_gap(Index seed) {
     unpark_near(centre, radius + h);
     advance_queue_();
     if (parked_near(centre, radius * growth + h) == 0 || steiner_in_pocket(radius + h)) return true;
+    if (out_of_work()) return false;
     if (radius >= max_radius) break;
     radius = std::min(max_radius, radius * growth);
   }
@@ -202,6 +216,7 @@ bool Closer::close_gap(Index seed) {
     log_progress();
     const Index near = nearest_parked(centre, max_radius + h);
     if (near == kNoIndex) return true;
+    if (out_of_work()) return false;
     pocket_of(near, pocket);
     if (!fill_partial_fan(pocket) && !fill_grown_cavity(pocket)) break;
     unpark_near(centre, max_radius + h);

@@ -36,7 +36,9 @@
 // remove at most max(4096, regeneration_budget x the ordinary front's tets) tets. Parked faces
 // near a gap and a gap's pocket are face-grid queries; the tets of a node come from a node ->
 // tets list that takes in each new tet once. So closure costs O(tets) once plus O(budget)
-// re-advanced tets at worst, and logs its progress every 10 seconds. Why gaps appear and what each
+// re-advanced tets at worst, and logs its progress every 10 seconds. Its work (candidates given
+// the exact checks) is capped at max(kMinClosureWork, closure_work_factor x the ordinary
+// front's): past that, closure stops and reports every gap left at once. Why gaps appear and what each
 // step closes (jagged slabs, the archipelago): docs/front.md.
 #pragma once
 
@@ -136,6 +138,9 @@ class Closer {
   std::chrono::steady_clock::time_point last_progress_{};
   std::size_t gaps_closed_ = 0, gaps_given_up_ = 0;
   std::size_t dig_budget_ = 0;  // tets that digs may still remove
+  // candidates_examined past which closure stops (FrontOptions::closure_work_factor)
+  std::size_t work_limit_ = 0;
+  bool out_of_work() const { return s_.counters.candidates_examined > work_limit_; }
   std::vector<Index> scratch_nodes_;
   std::vector<Index> scratch_tets_;
   std::vector<Index> scratch_faces_;

@@ -174,3 +174,27 @@ TEST_CASE("run_front: the hardest jagged slabs close within the dig budget", "[f
     CHECK(check.valid);
   }
 }
+
+TEST_CASE("run_front: a closure past its work budget stops at once and names what is left", "[front]") {
+  // Seed 48 needs about 30 x its front's work in closure; with the budget at the front's own
+  // (no floor) closure stops early: Unclosed, each region named, and the work barely past it.
+  const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, 48);
+  const std::vector<Vec3> nodes = slab_nodes(s, 10, 15.0, 15.0);
+  StageReport full_report;
+  const FrontResult full = run_simple(s, nodes, 15.0, &full_report);
+  REQUIRE(full.status == FrontStatus::Closed);
+  FrontOptions options;
+  options.closure_min_work = 0;
+  options.closure_work_factor = 1.0;
+  StageReport report;
+  const FrontResult r = run_simple(s, nodes, 15.0, &report, options);
+  CHECK(r.status == FrontStatus::Unclosed);
+  REQUIRE_FALSE(r.unclosed.empty());
+  for (const UnclosedRegion& region : r.unclosed) CHECK(region.faces_left > 0);
+  // Work = candidates given the exact checks (candidates_per_tet x tets); the capped run does a
+  // fraction of the full one's.
+  const double full_work = full_report.figure("candidates_per_tet") * full_report.figure("tets");
+  const double work = report.figure("candidates_per_tet") * report.figure("tets");
+  INFO("work " << work << " against " << full_work << " uncapped");
+  CHECK(work < 0.5 * full_work);
+}
