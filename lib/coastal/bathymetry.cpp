@@ -100,6 +100,35 @@ double Bathymetry::max_elevation() const {
   return hi;
 }
 
+double bed_slope_quantile(const Bathymetry& grid, double free_surface, double min_depth, double fraction) {
+  const auto bed = [&](std::size_t i, std::size_t j) { return std::min(grid.at(i, j), free_surface - min_depth); };
+  // The bed's derivative along one axis at (i, j): central where both neighbours have data,
+  // one-sided where one has; NaN where neither has.
+  const auto derivative = [&](std::size_t i, std::size_t j, bool along_x) {
+    const std::size_t n = along_x ? grid.nx : grid.ny, k = along_x ? i : j;
+    const double step = along_x ? grid.dx : grid.dy;
+    const auto value = [&](std::size_t m) { return along_x ? grid.at(m, j) : grid.at(i, m); };
+    const auto bed_at = [&](std::size_t m) { return along_x ? bed(m, j) : bed(i, m); };
+    const bool before = k > 0 && !std::isnan(value(k - 1)), after = k + 1 < n && !std::isnan(value(k + 1));
+    if (before && after) return (bed_at(k + 1) - bed_at(k - 1)) / (2.0 * step);
+    if (after) return (bed_at(k + 1) - bed_at(k)) / step;
+    if (before) return (bed_at(k) - bed_at(k - 1)) / step;
+    return std::nan("");
+  };
+  std::vector<double> slopes;
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i) {
+      if (!(grid.at(i, j) < free_surface)) continue;  // land, or no data
+      const double gx = derivative(i, j, true), gy = derivative(i, j, false);
+      if (std::isnan(gx) && std::isnan(gy)) continue;
+      slopes.push_back(std::hypot(std::isnan(gx) ? 0.0 : gx, std::isnan(gy) ? 0.0 : gy));
+    }
+  if (slopes.empty()) return 0.0;
+  const auto rank = static_cast<std::size_t>(std::clamp(fraction, 0.0, 1.0) * static_cast<double>(slopes.size() - 1));
+  std::nth_element(slopes.begin(), slopes.begin() + static_cast<std::ptrdiff_t>(rank), slopes.end());
+  return slopes[rank];
+}
+
 Bathymetry read_bathymetry(const std::filesystem::path& file, BathymetrySign sign, std::optional<double> xyz_cell_size) {
   const std::string ext = lower_extension(file);
   Bathymetry grid;

@@ -66,6 +66,14 @@ struct Bathymetry {
   double max_elevation() const;
 };
 
+// The seabed's slope (rise over run, true coordinates) that a `fraction` of the water cells
+// (elevation below `free_surface`) do not exceed, e.g. 0.95: the gradient of the bed as the
+// coastal surface builds it, min(z, free_surface - min_depth), by central differences between a
+// cell's neighbours with data (one-sided at the data's edge). 0 when no water cell has a
+// neighbour with data. What a vertical scale multiplies: a bed sloping 0.1 is 12.8 steep at
+// z x 128. O(cells).
+double bed_slope_quantile(const Bathymetry& grid, double free_surface, double min_depth, double fraction);
+
 // Reads a bathymetry file.
 //   - .xyz, .txt, .csv: scattered soundings "x y z" or "x,y,z", one per line, '#' starts a
 //     comment, an optional header line of words ("x,y,z"). Gridded onto cells of side

@@ -101,12 +101,38 @@ coastal::CrsRequest crs_request(const deck::Deck& deck) {
   return request;
 }
 
+namespace {
+
+// The steepest the bed may be in the meshing space before the run is warned: the reservoir deck
+// meshes well at z x 32 (its bed's 95th percentile slope 0.108 becomes 3.5) and fails to close
+// at z x 128 (13.8), where the bed's triangles and the tets along it are needles.
+constexpr double kSteepestStretchedBed = 6.0;
+constexpr double kSuggestedStretchedBed = 3.0;
+
+// A vertical scale that makes the seabed a cliff in the meshing space gets a warning that says
+// which scale would not (issue 12: a real sea at z x 200 ran 21 minutes and failed).
+void warn_if_bed_too_steep(const coastal::Bathymetry& bathymetry, const deck::CoastalOptions& coastal,
+                           double vertical_scale, StageReport& report) {
+  const double slope = coastal::bed_slope_quantile(bathymetry, coastal.free_surface, coastal.min_depth, 0.95);
+  report.add("seabed_slope_p95", slope);
+  if (!(slope * vertical_scale > kSteepestStretchedBed)) return;
+  spdlog::warn("domain.vertical_scale (z x {}): the seabed of {} slopes by up to {:.3g} over 95 % of the water, {:.1f} "
+               "in the meshing space: its triangles and the tets along it become needles there and the front may not "
+               "close; a scale of at most {:.3g} keeps that slope under {} (docs/coastal.md, choosing the vertical "
+               "scale)",
+               vertical_scale, bathymetry.source, slope, slope * vertical_scale, kSuggestedStretchedBed / slope,
+               kSuggestedStretchedBed);
+}
+
+}  // namespace
+
 SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
   const deck::CoastalOptions& coastal = coastal_options(inputs);
   const coastal::Bathymetry& bathymetry = *space.bathymetry;
   const double vertical_scale = space.scale;
   report.add("bathymetry_cells", static_cast<double>(bathymetry.nx * bathymetry.ny));
   report.add("bathymetry_nodata_cells", static_cast<double>(bathymetry.nodata_count()));
+  warn_if_bed_too_steep(bathymetry, coastal, vertical_scale, report);
   // The plan's spacing: the deck's rules on the free surface (in the meshing space), depth-limited.
   const double z = coastal.free_surface * vertical_scale;
   CoastalSpacing sizing(inputs, space);

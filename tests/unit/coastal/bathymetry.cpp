@@ -210,3 +210,20 @@ TEST_CASE("read_bathymetry: errors name the file and say what to do", "[coastal]
     CHECK_THROWS_WITH(read_bathymetry(file, BathymetrySign::Depth), Contains("no data"));
   }
 }
+
+TEST_CASE("bed_slope_quantile: the bed's slope over the water, as the surface builds it", "[coastal]") {
+  // A bed falling 0.1 per metre eastward from a shore at x = 50 (land above 0), cells of 10 m,
+  // a no-data column at the west edge.
+  Bathymetry grid;
+  grid.nx = 20, grid.ny = 6, grid.dx = grid.dy = 10.0;
+  grid.z.resize(grid.nx * grid.ny);
+  for (std::size_t j = 0; j < grid.ny; ++j)
+    for (std::size_t i = 0; i < grid.nx; ++i)
+      grid.z[j * grid.nx + i] = i == 0 ? std::nan("") : 5.0 - 0.1 * static_cast<double>(i) * 10.0;
+  // Deep water slopes 0.1 everywhere; the shallow cells next to the shore are clipped to
+  // min_depth (flat), which only lowers the slope there.
+  CHECK(bed_slope_quantile(grid, 0.0, 1.0, 0.95) == Approx(0.1));
+  CHECK(bed_slope_quantile(grid, 0.0, 1.0, 0.0) < 0.1);
+  // Deeper than every cell's water: no water cell, slope 0.
+  CHECK(bed_slope_quantile(grid, -1000.0, 1.0, 0.95) == 0.0);
+}
