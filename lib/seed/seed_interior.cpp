@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -31,6 +33,7 @@ void check_options(const SeedOptions& o) {
                  o.exclusion_fraction, "(0, 2]");
   require_option(o.boundary_clearance >= 0.0 && o.boundary_clearance <= 2.0, "seed", "boundary_clearance",
                  o.boundary_clearance, "[0, 2]");
+  require_option(o.max_level >= 0 && o.max_level <= kMaxLevel, "seed", "max_level", o.max_level, "[0, 16]");
   require_option(o.max_interrogation_points >= 1.0, "seed", "max_interrogation_points", o.max_interrogation_points,
                  "[1, inf)");
 }
@@ -55,33 +58,167 @@ InterrogationGrid make_grid(const Box3& box, double delta) {
   return g;
 }
 
-// Inside runs [begin, end) of z indices for every column, CSR by column j * nx + i.
+// Fine lattice points per spacing: an interrogation interval serves spacings of 3 times it (the
+// paper's delta = s_min / 3, and each block's local interval).
+constexpr double kPointsPerSpacing = 3.0;
+// Blocks are at least 2^4 fine cells on a side: even a uniform field then needs one level byte
+// per 4096 fine points, not one per point.
+constexpr int kMinBlockShift = 4;
+
+// The number of multiples of 2^level in [lo, hi).
+std::size_t multiples_in(std::size_t lo, std::size_t hi, int level) {
+  if (hi <= lo) return 0;
+  const std::size_t step = std::size_t{1} << level;
+  return (hi + step - 1) / step - (lo + step - 1) / step;
+}
+
+// The largest level L <= max_level whose interval delta 2^L serves the spacing `bound`.
+int level_for(double bound, double delta, int max_level) {
+  int level = 0;
+  while (level < max_level && std::ldexp(delta, level + 1) * kPointsPerSpacing <= bound) ++level;
+  return level;
+}
+
+// The adaptive interrogation lattice: the fine grid cut into blocks of 2^shift fine cells per
+// axis (the last block of an axis cut short), each with a level L <= shift: the block visits
+// the fine points it owns whose three indices are multiples of 2^L. A block starts at a
+// multiple of 2^shift, so a coarse block's points are points of its finer neighbours' lattices
+// and the borders need no stitching.
+struct AdaptiveLattice {
+  InterrogationGrid grid;
+  int shift = kMinBlockShift;
+  std::size_t blocks[3] = {0, 0, 0};
+  std::vector<std::uint8_t> level;  // by block, (bk * blocks[1] + bj) * blocks[0] + bi
+  double visited = 0.0;             // points visited, over all blocks
+  int coarsest = 0;                 // the largest level of any block
+
+  std::size_t block(std::size_t bi, std::size_t bj, std::size_t bk) const {
+    return (bk * blocks[1] + bj) * blocks[0] + bi;
+  }
+  std::size_t first(std::size_t b) const { return b << shift; }  // the block's first fine index
+  std::size_t end(int axis, std::size_t b) const { return std::min((b + 1) << shift, grid.n[axis]); }
+  double total_blocks() const {
+    return static_cast<double>(blocks[0]) * static_cast<double>(blocks[1]) * static_cast<double>(blocks[2]);
+  }
+};
+
+// Every block's level from the field's lower bound over the block's points; `max_level` 0
+// gives the full fine lattice without querying the field.
+AdaptiveLattice make_lattice(const Box3& box, double delta, const SizingField& field, int max_level) {
+  AdaptiveLattice lattice;
+  lattice.grid = make_grid(box, delta);
+  const InterrogationGrid& g = lattice.grid;
+  max_level = level_for(field.maximum(), delta, max_level);
+  lattice.shift = std::max(max_level, kMinBlockShift);
+  for (int a = 0; a < 3; ++a) lattice.blocks[a] = ((g.n[a] - 1) >> lattice.shift) + 1;
+  // Each block visits at least its first point: too many blocks is already over any cap.
+  lattice.visited = lattice.total_blocks();
+  lattice.level.assign(static_cast<std::size_t>(lattice.total_blocks()), 0);
+  if (max_level == 0) {
+    lattice.visited = g.total();
+    return lattice;
+  }
+  lattice.visited = 0.0;
+  for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk)
+    for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
+      for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
+        const std::size_t b[3] = {bi, bj, bk};
+        Box3 points;
+        for (int a = 0; a < 3; ++a) {
+          points.lo[a] = g.coordinate(a, lattice.first(b[a]));
+          points.hi[a] = g.coordinate(a, lattice.end(a, b[a]) - 1);
+        }
+        const int level = level_for(field.minimum_over(points), delta, max_level);
+        lattice.level[lattice.block(bi, bj, bk)] = static_cast<std::uint8_t>(level);
+        lattice.coarsest = std::max(lattice.coarsest, level);
+        double count = 1.0;
+        for (int a = 0; a < 3; ++a)
+          count *= static_cast<double>(multiples_in(lattice.first(b[a]), lattice.end(a, b[a]), level));
+        lattice.visited += count;
+      }
+  return lattice;
+}
+
+// The grid columns some block visits, numbered block column by block column: in block column
+// (bi, bj), whose finest block has level L, the columns (i, j) with i and j multiples of 2^L.
+struct ColumnSlots {
+  std::vector<std::uint8_t> level;  // per block column bj * blocks[0] + bi
+  std::vector<std::size_t> first;   // per block column: its first slot (one more entry: the total)
+  std::vector<std::size_t> per_row; // per block column: its slots per row of columns
+
+  ColumnSlots(const AdaptiveLattice& lattice) {
+    const std::size_t count = lattice.blocks[0] * lattice.blocks[1];
+    level.assign(count, std::numeric_limits<std::uint8_t>::max());
+    per_row.resize(count);
+    first.assign(1, 0);
+    for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
+      for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
+        const std::size_t c = bj * lattice.blocks[0] + bi;
+        for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk)
+          level[c] = std::min(level[c], lattice.level[lattice.block(bi, bj, bk)]);
+        per_row[c] = multiples_in(lattice.first(bi), lattice.end(0, bi), level[c]);
+        first.push_back(first.back() + per_row[c] * multiples_in(lattice.first(bj), lattice.end(1, bj), level[c]));
+      }
+  }
+  std::size_t size() const { return first.back(); }
+  // The slot of the first column of row j (a multiple of 2^level) in block column c.
+  std::size_t row_start(std::size_t c, std::size_t j_in_block) const {
+    return first[c] + (j_in_block >> level[c]) * per_row[c];
+  }
+};
+
+// Inside runs [begin, end) of fine z indices for every column slot, CSR by slot. A column is
+// classified only at the heights its block column's finest level visits.
 struct ColumnRuns {
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> runs;  // flattened begin, end pairs
 };
 
-ColumnRuns classify_columns(const ColumnInsideTest& inside, const InterrogationGrid& g, std::size_t& inside_count) {
+// The points of column (i, j)'s runs that its blocks visit.
+std::size_t visited_inside(const AdaptiveLattice& lattice, std::size_t i, std::size_t j,
+                           std::span<const std::uint32_t> runs) {
+  std::size_t count = 0;
+  for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk) {
+    const int level = lattice.level[lattice.block(i >> lattice.shift, j >> lattice.shift, bk)];
+    if (((i | j) & ((std::size_t{1} << level) - 1)) != 0) continue;
+    const std::size_t lo = lattice.first(bk), hi = lattice.end(2, bk);
+    for (std::size_t r = 0; r < runs.size(); r += 2)
+      count += multiples_in(std::max<std::size_t>(runs[r], lo), std::min<std::size_t>(runs[r + 1], hi), level);
+  }
+  return count;
+}
+
+ColumnRuns classify_columns(const ColumnInsideTest& inside, const AdaptiveLattice& lattice, const ColumnSlots& slots,
+                            std::size_t& inside_count) {
+  const InterrogationGrid& g = lattice.grid;
   ColumnRuns result;
-  const std::size_t columns = g.n[0] * g.n[1];
-  result.start.reserve(columns + 1);
+  result.start.reserve(slots.size() + 1);
   result.start.push_back(0);
-  std::vector<double> z(g.n[2]);
-  for (std::size_t k = 0; k < g.n[2]; ++k) z[k] = g.coordinate(2, k);
-  std::vector<Side> side(g.n[2]);
+  std::vector<double> z;
+  std::vector<Side> side;
   inside_count = 0;
-  for (std::size_t j = 0; j < g.n[1]; ++j)
-    for (std::size_t i = 0; i < g.n[0]; ++i) {
-      inside.classify_column(g.coordinate(0, i), g.coordinate(1, j), z, side);
-      for (std::size_t k = 0; k < g.n[2];) {
-        if (side[k] != Side::Inside) { ++k; continue; }
-        const std::size_t begin = k;
-        while (k < g.n[2] && side[k] == Side::Inside) ++k;
-        result.runs.push_back(static_cast<std::uint32_t>(begin));
-        result.runs.push_back(static_cast<std::uint32_t>(k));
-        inside_count += k - begin;
-      }
-      result.start.push_back(static_cast<std::uint32_t>(result.runs.size() / 2));
+  for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
+    for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
+      const int level = slots.level[bj * lattice.blocks[0] + bi];
+      const std::size_t step = std::size_t{1} << level;
+      z.clear();
+      for (std::size_t k = 0; k < g.n[2]; k += step) z.push_back(g.coordinate(2, k));
+      side.resize(z.size());
+      for (std::size_t j = lattice.first(bj); j < lattice.end(1, bj); j += step)
+        for (std::size_t i = lattice.first(bi); i < lattice.end(0, bi); i += step) {
+          inside.classify_column(g.coordinate(0, i), g.coordinate(1, j), z, side);
+          const std::size_t first_run = result.runs.size();
+          for (std::size_t m = 0; m < z.size();) {
+            if (side[m] != Side::Inside) { ++m; continue; }
+            const std::size_t begin = m;
+            while (m < z.size() && side[m] == Side::Inside) ++m;
+            // Back to fine indices: the column is only ever asked at multiples of `step`.
+            result.runs.push_back(static_cast<std::uint32_t>(begin * step));
+            result.runs.push_back(static_cast<std::uint32_t>((m - 1) * step + 1));
+          }
+          inside_count += visited_inside(lattice, i, j, std::span(result.runs).subspan(first_run));
+          result.start.push_back(static_cast<std::uint32_t>(result.runs.size() / 2));
+        }
     }
   return result;
 }
@@ -159,26 +296,30 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
     return result;
   }
 
-  // Interval: delta = s_min / 3 unless given; enlarged if the grid would be too large.
-  double delta = options.interval > 0.0 ? options.interval : field.minimum() / 3.0;
-  InterrogationGrid grid = make_grid(box, delta);
-  if (grid.total() > options.max_interrogation_points) {
+  // Interval: delta = s_min / 3 unless given; enlarged if the lattice would visit too many points.
+  double delta = options.interval > 0.0 ? options.interval : field.minimum() / kPointsPerSpacing;
+  AdaptiveLattice lattice = make_lattice(box, delta, field, options.max_level);
+  if (lattice.visited > options.max_interrogation_points) {
     const double given = delta;
-    while (grid.total() > options.max_interrogation_points) grid = make_grid(box, delta *= 1.1);
+    while (lattice.visited > options.max_interrogation_points)
+      lattice = make_lattice(box, delta *= 1.1, field, options.max_level);
     report.note(fmt::format("seed: interrogation interval enlarged from {:.6g} to {:.6g} m to keep the grid under "
                             "{:.3g} points",
                             given, delta, options.max_interrogation_points));
   }
+  const InterrogationGrid& grid = lattice.grid;
   result.interval = delta;
-  result.interrogation_points = static_cast<std::size_t>(grid.total());
+  result.coarsest_interval = std::ldexp(delta, lattice.coarsest);
+  result.interrogation_points = static_cast<std::size_t>(lattice.visited);
 
-  // Pass 1: the inside test, one exact column at a time.
+  // Pass 1: the inside test, one exact column at a time, only the columns some block visits.
   auto start = Clock::now();
   const ColumnInsideTest inside(surface);
-  const ColumnRuns runs = classify_columns(inside, grid, result.inside_points);
+  const ColumnSlots slots(lattice);
+  const ColumnRuns runs = classify_columns(inside, lattice, slots, result.inside_points);
   const double inside_seconds = seconds_since(start);
 
-  // Pass 2: the sweep, bottom plane first.
+  // Pass 2: the sweep, bottom plane first; within a row, block by block at each block's stride.
   start = Clock::now();
   const double alpha = options.exclusion_fraction;
   const double typical = std::sqrt(field.minimum() * field.maximum());
@@ -187,28 +328,41 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
   const double clearance = options.boundary_clearance;
   const FacetGrid facets(surface, std::max(clearance, 0.25) * typical, 4 * surface.size() + 64);
   const std::size_t columns = grid.n[0] * grid.n[1];
-  std::vector<std::uint32_t> cursor(runs.start.begin(), runs.start.end() - 1);  // next run per column
+  std::vector<std::uint32_t> cursor(runs.start.begin(), runs.start.end() - 1);  // next run per slot
   const std::size_t progress_every = std::max<std::size_t>(1, grid.n[2] / 100);
   Index witness = kNoIndex;  // the point that excluded the previous lattice point, tried first
   const double floor_radius2 = (alpha * field.minimum()) * (alpha * field.minimum());
+  // Lattice point (i, j, k), whose column has slot `slot`.
+  auto visit = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t slot) {
+    // Advance this column's run cursor past runs that end at or below k.
+    std::uint32_t& r = cursor[slot];
+    while (r < runs.start[slot + 1] && runs.runs[2 * r + 1] <= k) ++r;
+    if (r == runs.start[slot + 1] || runs.runs[2 * r] > k) return;
+    const Vec3 p{grid.coordinate(0, i), grid.coordinate(1, j), grid.coordinate(2, k)};
+    // The spacing is at least field.minimum(): a witness closer than alpha times that excludes
+    // p whatever its spacing, and spares the field's interpolation (the sweep's largest cost).
+    if (witness != kNoIndex && squared_distance(points.point(witness), p) < floor_radius2) return;
+    const double s = field.spacing_at(p);
+    if (points.any_within(p, alpha * s, witness)) return;
+    if (clearance > 0.0 && facets.any_facet_within(p, clearance * s)) return;
+    // The fine lattice's index: a node keeps its jitter whatever the level of its block.
+    const Vec3 node = jittered(p, k * columns + j * grid.n[0] + i, options, delta);
+    points.insert(node);
+    result.nodes.push_back(node);
+    result.target_spacing.push_back(s);
+  };
   for (std::size_t k = 0; k < grid.n[2]; ++k) {
-    const double z = grid.coordinate(2, k);
-    for (std::size_t c = 0; c < columns; ++c) {
-      // Advance this column's run cursor past runs that end at or below k.
-      std::uint32_t& r = cursor[c];
-      while (r < runs.start[c + 1] && runs.runs[2 * r + 1] <= k) ++r;
-      if (r == runs.start[c + 1] || runs.runs[2 * r] > k) continue;
-      const Vec3 p{grid.coordinate(0, c % grid.n[0]), grid.coordinate(1, c / grid.n[0]), z};
-      // The spacing is at least field.minimum(): a witness closer than alpha times that excludes
-      // p whatever its spacing, and spares the field's interpolation (the sweep's largest cost).
-      if (witness != kNoIndex && squared_distance(points.point(witness), p) < floor_radius2) continue;
-      const double s = field.spacing_at(p);
-      if (points.any_within(p, alpha * s, witness)) continue;
-      if (clearance > 0.0 && facets.any_facet_within(p, clearance * s)) continue;
-      const Vec3 node = jittered(p, k * columns + c, options, delta);
-      points.insert(node);
-      result.nodes.push_back(node);
-      result.target_spacing.push_back(s);
+    const std::size_t bk = k >> lattice.shift;
+    for (std::size_t j = 0; j < grid.n[1]; ++j) {
+      const std::size_t bj = j >> lattice.shift;
+      for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
+        const int level = lattice.level[lattice.block(bi, bj, bk)];
+        if (((j | k) & ((std::size_t{1} << level) - 1)) != 0) continue;  // not on this block's planes
+        const std::size_t c = bj * lattice.blocks[0] + bi;
+        const std::size_t row = slots.row_start(c, j - lattice.first(bj)), i0 = lattice.first(bi);
+        for (std::size_t i = i0; i < lattice.end(0, bi); i += std::size_t{1} << level)
+          visit(i, j, k, row + ((i - i0) >> slots.level[c]));
+      }
     }
     if (k % progress_every == 0) report.report_progress(static_cast<double>(k + 1) / static_cast<double>(grid.n[2]));
   }
@@ -222,6 +376,8 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
   for (double s : result.target_spacing) s_min = std::min(s_min, s), s_max = std::max(s_max, s), s_sum += s;
   const bool any = !result.nodes.empty();
   report.add("interval", delta);
+  report.add("coarsest interval", result.coarsest_interval);
+  report.add("fine lattice points", grid.total());
   report.add("interrogation points", static_cast<double>(result.interrogation_points));
   report.add("inside points", static_cast<double>(result.inside_points));
   report.add("interior nodes", static_cast<double>(result.nodes.size()));

@@ -31,6 +31,9 @@
 
 namespace tetfront {
 
+// The largest level of the adaptive lattice (a stride of 2^16 fine points; uint32 indices).
+inline constexpr int kMaxLevel = 16;
+
 struct SeedOptions {
   double interval = 0.0;             // delta, the interrogation interval (m); 0 = automatic:
                                      //   the field's minimum spacing / 3; range >= 0
@@ -43,8 +46,11 @@ struct SeedOptions {
   std::uint64_t random_seed = 1;     // seed of the jitter (the deck's `seed`)
   double boundary_clearance = 0.5;   // minimum distance to the surface facets, as a fraction
                                      //   of the local spacing; range [0, 2]
-  double max_interrogation_points = 2.0e9;  // cap on the grid size; delta is enlarged (and a
-                                     //   note added) to respect it; range >= 1
+  int max_level = kMaxLevel;         // the coarsest level of the adaptive lattice: a block
+                                     //   visits every 2^L-th fine point per axis, L <= this;
+                                     //   0 = the full fine lattice (the paper's); range [0, 16]
+  double max_interrogation_points = 2.0e9;  // cap on the points visited; delta is enlarged (and
+                                     //   a note added) to respect it; range >= 1
 };
 
 // The distribution of (nearest-neighbour distance / target spacing) over the interior nodes;
@@ -56,9 +62,10 @@ struct SpacingRatioStats {
 struct SeedResult {
   std::vector<Vec3> nodes;             // the interior nodes, in sweep order
   std::vector<double> target_spacing;  // s at each node (for colouring, statistics)
-  double interval = 0.0;               // the delta used (m)
-  std::size_t interrogation_points = 0;
-  std::size_t inside_points = 0;       // interrogation points strictly inside
+  double interval = 0.0;               // the delta used (m), the finest interval
+  double coarsest_interval = 0.0;      // delta x 2^L for the coarsest level L of any block (m)
+  std::size_t interrogation_points = 0;  // the points visited
+  std::size_t inside_points = 0;       // interrogation points visited strictly inside
   SpacingRatioStats ratio;             // all zeros when there are no nodes
 };
 

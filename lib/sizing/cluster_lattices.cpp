@@ -1,6 +1,7 @@
 #include "sizing/cluster_lattices.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace tetfront {
@@ -70,6 +71,27 @@ const SpacingLattice* ClusterLattices::finest_containing(const Vec3& p) const {
     }
   }
   return best;
+}
+
+double ClusterLattices::minimum_over(const Box3& box) const {
+  double minimum = HUGE_VAL;
+  if (levels_.empty()) return minimum;
+  // cell_axis() is monotone: a point of the box lies in one of these global cells, whose nodes
+  // are the only ones finest_containing() can choose from.
+  std::array<std::size_t, 3> lo{}, hi{};
+  for (int a = 0; a < 3; ++a) lo[a] = cell_axis(box.lo[a], a), hi[a] = cell_axis(box.hi[a], a);
+  for (std::size_t k = lo[2]; k <= hi[2]; ++k)
+    for (std::size_t j = lo[1]; j <= hi[1]; ++j)
+      for (std::size_t i = lo[0]; i <= hi[0]; ++i)
+        for (const std::uint32_t node : cell_nodes_.items((k * cells_[1] + j) * cells_[0] + i))
+          for (std::uint32_t l = node_levels_[node]; l < node_levels_[node + 1]; ++l) {
+            const Box3& b = boxes_[l];
+            if (!b.overlaps(box)) continue;
+            const Box3 common{{std::max(b.lo.x, box.lo.x), std::max(b.lo.y, box.lo.y), std::max(b.lo.z, box.lo.z)},
+                              {std::min(b.hi.x, box.hi.x), std::min(b.hi.y, box.hi.y), std::min(b.hi.z, box.hi.z)}};
+            minimum = std::min(minimum, levels_[l].minimum_over(common));
+          }
+  return minimum;
 }
 
 }  // namespace tetfront

@@ -41,6 +41,12 @@ class ClusterLattices {
   // The finest level whose (closed) box contains p, or nullptr when p is outside all levels.
   const SpacingLattice* finest_containing(const Vec3& p) const;
 
+  // The smallest value finest_containing(p)->interpolate(p) can take at a point p of the closed
+  // `box` that some level contains (HUGE_VAL when no level meets the box): the minimum over the
+  // levels that meet it of SpacingLattice::minimum_over. O(nodes of the box's global cells x
+  // their levels + the lattice points counted).
+  double minimum_over(const Box3& box) const;
+
  private:
   std::size_t cell_of(const Vec3& p) const;
   std::size_t cell_axis(double coordinate, int axis) const;

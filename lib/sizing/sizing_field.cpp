@@ -116,6 +116,14 @@ double SizingField::spacing_at(const Vec3& p) const {
   return clamp(s);
 }
 
+double SizingField::minimum_over(const Box3& box) const {
+  if (lattice_.size() == 0) return constant_;
+  double s = std::min(lattice_.minimum_over(box), clusters_.minimum_over(box));
+  for (const RefinementRegion& region : regions_)
+    if (region.touches(box)) s = std::min(s, region.spacing);
+  return clamp(s);
+}
+
 SizingField SizingField::build(const SurfaceMesh& surface, std::span<const SpacingNode> clustering,
                                std::span<const RefinementRegion> regions, const SizingOptions& options,
                                StageReport& report) {

@@ -6,6 +6,7 @@
 // CONTRACT (other stages rely on it; extend, do not change):
 //   double spacing_at(const Vec3& p) const;  // > 0, finite, clamped to [min, max]
 //   static SizingField uniform(double spacing);  // the same spacing everywhere
+//   double minimum_over(const Box3& box) const;  // <= spacing_at(p) for every p in box
 // Queries are const and thread-safe.
 //
 // How a built field answers (the two passes of section 3.1):
@@ -157,6 +158,12 @@ class SizingField {
 
   // The target spacing at p (m): > 0, finite, within [minimum(), maximum()].
   double spacing_at(const Vec3& p) const;
+
+  // A lower bound of spacing_at over the closed, non-empty `box`: the smallest lattice value spacing_at can interpolate from there (the finest cluster lattice
+  // or the global one; the min over both is taken, as either may answer), the regions that
+  // meet the box, then the clamps. Exact as a bound (no rounding can put spacing_at below it);
+  // as tight as the lattices' cells, not the box. O(lattice points of the cells met).
+  double minimum_over(const Box3& box) const;
 
   // Bounds of the values spacing_at can return (tight for the lattice values and the regions).
   double minimum() const { return minimum_; }

@@ -1,6 +1,7 @@
 #include "sizing/spacing_lattice.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace tetfront {
@@ -32,6 +33,23 @@ AxisCell locate(double u, std::size_t count) {
 }
 
 }  // namespace
+
+double SpacingLattice::minimum_over(const Box3& box) const {
+  // locate() is monotone in the coordinate (so are the rounded subtraction and product), so the
+  // cells of the box's corners bound the cells of its points; interpolate() stays within the
+  // values of its cell's corners.
+  std::array<std::size_t, 3> lo{}, hi{};
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = locate((box.lo[a] - origin_[a]) * inverse_[a], counts_[a]).cell;
+    const AxisCell top = locate((box.hi[a] - origin_[a]) * inverse_[a], counts_[a]);
+    hi[a] = top.cell + top.step;
+  }
+  double minimum = HUGE_VAL;
+  for (std::size_t k = lo[2]; k <= hi[2]; ++k)
+    for (std::size_t j = lo[1]; j <= hi[1]; ++j)
+      for (std::size_t i = lo[0]; i <= hi[0]; ++i) minimum = std::min(minimum, value(i, j, k));
+  return minimum;
+}
 
 double SpacingLattice::interpolate(const Vec3& p) const {
   const AxisCell x = locate((p.x - origin_.x) * inverse_.x, counts_[0]);

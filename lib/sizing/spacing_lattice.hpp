@@ -46,6 +46,10 @@ class SpacingLattice {
   // and always within [min, max] of the 8 values used.
   double interpolate(const Vec3& p) const;
 
+  // The smallest value interpolate() can return at a point of the closed `box` (non-empty): the
+  // minimum over the lattice points of the cells such a point falls in. O(those points).
+  double minimum_over(const Box3& box) const;
+
  private:
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
     return (k * counts_[1] + j) * counts_[0] + i;
