@@ -57,6 +57,22 @@ bool ColumnInsideTest::column_crosses(Index facet, double x, double y) const {
          perturbed_orient2d(c, a, q) == area;
 }
 
+bool ColumnInsideTest::may_cross(double x0, double y0, double x1, double y1) const {
+  if (cell_facets_.entry_count() == 0) return false;
+  // A crossing facet's closed projection holds the column (the perturbed column is
+  // infinitesimally off it), so its closed bounding box meets the rectangle.
+  bool found = false;
+  layout_.for_each_cell(Vec3{x0, y0, 0.0}, Vec3{x1, y1, 0.0}, [&](std::size_t cell) {
+    for (const Index t : cell_facets_.items(cell)) {
+      if (found) return;
+      const auto c = surface_.corners(t);
+      found = std::max({c[0].x, c[1].x, c[2].x}) >= x0 && std::min({c[0].x, c[1].x, c[2].x}) <= x1 &&
+              std::max({c[0].y, c[1].y, c[2].y}) >= y0 && std::min({c[0].y, c[1].y, c[2].y}) <= y1;
+    }
+  });
+  return found;
+}
+
 std::vector<Index> ColumnInsideTest::crossing_facets(double x, double y) const {
   std::vector<Index> result;
   if (cell_facets_.entry_count() == 0) return result;

@@ -49,6 +49,11 @@ class ColumnInsideTest {
   // One point (a column with one height).
   Side classify(const Vec3& p) const;
 
+  // False only when no column through the closed rectangle [x0, x1] x [y0, y1] crosses a facet
+  // (every point above it is Outside): no facet's xy bounding box meets it. O(facets of its
+  // cells).
+  bool may_cross(double x0, double y0, double x1, double y1) const;
+
   // Ids of the facets whose projection contains the perturbed column through (x, y), sorted.
   std::vector<Index> crossing_facets(double x, double y) const;
 

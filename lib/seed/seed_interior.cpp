@@ -65,6 +65,9 @@ constexpr double kPointsPerSpacing = 3.0;
 // per 4096 fine points, not one per point.
 constexpr int kMinBlockShift = 4;
 
+// The level of a block proven outside the surface: it visits no point.
+constexpr std::uint8_t kOutside = 0xFF;
+
 // The number of multiples of 2^level in [lo, hi).
 std::size_t multiples_in(std::size_t lo, std::size_t hi, int level) {
   if (hi <= lo) return 0;
@@ -81,9 +84,9 @@ int level_for(double bound, double delta, int max_level) {
 
 // The adaptive interrogation lattice: the fine grid cut into blocks of 2^shift fine cells per
 // axis (the last block of an axis cut short), each with a level L <= shift: the block visits
-// the fine points it owns whose three indices are multiples of 2^L. A block starts at a
-// multiple of 2^shift, so a coarse block's points are points of its finer neighbours' lattices
-// and the borders need no stitching.
+// the fine points it owns whose three indices are multiples of 2^L, or none (kOutside). A block
+// starts at a multiple of 2^shift, so a coarse block's points are points of its finer
+// neighbours' lattices and the borders need no stitching.
 struct AdaptiveLattice {
   InterrogationGrid grid;
   int shift = kMinBlockShift;
@@ -103,46 +106,47 @@ struct AdaptiveLattice {
 };
 
 // Every block's level from the field's lower bound over the block's points; `max_level` 0
-// gives the full fine lattice without querying the field.
-AdaptiveLattice make_lattice(const Box3& box, double delta, const SizingField& field, int max_level) {
+// gives the full fine lattice without querying the field. The blocks of a block column that no
+// facet's projection meets are outside (kOutside): land beside a coastal domain, most of the
+// box.
+AdaptiveLattice make_lattice(const Box3& box, double delta, const SizingField& field, const ColumnInsideTest& inside,
+                             int max_level) {
   AdaptiveLattice lattice;
   lattice.grid = make_grid(box, delta);
   const InterrogationGrid& g = lattice.grid;
   max_level = level_for(field.maximum(), delta, max_level);
   lattice.shift = std::max(max_level, kMinBlockShift);
   for (int a = 0; a < 3; ++a) lattice.blocks[a] = ((g.n[a] - 1) >> lattice.shift) + 1;
-  // Each block visits at least its first point: too many blocks is already over any cap.
-  lattice.visited = lattice.total_blocks();
   lattice.level.assign(static_cast<std::size_t>(lattice.total_blocks()), 0);
-  if (max_level == 0) {
-    lattice.visited = g.total();
-    return lattice;
-  }
-  lattice.visited = 0.0;
-  for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk)
-    for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
-      for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
+  for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
+    for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
+      // The block column's points, and whether any of its columns crosses the surface.
+      Box3 points;
+      points.lo = {g.coordinate(0, lattice.first(bi)), g.coordinate(1, lattice.first(bj)), g.coordinate(2, 0)};
+      points.hi = {g.coordinate(0, lattice.end(0, bi) - 1), g.coordinate(1, lattice.end(1, bj) - 1),
+                   g.coordinate(2, g.n[2] - 1)};
+      const bool crossed = inside.may_cross(points.lo.x, points.lo.y, points.hi.x, points.hi.y);
+      for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk) {
+        std::uint8_t& level = lattice.level[lattice.block(bi, bj, bk)];
+        if (!crossed) { level = kOutside; continue; }
+        points.lo.z = g.coordinate(2, lattice.first(bk));
+        points.hi.z = g.coordinate(2, lattice.end(2, bk) - 1);
+        if (max_level > 0) level = static_cast<std::uint8_t>(level_for(field.minimum_over(points), delta, max_level));
+        lattice.coarsest = std::max<int>(lattice.coarsest, level);
         const std::size_t b[3] = {bi, bj, bk};
-        Box3 points;
-        for (int a = 0; a < 3; ++a) {
-          points.lo[a] = g.coordinate(a, lattice.first(b[a]));
-          points.hi[a] = g.coordinate(a, lattice.end(a, b[a]) - 1);
-        }
-        const int level = level_for(field.minimum_over(points), delta, max_level);
-        lattice.level[lattice.block(bi, bj, bk)] = static_cast<std::uint8_t>(level);
-        lattice.coarsest = std::max(lattice.coarsest, level);
         double count = 1.0;
         for (int a = 0; a < 3; ++a)
           count *= static_cast<double>(multiples_in(lattice.first(b[a]), lattice.end(a, b[a]), level));
         lattice.visited += count;
       }
+    }
   return lattice;
 }
 
 // The grid columns some block visits, numbered block column by block column: in block column
 // (bi, bj), whose finest block has level L, the columns (i, j) with i and j multiples of 2^L.
 struct ColumnSlots {
-  std::vector<std::uint8_t> level;  // per block column bj * blocks[0] + bi
+  std::vector<std::uint8_t> level;  // per block column bj * blocks[0] + bi (kOutside: no slot)
   std::vector<std::size_t> first;   // per block column: its first slot (one more entry: the total)
   std::vector<std::size_t> per_row; // per block column: its slots per row of columns
 
@@ -156,8 +160,9 @@ struct ColumnSlots {
         const std::size_t c = bj * lattice.blocks[0] + bi;
         for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk)
           level[c] = std::min(level[c], lattice.level[lattice.block(bi, bj, bk)]);
-        per_row[c] = multiples_in(lattice.first(bi), lattice.end(0, bi), level[c]);
-        first.push_back(first.back() + per_row[c] * multiples_in(lattice.first(bj), lattice.end(1, bj), level[c]));
+        per_row[c] = level[c] == kOutside ? 0 : multiples_in(lattice.first(bi), lattice.end(0, bi), level[c]);
+        const std::size_t rows = level[c] == kOutside ? 0 : multiples_in(lattice.first(bj), lattice.end(1, bj), level[c]);
+        first.push_back(first.back() + per_row[c] * rows);
       }
   }
   std::size_t size() const { return first.back(); }
@@ -180,7 +185,7 @@ std::size_t visited_inside(const AdaptiveLattice& lattice, std::size_t i, std::s
   std::size_t count = 0;
   for (std::size_t bk = 0; bk < lattice.blocks[2]; ++bk) {
     const int level = lattice.level[lattice.block(i >> lattice.shift, j >> lattice.shift, bk)];
-    if (((i | j) & ((std::size_t{1} << level) - 1)) != 0) continue;
+    if (level == kOutside || ((i | j) & ((std::size_t{1} << level) - 1)) != 0) continue;
     const std::size_t lo = lattice.first(bk), hi = lattice.end(2, bk);
     for (std::size_t r = 0; r < runs.size(); r += 2)
       count += multiples_in(std::max<std::size_t>(runs[r], lo), std::min<std::size_t>(runs[r + 1], hi), level);
@@ -200,6 +205,7 @@ ColumnRuns classify_columns(const ColumnInsideTest& inside, const AdaptiveLattic
   for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
     for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
       const int level = slots.level[bj * lattice.blocks[0] + bi];
+      if (level == kOutside) continue;
       const std::size_t step = std::size_t{1} << level;
       z.clear();
       for (std::size_t k = 0; k < g.n[2]; k += step) z.push_back(g.coordinate(2, k));
@@ -298,11 +304,13 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
 
   // Interval: delta = s_min / 3 unless given; enlarged if the lattice would visit too many points.
   double delta = options.interval > 0.0 ? options.interval : field.minimum() / kPointsPerSpacing;
-  AdaptiveLattice lattice = make_lattice(box, delta, field, options.max_level);
+  auto start = Clock::now();
+  const ColumnInsideTest inside(surface);
+  AdaptiveLattice lattice = make_lattice(box, delta, field, inside, options.max_level);
   if (lattice.visited > options.max_interrogation_points) {
     const double given = delta;
     while (lattice.visited > options.max_interrogation_points)
-      lattice = make_lattice(box, delta *= 1.1, field, options.max_level);
+      lattice = make_lattice(box, delta *= 1.1, field, inside, options.max_level);
     report.note(fmt::format("seed: interrogation interval enlarged from {:.6g} to {:.6g} m to keep the grid under "
                             "{:.3g} points",
                             given, delta, options.max_interrogation_points));
@@ -312,9 +320,10 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
   result.coarsest_interval = std::ldexp(delta, lattice.coarsest);
   result.interrogation_points = static_cast<std::size_t>(lattice.visited);
 
+  const double level_seconds = seconds_since(start);
+
   // Pass 1: the inside test, one exact column at a time, only the columns some block visits.
-  auto start = Clock::now();
-  const ColumnInsideTest inside(surface);
+  start = Clock::now();
   const ColumnSlots slots(lattice);
   const ColumnRuns runs = classify_columns(inside, lattice, slots, result.inside_points);
   const double inside_seconds = seconds_since(start);
@@ -357,7 +366,7 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
       const std::size_t bj = j >> lattice.shift;
       for (std::size_t bi = 0; bi < lattice.blocks[0]; ++bi) {
         const int level = lattice.level[lattice.block(bi, bj, bk)];
-        if (((j | k) & ((std::size_t{1} << level) - 1)) != 0) continue;  // not on this block's planes
+        if (level == kOutside || ((j | k) & ((std::size_t{1} << level) - 1)) != 0) continue;  // not on its planes
         const std::size_t c = bj * lattice.blocks[0] + bi;
         const std::size_t row = slots.row_start(c, j - lattice.first(bj)), i0 = lattice.first(bi);
         for (std::size_t i = i0; i < lattice.end(0, bi); i += std::size_t{1} << level)
@@ -389,6 +398,7 @@ SeedResult seed_interior(const SurfaceMesh& surface, const SizingField& field, c
   report.add("nn ratio median", result.ratio.median);
   report.add("nn ratio p95", result.ratio.p95);
   report.add("interpolation fallbacks", static_cast<double>(field.stats().fallbacks));
+  report.add("level seconds", level_seconds);
   report.add("inside test seconds", inside_seconds);
   report.add("sweep seconds", sweep_seconds);
   report.add("statistics seconds", statistics_seconds);

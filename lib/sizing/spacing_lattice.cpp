@@ -44,11 +44,38 @@ double SpacingLattice::minimum_over(const Box3& box) const {
     const AxisCell top = locate((box.hi[a] - origin_[a]) * inverse_[a], counts_[a]);
     hi[a] = top.cell + top.step;
   }
-  double minimum = HUGE_VAL;
+  double node_min = HUGE_VAL, node_max = 0.0;
   for (std::size_t k = lo[2]; k <= hi[2]; ++k)
     for (std::size_t j = lo[1]; j <= hi[1]; ++j)
-      for (std::size_t i = lo[0]; i <= hi[0]; ++i) minimum = std::min(minimum, value(i, j, k));
-  return minimum;
+      for (std::size_t i = lo[0]; i <= hi[0]; ++i)
+        node_min = std::min(node_min, value(i, j, k)), node_max = std::max(node_max, value(i, j, k));
+  // Tighter: the interpolation is trilinear in each cell, so over the part of a cell inside the
+  // box it is smallest at a corner of that part. Those corners are the box's own (clamped into
+  // the lattice box, as interpolate() clamps) and where the lattice planes cut it. A box over
+  // many cells keeps the bound of the values.
+  constexpr std::size_t kMaxCuts = 4;
+  std::array<std::array<double, kMaxCuts>, 3> cuts{};
+  std::array<std::size_t, 3> cut_count{};
+  for (int a = 0; a < 3; ++a) {
+    if (hi[a] - lo[a] > kMaxCuts - 1) return node_min;
+    const double first = origin_[a], last = origin_[a] + static_cast<double>(counts_[a] - 1) * intervals_[a];
+    const double from = std::clamp(box.lo[a], first, last), to = std::clamp(box.hi[a], first, last);
+    std::size_t& n = cut_count[a];
+    cuts[a][n++] = from;
+    for (std::size_t c = lo[a] + 1; c < hi[a]; ++c) {
+      const double plane = origin_[a] + static_cast<double>(c) * intervals_[a];
+      if (plane > from && plane < to) cuts[a][n++] = plane;
+    }
+    if (to > from) cuts[a][n++] = to;
+  }
+  double corner_min = HUGE_VAL;
+  for (std::size_t k = 0; k < cut_count[2]; ++k)
+    for (std::size_t j = 0; j < cut_count[1]; ++j)
+      for (std::size_t i = 0; i < cut_count[0]; ++i)
+        corner_min = std::min(corner_min, interpolate({cuts[0][i], cuts[1][j], cuts[2][k]}));
+  // The margin covers the rounding of interpolate() and of the planes' coordinates (a plane off
+  // by an ulp of a large coordinate moves the value by the gradient times that ulp).
+  return std::max(node_min, corner_min - 1e-9 * node_max);
 }
 
 double SpacingLattice::interpolate(const Vec3& p) const {
