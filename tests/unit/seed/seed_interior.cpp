@@ -120,13 +120,91 @@ TEST_CASE("seed_interior: a Courant clustering node grades the nodes around it",
   CHECK(far_spacing / static_cast<double>(far_count) > 1.5 * courant);
 }
 
+namespace {
+
+// The box [0, 2]^3, with the spacing 0.04 at its corner (0, 0, 0) and 0.3 at the other seven:
+// trilinear grading, the fine lattice 7.5 times finer than the spacing over most of the box.
+SizingField corner_graded_field() {
+  std::vector<SpacingNode> nodes;
+  for (int c = 0; c < 8; ++c)
+    nodes.push_back({{2.0 * (c & 1), 2.0 * ((c >> 1) & 1), 2.0 * (c >> 2)}, c == 0 ? 0.04 : 0.3});
+  StageReport report;
+  return SizingField::from_nodes(nodes, {}, {}, report);
+}
+
+}  // namespace
+
+TEST_CASE("seed_interior: on a strongly graded field the adaptive lattice visits a small fraction of the fine one",
+          "[seed]") {
+  const SurfaceMesh box = test::box_surface({0, 0, 0}, {2, 2, 2}, 24);
+  const SizingField field = corner_graded_field();
+  StageReport report;
+  const SeedResult r = seed_interior(box, field, {}, report);
+  const double fine = report.figure("fine lattice points");
+  UNSCOPED_INFO("graded box: " << r.interrogation_points << " of " << fine << " fine points, coarsest interval "
+                               << r.coarsest_interval << ", " << r.nodes.size() << " nodes");
+  CHECK(fine == Approx(std::pow(std::floor(2.0 / r.interval) + 1.0, 3.0)));
+  CHECK(static_cast<double>(r.interrogation_points) < 0.1 * fine);
+  CHECK(r.coarsest_interval == 4.0 * r.interval);
+  CHECK(report.figure("interrogation points") == static_cast<double>(r.interrogation_points));
+  check_seeding("graded box, adaptive", box, field, {});
+  // The full fine lattice gives nodes of the same distribution.
+  SeedOptions full;
+  full.max_level = 0;
+  StageReport full_report;
+  const SeedResult f = seed_interior(box, field, full, full_report);
+  CHECK(static_cast<double>(f.interrogation_points) == fine);
+  UNSCOPED_INFO("full lattice: " << f.nodes.size() << " nodes, nn median " << f.ratio.median << "; adaptive "
+                                 << r.ratio.median);
+  CHECK(std::fabs(r.ratio.median - f.ratio.median) < 0.1);
+  CHECK(std::fabs(double(r.nodes.size()) / double(f.nodes.size()) - 1.0) < 0.25);
+}
+
+TEST_CASE("seed_interior: a uniform field gives exactly the nodes of the full fine lattice", "[seed]") {
+  SeedOptions full;
+  full.max_level = 0;
+  for (const char* name : {"torus", "boxcav"}) {
+    const SurfaceMesh s = test::read_corpus_stl(name);
+    StageReport a, b;
+    const SeedResult adaptive = seed_interior(s, SizingField::uniform(0.1), {}, a);
+    const SeedResult level0 = seed_interior(s, SizingField::uniform(0.1), full, b);
+    REQUIRE(adaptive.nodes.size() > 100);
+    CHECK(adaptive.nodes == level0.nodes);
+    CHECK(adaptive.target_spacing == level0.target_spacing);
+    CHECK(adaptive.coarsest_interval == adaptive.interval);
+  }
+}
+
+TEST_CASE("seed_interior: adaptive nodes are strictly inside and clear of every earlier point", "[seed]") {
+  const SurfaceMesh box = test::box_surface({0, 0, 0}, {2, 2, 2}, 24);
+  const SizingField field = corner_graded_field();
+  SeedOptions options;
+  options.jitter_fraction = 0.0;  // the nodes are the lattice points the rule was tested at
+  StageReport report;
+  const SeedResult r = seed_interior(box, field, options, report);
+  REQUIRE(r.nodes.size() > 100);
+  const ColumnInsideTest inside(box);
+  std::size_t outside = 0, excluded = 0;
+  for (std::size_t i = 0; i < r.nodes.size(); ++i) {
+    if (inside.classify(r.nodes[i]) != Side::Inside) ++outside;
+    const double radius2 = std::pow(options.exclusion_fraction * r.target_spacing[i], 2);
+    for (const Vec3& q : box.points)
+      if (squared_distance(q, r.nodes[i]) < radius2) ++excluded;
+    for (std::size_t j = 0; j < i; ++j)
+      if (squared_distance(r.nodes[j], r.nodes[i]) < radius2) ++excluded;
+  }
+  CHECK(outside == 0);
+  CHECK(excluded == 0);
+}
+
 TEST_CASE("seed_interior: deterministic, and the report has every figure", "[seed]") {
   const SurfaceMesh sphere = test::icosphere(1.0, 3);
   StageReport a, b;
   const SeedResult first = seed_interior(sphere, SizingField::uniform(0.2), {}, a);
   const SeedResult second = seed_interior(sphere, SizingField::uniform(0.2), {}, b);
   CHECK(first.nodes == second.nodes);
-  for (const char* figure : {"interval", "interrogation points", "inside points", "interior nodes", "target spacing min",
+  for (const char* figure : {"interval", "coarsest interval", "fine lattice points",
+                             "interrogation points", "inside points", "interior nodes", "target spacing min",
                              "target spacing mean", "target spacing max", "nn ratio min", "nn ratio p5",
                              "nn ratio median", "nn ratio p95", "interpolation fallbacks", "inside test seconds",
                              "sweep seconds"})

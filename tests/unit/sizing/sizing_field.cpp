@@ -373,3 +373,36 @@ TEST_CASE("SizingField: issue 13 D4, clustering lattice points inside the hull n
   CHECK(static_cast<double>(searches.steps) / static_cast<double>(searches.searches) < 300.0);
   CHECK(searches.steps < 300 * stats.cluster_lattice_points);
 }
+
+TEST_CASE("SizingField::minimum_over: a lower bound of spacing_at over every box, tight on small boxes",
+          "[sizing][seed]") {
+  // A graded field (fine corner, coarse elsewhere) with a Courant-like clustering node and a
+  // refinement sphere, so that the bound goes through the global lattice, a clustering lattice
+  // and a region.
+  std::vector<SpacingNode> nodes;
+  for (int c = 0; c < 8; ++c) nodes.push_back({{double(c & 1), double((c >> 1) & 1), double(c >> 2)}, c == 0 ? 0.02 : 0.3});
+  const std::vector<SpacingNode> clustering = {{{0.7, 0.3, 0.5}, 0.01}};
+  const std::vector<RefinementRegion> regions = {RefinementRegion::sphere({0.2, 0.8, 0.8}, 0.1, 0.05)};
+  StageReport report;
+  const SizingField f = SizingField::from_nodes(nodes, regions, {}, report, clustering);
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-0.1, 1.1), size(0.0, 0.3);
+  double tightness = 0.0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Box3 box;
+    box.add({unit(random), unit(random), unit(random)});
+    box.add(box.lo + Vec3{size(random), size(random), size(random)});
+    const double bound = f.minimum_over(box);
+    double smallest = HUGE_VAL;
+    for (int s = 0; s < 200; ++s) {
+      std::uniform_real_distribution<double> x(box.lo.x, box.hi.x), y(box.lo.y, box.hi.y), z(box.lo.z, box.hi.z);
+      smallest = std::min(smallest, f.spacing_at({x(random), y(random), z(random)}));
+    }
+    smallest = std::min({smallest, f.spacing_at(box.lo), f.spacing_at(box.hi)});
+    REQUIRE(bound <= smallest);
+    tightness += bound / smallest / 400.0;
+  }
+  UNSCOPED_INFO("mean bound / sampled minimum " << tightness);
+  CHECK(tightness > 0.7);
+  CHECK(SizingField::uniform(0.25).minimum_over(Box3{{0, 0, 0}, {1, 1, 1}}) == 0.25);
+}
