@@ -58,9 +58,12 @@ InterrogationGrid make_grid(const Box3& box, double delta) {
   return g;
 }
 
-// Fine lattice points per spacing: an interrogation interval serves spacings of 3 times it (the
-// paper's delta = s_min / 3, and each block's local interval).
+// Fine lattice points per spacing: the paper's delta = s_min / 3.
 constexpr double kPointsPerSpacing = 3.0;
+// A block's interval is at most a sixth of its spacing, one level finer than the paper's third:
+// the sweep puts a node at the first lattice point past 0.95 s, and an interval of s / 3 thinned
+// the nodes of graded decks by up to a fifth (mean radius ratio down 0.3-1 %; at s / 6, 0.2 %).
+constexpr double kBlockPointsPerSpacing = 6.0;
 // Blocks are at least 2^4 fine cells on a side: even a uniform field then needs one level byte
 // per 4096 fine points, not one per point.
 constexpr int kMinBlockShift = 4;
@@ -78,7 +81,7 @@ std::size_t multiples_in(std::size_t lo, std::size_t hi, int level) {
 // The largest level L <= max_level whose interval delta 2^L serves the spacing `bound`.
 int level_for(double bound, double delta, int max_level) {
   int level = 0;
-  while (level < max_level && std::ldexp(delta, level + 1) * kPointsPerSpacing <= bound) ++level;
+  while (level < max_level && std::ldexp(delta, level + 1) * kBlockPointsPerSpacing <= bound) ++level;
   return level;
 }
 

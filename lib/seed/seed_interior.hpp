@@ -5,8 +5,10 @@
 // the bottom up (z slowest, then y, then x). The lattice is adaptive: the fine lattice is cut
 // into blocks of 2^B fine cells per axis (B = the coarsest level the field's largest spacing
 // allows, at least 4), and a block of level L visits only its fine points whose three indices
-// are multiples of 2^L, L the largest (<= B) with delta 2^L <= s_low / 3, s_low a lower bound of
-// the spacing over the block (SizingField::minimum_over). Blocks start at multiples of 2^B, so
+// are multiples of 2^L, L the largest (<= B) with delta 2^L <= s_low / 6, s_low a lower bound of
+// the spacing over the block (SizingField::minimum_over). A sixth, not the paper's third: the
+// sweep takes the first lattice point past 0.95 s, and at s / 3 the nodes of graded decks
+// thinned by up to a fifth (mean radius ratio of the final mesh 0.3-1 % lower; at s / 6, 0.2 %). Blocks start at multiples of 2^B, so
 // the levels nest (a coarse block's points are points of its finer neighbours' lattices) and
 // borders need no stitching; the sweep visits the kept points in the fine lattice's order, so a
 // field where every block is at level 0 (a uniform one) gives the paper's nodes exactly. Block
@@ -23,17 +25,18 @@
 // The exclusion fraction 0.95 with delta = s/3 puts the median (nearest-neighbour distance /
 // target spacing) near 1 for a uniform field (measured in tests/unit/seed; see the report).
 // On a graded field the fine lattice alone packed nodes closer where s >> 3 delta (the sweep
-// finds a point just past 0.95 s); the adaptive one keeps about s/3 there too.
+// finds a point just past 0.95 s); the adaptive one a little less (nn median 0.895 -> 0.909 on
+// the reservoir below).
 // Deterministic: the sweep order is fixed, every decision is a comparison of doubles computed
 // the same way each run, and nothing is iterated in hash order.
 //
 // Cost: O(G) for G points visited (each: one O(1) spacing query, one grid query), about the
-// domain's volume / (local spacing / 3)^3 rather than the box's volume / delta^3; per block
+// domain's volume / (local spacing / 6)^3 rather than the box's volume / delta^3; per block
 // row, O(blocks) to skip; the levels O(blocks x lattice points a block meets); the column tests
 // O(columns visited x (crossings x log nz + nz / 2^L)). Memory O(blocks + columns visited x
 // runs + cells + nodes). The interrogation points are never stored. Measured: a 16 x 12 km
-// coastal reservoir, 12 to 300 m spacing, delta = 4 m: 35 M of 729 M fine points visited, seed
-// 0.9 s instead of 6.0 s.
+// coastal reservoir, 12 to 300 m spacing, delta = 4 m: 102 M of 729 M fine points visited,
+// seed 2.3 s instead of 6.0 s.
 #pragma once
 
 #include <cstddef>

@@ -122,12 +122,12 @@ TEST_CASE("seed_interior: a Courant clustering node grades the nodes around it",
 
 namespace {
 
-// The box [0, 2]^3, with the spacing 0.04 at its corner (0, 0, 0) and 0.3 at the other seven:
-// trilinear grading, the fine lattice 7.5 times finer than the spacing over most of the box.
+// The box [0, 2]^3, with the spacing 0.03 at its corner (0, 0, 0) and 0.45 at the other seven:
+// trilinear grading, the fine lattice 45 times finer than the spacing over most of the box.
 SizingField corner_graded_field() {
   std::vector<SpacingNode> nodes;
   for (int c = 0; c < 8; ++c)
-    nodes.push_back({{2.0 * (c & 1), 2.0 * ((c >> 1) & 1), 2.0 * (c >> 2)}, c == 0 ? 0.04 : 0.3});
+    nodes.push_back({{2.0 * (c & 1), 2.0 * ((c >> 1) & 1), 2.0 * (c >> 2)}, c == 0 ? 0.03 : 0.45});
   StageReport report;
   return SizingField::from_nodes(nodes, {}, {}, report);
 }
