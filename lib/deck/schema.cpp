@@ -151,7 +151,7 @@ const KeyInfo kSchema[] = {
   {"seeding", Map, "-", "all defaults", any(), "",
    "interior nodes placed on the interrogation grid (paper section 3)"},
   {"seeding.interval", Number, "length", "1/3 of the smallest spacing (set by the seed stage)",
-   positive(), "", "interrogation interval: grid step of the fine pass"},
+   positive(), "", "interrogation interval: finest grid step of the fine pass (2^L times it where the spacing allows)"},
   {"seeding.coarse_interval", Number, "length", "automatic (set by the size stage)", positive(), "",
    "grid step of the first (coarse) spacing pass; at least seeding.interval"},
   {"seeding.boundary_clearance", Number, "fraction of the local spacing", "0.5", closed(0, 2), "",
