@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <stdexcept>
 
@@ -153,9 +152,9 @@ struct ColumnSlots {
   std::vector<std::size_t> first;   // per block column: its first slot (one more entry: the total)
   std::vector<std::size_t> per_row; // per block column: its slots per row of columns
 
-  ColumnSlots(const AdaptiveLattice& lattice) {
+  explicit ColumnSlots(const AdaptiveLattice& lattice) {
     const std::size_t count = lattice.blocks[0] * lattice.blocks[1];
-    level.assign(count, std::numeric_limits<std::uint8_t>::max());
+    level.assign(count, kOutside);  // then the min over the block column's blocks
     per_row.resize(count);
     first.assign(1, 0);
     for (std::size_t bj = 0; bj < lattice.blocks[1]; ++bj)
