@@ -78,22 +78,21 @@ double turning_angle(const Ring& ring, std::size_t i) {
   return std::atan2(std::fabs(cross(in, out)), dot(in, out));
 }
 
-// Drops the angle corners that lie closer than kMinCornerGap x the local spacing (along the
-// ring) to a kept corner, the least sharp first: a shoreline traced from a raster turns at
-// every cell, and two corners a few metres apart made a chain of one edge that short, whose
-// wall strip (12 m high against 4 m) and plan triangles kept angles near 19 deg (the reservoir
-// deck). The chain through a dropped corner follows the input polyline (its nodes lie on it),
-// within half a spacing of the corner. Tag-change and forced corners always stay.
-constexpr double kMinCornerGap = 0.5;
-void merge_close_corners(const Ring& ring, const PlanSpacing& spacing, const std::vector<bool>& fixed,
-                         std::vector<bool>& corner) {
+// Drops the angle corners that lie closer than `gap_fraction` x the local spacing (along the
+// ring) to a kept corner, the least sharp first: a shoreline traced from a raster turns at every
+// cell, and two corners a few metres apart made a chain of one edge that short, whose wall strip
+// (12 m high against 4 m) and plan triangles kept angles near 19 deg (the reservoir deck). The
+// chain through a dropped corner follows the input polyline (its nodes lie on it), within
+// gap_fraction x the spacing of the corner. Tag-change and forced corners (`fixed`) stay.
+void merge_close_corners(const Ring& ring, const PlanSpacing& spacing, double gap_fraction,
+                         const std::vector<bool>& fixed, std::vector<bool>& corner) {
   const std::size_t n = ring.points.size();
   std::vector<double> arc(n + 1, 0.0);  // arc length from vertex 0 to vertex i
   for (std::size_t i = 0; i < n; ++i) arc[i + 1] = arc[i] + length(ring.points[(i + 1) % n] - ring.points[i]);
   std::vector<std::size_t> kept;
   for (std::size_t i = 0; i < n; ++i)
     if (corner[i]) kept.push_back(i);
-  if (kept.size() < 2) return;
+  if (kept.size() < 2 || !(gap_fraction > 0.0)) return;
   // A circular list of the corners in ring order.
   const std::size_t m = kept.size();
   std::vector<std::size_t> prev(m), next(m);
@@ -109,7 +108,7 @@ void merge_close_corners(const Ring& ring, const PlanSpacing& spacing, const std
   std::size_t alive = m;
   for (const auto& [angle, k] : order) {
     if (alive < 2) break;
-    const double reach = kMinCornerGap * checked_spacing(spacing, ring.points[kept[k]]);
+    const double reach = gap_fraction * checked_spacing(spacing, ring.points[kept[k]]);
     if (gap(prev[k], k) >= reach && gap(k, next[k]) >= reach) continue;
     corner[kept[k]] = false;
     next[prev[k]] = next[k];
@@ -152,7 +151,7 @@ DiscreteRing discretize_ring(const Ring& ring, const PlanSpacing& spacing, const
   for (std::size_t i = 0; i < n; ++i) fixed[i] = ring.segment_tags[(i + n - 1) % n] != ring.segment_tags[i];
   for (std::size_t i = 0; i < forced.size() && i < n; ++i)
     if (forced[i]) corner[i] = fixed[i] = true;
-  merge_close_corners(ring, spacing, fixed, corner);
+  merge_close_corners(ring, spacing, options.min_corner_gap, fixed, corner);
   std::vector<std::size_t> corners;
   for (std::size_t i = 0; i < n; ++i)
     if (corner[i]) corners.push_back(i);

@@ -29,6 +29,10 @@ using PlanSpacing = std::function<double(Vec2)>;
 
 struct DiscretizeOptions {
   double corner_angle_deg = 30.0;  // a vertex turning by more than this is kept; range [0, 180]
+  // An angle corner closer than this x the local spacing (along the ring) to a sharper kept
+  // corner is dropped, the least sharp first (a raster shoreline's jogs); tag changes and forced
+  // vertices stay. 0 = keep every angle corner. Range [0, 1].
+  double min_corner_gap = 0.5;
   std::size_t min_edges = 3;       // fewest edges of a ring (a tiny island still gets a triangle)
 };
 

@@ -54,9 +54,10 @@ TEST_CASE("discretize_ring: smooth vertices are not kept, nodes stay on the poly
   for (Vec2 p : d.points) CHECK(distance_to_ring(p, ring) < 1e-9);
   for (std::size_t k = 0; k < d.points.size(); ++k)
     CHECK(detail::distance(d.points[k], d.points[(k + 1) % d.points.size()]) == Approx(100.0).epsilon(0.05));
-  SECTION("corner angle 0 keeps every turning vertex") {
+  SECTION("corner angle 0 (and no corner merging) keeps every turning vertex") {
     DiscretizeOptions options;
     options.corner_angle_deg = 0.0;
+    options.min_corner_gap = 0.0;
     const DiscreteRing all = discretize_ring(ring, test::uniform_spacing(100.0), options);
     CHECK(all.points.size() == 500);
     for (std::size_t k = 0; k < all.points.size(); ++k) CHECK(all.input_vertex[k] != kNotAnInputVertex);
