@@ -26,3 +26,7 @@ endif()
 add_test(NAME docs.messages_documented
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/messages_documented.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.messages_documented PROPERTIES LABELS docs)
+# A library that logs must link spdlog, or its lines bypass the app's logger (--quiet, pattern).
+add_test(NAME docs.spdlog_linked
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/spdlog_linked.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.spdlog_linked PROPERTIES LABELS docs)
