@@ -134,6 +134,79 @@ TEST_CASE("refine geometry: a sphere's new boundary points on the sphere", "[pip
   }
 }
 
+TEST_CASE("refine geometry: a cylinder's new rim points on its rim circles, side points on its side, cap points on "
+          "their caps; a box's new edge points on its edges",
+          "[pipeline][refine]") {
+  // The shapes' creases (a rim between side and cap, a box edge) are inside one tag: the
+  // projector places a point there on the crease curve itself (boundary_projectors.hpp).
+  const double radius = 0.5, height = 1.0;
+  const deck::Deck deck = deck::parse_deck(
+      "tetfront: 1\nname: refined-cylinder\nseed: 1\n"
+      "domain:\n  shapes:\n    - {cylinder: {base: [0.125, -0.25, 0.0], axis: [0, 0, 1.0], radius: 0.5}, tag: wall}\n"
+      "sizing:\n  default: 0.2\n"
+      "refine:\n  boundaries: [{tag: wall, levels: 1}]\n",
+      fs::path(TETFRONT_SOURCE_DIR) / "decks/refined-cylinder.yaml");
+  const TetMesh front = front_mesh(deck, "cylinder");
+  const Refined plain = refine_front(deck, front, false), snapped = refine_front(deck, front, true);
+  INFO(figures(snapped.report));
+  require_valid(snapped.mesh);
+  const std::set<Index> points = new_points_of_tag_only(snapped.mesh, front.points.size(), 1);
+  REQUIRE(points.size() > 50);
+  const auto radial = [](const Vec3& p) { return std::hypot(p.x - 0.125, p.y + 0.25); };
+  const double tolerance = 8 * std::numeric_limits<double>::epsilon();
+  std::size_t rim = 0, side = 0, cap = 0;
+  double worst_rim_before = 0.0;
+  for (Index v : points) {
+    const Vec3 before = plain.mesh.points[v], after = snapped.mesh.points[v];
+    const bool on_cap_plane = before.z == 0.0 || before.z == height;  // a midpoint of two cap points
+    const bool on_side = std::abs(radial(before) - radius) < 0.05 * radius;
+    if (on_cap_plane && on_side) {  // a midpoint of a rim chord
+      ++rim;
+      worst_rim_before = std::max(worst_rim_before, radius - radial(before));
+      CHECK(after.z == before.z);
+      CHECK(std::abs(radial(after) - radius) <= tolerance);
+    } else if (on_cap_plane) {
+      ++cap;
+      CHECK(after.z == before.z);
+      CHECK(radial(after) < radius);
+    } else {
+      ++side;
+      CHECK(std::abs(radial(after) - radius) <= tolerance);
+      CHECK(after.z > 0.0);
+      CHECK(after.z < height);
+    }
+  }
+  INFO(rim << " rim, " << side << " side, " << cap << " cap points");
+  CHECK(rim >= 16);
+  CHECK(side > 0);
+  CHECK(cap > 0);
+  CHECK(worst_rim_before > 1e-3);  // the division's midpoints were inside the circle
+  WARN("cylinder: " << rim << " rim, " << side << " side, " << cap << " cap points; rim midpoints up to "
+                    << worst_rim_before << " inside the circle before");
+
+  // A box: new points on its 12 edges stay exactly on them (two coordinates at the box's bounds).
+  const deck::Deck box_deck = deck::parse_deck(
+      "tetfront: 1\nname: refined-box\nseed: 1\n"
+      "domain:\n  shapes:\n    - {box: {min: [-0.5, -0.25, 0.0], max: [0.5, 0.25, 0.5]}, tag: wall}\n"
+      "sizing:\n  default: 0.2\n"
+      "refine:\n  boundaries: [{tag: wall, levels: 1}]\n",
+      fs::path(TETFRONT_SOURCE_DIR) / "decks/refined-box.yaml");
+  const TetMesh box_front = front_mesh(box_deck, "box");
+  const Refined box = refine_front(box_deck, box_front, true);
+  require_valid(box.mesh);
+  const Vec3 lo{-0.5, -0.25, 0.0}, hi{0.5, 0.25, 0.5};
+  std::size_t edge_points = 0;
+  for (Index v : new_points_of_tag_only(box.mesh, box_front.points.size(), 1)) {
+    const Vec3 p = box.mesh.points[v];
+    int at_bounds = 0;
+    for (int a = 0; a < 3; ++a) at_bounds += p[a] == lo[a] || p[a] == hi[a];
+    CHECK(at_bounds >= 1);  // on a face of the box, exactly
+    edge_points += at_bounds >= 2;
+  }
+  CHECK(edge_points >= 12);
+  WARN("box: " << edge_points << " new points on its edges");
+}
+
 TEST_CASE("refine geometry: a plain triangulated surface has no projector; the mesh is the division's, bit for bit",
           "[pipeline][refine]") {
   const deck::Deck deck = deck::load_deck(fs::path(TETFRONT_SOURCE_DIR) / "decks/l-prism.yaml",
