@@ -70,6 +70,12 @@ Vec2 point_at(const Ring& ring, const Chain& chain, double target, std::size_t& 
   return p + t * (q - p);
 }
 
+// The segments before and after vertex i carry different tags: a corner that always stays.
+bool tag_changes_at(const Ring& ring, std::size_t i) {
+  const std::size_t n = ring.points.size();
+  return ring.segment_tags[(i + n - 1) % n] != ring.segment_tags[i];
+}
+
 // The turning angle at vertex i (angle between the incoming and outgoing directions), radians.
 double turning_angle(const Ring& ring, std::size_t i) {
   const std::size_t n = ring.points.size();
@@ -131,14 +137,7 @@ std::vector<bool> corner_vertices(const Ring& ring, double corner_angle_deg) {
   const std::size_t n = ring.points.size();
   const double threshold = corner_angle_deg * std::numbers::pi / 180.0;
   std::vector<bool> corner(n, false);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t before = (i + n - 1) % n;
-    if (ring.segment_tags[before] != ring.segment_tags[i]) {
-      corner[i] = true;
-      continue;
-    }
-    corner[i] = turning_angle(ring, i) > threshold;
-  }
+  for (std::size_t i = 0; i < n; ++i) corner[i] = tag_changes_at(ring, i) || turning_angle(ring, i) > threshold;
   return corner;
 }
 
@@ -148,7 +147,7 @@ DiscreteRing discretize_ring(const Ring& ring, const PlanSpacing& spacing, const
   std::vector<bool> corner = corner_vertices(ring, options.corner_angle_deg);
   // Tag changes and forced vertices stay corners; angle corners too close together merge.
   std::vector<bool> fixed(n, false);
-  for (std::size_t i = 0; i < n; ++i) fixed[i] = ring.segment_tags[(i + n - 1) % n] != ring.segment_tags[i];
+  for (std::size_t i = 0; i < n; ++i) fixed[i] = tag_changes_at(ring, i);
   for (std::size_t i = 0; i < forced.size() && i < n; ++i)
     if (forced[i]) corner[i] = fixed[i] = true;
   merge_close_corners(ring, spacing, options.min_corner_gap, fixed, corner);

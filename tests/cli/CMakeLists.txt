@@ -150,6 +150,10 @@ cli_test(openfoam_sphere ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJEC
          ${decks}/small_sphere.yaml ${work}/openfoam_sphere wall)
 cli_test(openfoam_harbour ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${decks}/coastal_harbour.yaml ${work}/openfoam_harbour free_surface seabed open_sea land)
+# A vertical scale that turns the reservoir's bed into a cliff is warned about, with the scale to use.
+cli_test(run_vertical_scale_too_steep ${expect} 0 "z x 128\\): the seabed of .*reservoir.asc slopes by up to 0.108.*13.8 in the meshing space.*a scale of at most 27.8"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml -o ${work}/steep --until surface
+         --set domain.vertical_scale=100 --set sizing.min=225 --set sizing.default=450)
 # The drowned terrain (issue 12's reservoir kind): checkMesh accepts it, skewness included.
 cli_test(openfoam_reservoir ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml ${work}/openfoam_reservoir free_surface seabed land)

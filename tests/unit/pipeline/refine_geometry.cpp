@@ -77,6 +77,14 @@ std::set<Index> new_points_of_tag_only(const TetMesh& mesh, std::size_t first_ne
   return points;
 }
 
+// A deck of one shape of tag `wall` (`shape`: its YAML map), its boundary refined `levels` times.
+deck::Deck boundary_refined_deck(const std::string& name, const std::string& shape, double spacing, int levels) {
+  return deck::parse_deck("tetfront: 1\nname: " + name + "\nseed: 1\ndomain:\n  shapes:\n    - {" + shape +
+                              ", tag: wall}\nsizing:\n  default: " + std::to_string(spacing) +
+                              "\nrefine:\n  boundaries: [{tag: wall, levels: " + std::to_string(levels) + "}]\n",
+                          fs::path(TETFRONT_SOURCE_DIR) / ("decks/" + name + ".yaml"));
+}
+
 std::string figures(const StageReport& report) {
   std::string text;
   for (const auto& [name, value] : report.figures)
@@ -90,12 +98,8 @@ TEST_CASE("refine geometry: a sphere's new boundary points on the sphere", "[pip
   const double radius = 1.0;
   for (const int levels : {1, 2}) {
     DYNAMIC_SECTION("levels " << levels) {
-      const deck::Deck deck = deck::parse_deck(
-          "tetfront: 1\nname: refined-sphere\nseed: 1\n"
-          "domain:\n  shapes:\n    - {sphere: {center: [0.25, -0.5, 0.125], radius: 1.0}, tag: wall}\n"
-          "sizing:\n  default: 0.3\n"
-          "refine:\n  boundaries: [{tag: wall, levels: " + std::to_string(levels) + "}]\n",
-          fs::path(TETFRONT_SOURCE_DIR) / "decks/refined-sphere.yaml");
+      const deck::Deck deck =
+          boundary_refined_deck("refined-sphere", "sphere: {center: [0.25, -0.5, 0.125], radius: 1.0}", 0.3, levels);
       const TetMesh front = front_mesh(deck, "sphere" + std::to_string(levels));
       const Refined plain = refine_front(deck, front, false), snapped = refine_front(deck, front, true);
       INFO(figures(snapped.report));
@@ -140,12 +144,8 @@ TEST_CASE("refine geometry: a cylinder's new rim points on its rim circles, side
   // The shapes' creases (a rim between side and cap, a box edge) are inside one tag: the
   // projector places a point there on the crease curve itself (boundary_projectors.hpp).
   const double radius = 0.5, height = 1.0;
-  const deck::Deck deck = deck::parse_deck(
-      "tetfront: 1\nname: refined-cylinder\nseed: 1\n"
-      "domain:\n  shapes:\n    - {cylinder: {base: [0.125, -0.25, 0.0], axis: [0, 0, 1.0], radius: 0.5}, tag: wall}\n"
-      "sizing:\n  default: 0.2\n"
-      "refine:\n  boundaries: [{tag: wall, levels: 1}]\n",
-      fs::path(TETFRONT_SOURCE_DIR) / "decks/refined-cylinder.yaml");
+  const deck::Deck deck = boundary_refined_deck(
+      "refined-cylinder", "cylinder: {base: [0.125, -0.25, 0.0], axis: [0, 0, 1.0], radius: 0.5}", 0.2, 1);
   const TetMesh front = front_mesh(deck, "cylinder");
   const Refined plain = refine_front(deck, front, false), snapped = refine_front(deck, front, true);
   INFO(figures(snapped.report));
@@ -185,12 +185,8 @@ TEST_CASE("refine geometry: a cylinder's new rim points on its rim circles, side
                     << worst_rim_before << " inside the circle before");
 
   // A box: new points on its 12 edges stay exactly on them (two coordinates at the box's bounds).
-  const deck::Deck box_deck = deck::parse_deck(
-      "tetfront: 1\nname: refined-box\nseed: 1\n"
-      "domain:\n  shapes:\n    - {box: {min: [-0.5, -0.25, 0.0], max: [0.5, 0.25, 0.5]}, tag: wall}\n"
-      "sizing:\n  default: 0.2\n"
-      "refine:\n  boundaries: [{tag: wall, levels: 1}]\n",
-      fs::path(TETFRONT_SOURCE_DIR) / "decks/refined-box.yaml");
+  const deck::Deck box_deck =
+      boundary_refined_deck("refined-box", "box: {min: [-0.5, -0.25, 0.0], max: [0.5, 0.25, 0.5]}", 0.2, 1);
   const TetMesh box_front = front_mesh(box_deck, "box");
   const Refined box = refine_front(box_deck, box_front, true);
   require_valid(box.mesh);
