@@ -362,6 +362,8 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
       out = remesh_surface(input, spacing, remesh, region, remeshed);
       f.rejected_operations =
           remeshed.rejected_splits + remeshed.rejected_collapses + remeshed.rejected_flips + remeshed.rejected_moves;
+      f.height_field_refusals = remeshed.guard_refusals_height_field;
+      f.fold_refusals = remeshed.guard_refusals_fold;
       crossing = find_intersecting_pairs(out);
       if (crossing.empty()) break;
     }
@@ -404,6 +406,8 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   f.remeshed_min_angle_deg = 180.0;
   for (std::size_t r = 0; r < f.regions; ++r)
     if (!kept[r]) f.remeshed_min_angle_deg = std::min(f.remeshed_min_angle_deg, remeshed_min[r]);
+  for (std::size_t r = 0; r < f.regions; ++r)
+    if (kept[r]) f.refused_min_angle_deg = std::min(f.refused_min_angle_deg, kept_with[r]);
   for (std::size_t t = 0; t < facet_count; ++t) f.facets_kept += kept[regions.of_facet[t]] != 0;
   std::vector<std::size_t> kept_per_body(regions.water_bodies, 0), per_body(regions.water_bodies, 0);
   for (std::size_t r = 0; r < f.regions; ++r) {
@@ -453,6 +457,9 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   report.add("surface edges within 1.5 of spacing before seabed remesh", f.surface_edges_within_1_5_before);
   report.add("surface edges within 1.5 of spacing", f.surface_edges_within_1_5);
   report.add("seabed_remesh_rejected_operations", static_cast<double>(f.rejected_operations));
+  report.add("seabed_remesh_height_field_refusals", static_cast<double>(f.height_field_refusals));
+  report.add("seabed_remesh_fold_refusals", static_cast<double>(f.fold_refusals));
+  report.add("seabed_remesh_refused_min_angle_deg", f.refused_min_angle_deg);
   report.add("seabed_remesh_attempts", static_cast<double>(f.attempts));
   report.add("seabed_remesh_rounds", static_cast<double>(f.rounds));
   report.add("seabed_remesh_overhanging_facets", static_cast<double>(f.folds));
@@ -465,10 +472,11 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   report.add("seabed_remesh_water_bodies_kept", static_cast<double>(f.water_bodies_kept));
   report.add("seabed_remesh_water_bodies_remeshed", static_cast<double>(f.water_bodies_remeshed));
 
-  // Per region kept: where, and the two minima that chose it (the log names the first few).
+  // Per region kept for its angle: where, and the two minima that chose it (the log names the
+  // first few), also when every region is kept: where the remesh failed is the diagnosis.
   std::size_t named = 0;
   for (std::size_t r = 0; r < f.regions; ++r) {
-    if (!kept[r] || f.kept_plan) continue;
+    if (!kept[r] || kept_with[r] == 180.0) continue;
     const std::string line = fmt::format(
         "seabed region {} (water body {}, {} facets, centre ({:.0f}, {:.0f})): lifted plan kept, min angle {:.1f} deg "
         "lifted, {:.1f} deg remeshed",
@@ -481,9 +489,9 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
     const std::string why =
         f.kept_plan_for_angle
             ? fmt::format("the seabed remeshed in the meshing space is worse than the lifted plan in every one of "
-                          "its {} region(s) (min angle {:.1f} deg lifted): the seabed is kept as the plan lifted "
-                          "onto the bed",
-                          f.regions, f.min_angle_deg_before)
+                          "its {} region(s) (min angle {:.1f} deg lifted, {:.1f} deg remeshed): the seabed is kept "
+                          "as the plan lifted onto the bed",
+                          f.regions, f.min_angle_deg_before, f.refused_min_angle_deg)
             : fmt::format("the seabed remeshed in the meshing space crosses itself or a wall ({} facet pair(s), "
                           "with the fold guard at {:g} deg too): the seabed is kept as the plan lifted onto the "
                           "bed, min angle {:.1f} deg; a finer spacing over the steep bed (a refinement region) "

@@ -91,6 +91,10 @@ struct SeabedRemeshFigures {
   double surface_edges_within_1_5_before = 0.0, surface_edges_within_1_5 = 0.0;
   std::size_t creases = 0;        // edges between two input seabed facets over feature_angle_deg
   std::size_t rejected_operations = 0;  // refused by the remesher's guards (last attempt)
+  // The remesher's guard refusals (last attempt, RemeshReport::guard_refusals_*): triangles that
+  // would tip past the vertical (keep_normal_z_sign) and that would turn past the fold guard.
+  // On a bed that is a cliff in the meshing space the first dominate.
+  std::size_t height_field_refusals = 0, fold_refusals = 0;
   std::size_t attempts = 0;             // remesher runs: 1, or 2 when the first folded
   // Seabed facets not clockwise in plan (last attempt): chords of a steep bed tipped past the
   // vertical. The remesher's keep_normal_z_sign guard refuses them, so this is 0 unless the
@@ -103,6 +107,9 @@ struct SeabedRemeshFigures {
   bool kept_plan_for_angle = false;   // ... for the angle rule, not a crossing
   // Smallest angle of the remeshed seabed in the regions it was kept (180 when none).
   double remeshed_min_angle_deg = 0.0;
+  // Smallest angle the remesh reached in the regions kept as lifted (180 when none): how
+  // much worse the refused remesh was.
+  double refused_min_angle_deg = 180.0;
   std::size_t regions = 0, regions_kept = 0, regions_kept_for_crossing = 0;
   std::size_t facets_kept = 0;        // lifted facets in the kept regions
   std::size_t water_bodies = 0;       // connected components of the seabed
@@ -118,7 +125,8 @@ struct SeabedRemeshFigures {
 // facet and node unchanged; the output order is the remesher's (kept facets in their order).
 // Figures go to `report` with the prefix "seabed_remesh_" (regions, regions_kept,
 // regions_kept_for_crossing, facets_kept, water_bodies, water_bodies_kept (every region kept),
-// water_bodies_remeshed (none kept), rounds), and a note per kept region (its water body,
+// water_bodies_remeshed (none kept), rounds, height_field_refusals, fold_refusals,
+// refused_min_angle_deg), and a note per region kept for its angle (its water body,
 // centre and the two minima; the first 20). When every region is kept, the input surface is
 // returned unchanged, with a warning (figure seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
 // power of two or the facet range is out of the surface, InputError for bad remesher options.

@@ -133,6 +133,11 @@ struct RemeshReport {
   std::size_t splits = 0, collapses = 0, flips = 0, moves = 0;
   // Operations refused by a geometric guard (fold-over or sliver) or the topology rules.
   std::size_t rejected_splits = 0, rejected_collapses = 0, rejected_flips = 0, rejected_moves = 0;
+  // Triangles the geometric guard refused, by the rule that refused them (an operation stops at
+  // its first refused triangle; the clean-up's compass search counts each candidate it tries):
+  // degenerate (the shape floor), tipped past the vertical (keep_normal_z_sign), turned past
+  // max_normal_change_deg.
+  std::size_t guard_refusals_shape = 0, guard_refusals_height_field = 0, guard_refusals_fold = 0;
   double min_angle_deg = 0.0;              // smallest angle of any output facet
   // Same, over the facets away from sharp input features: no vertex on a feature line, a corner
   // or a region border (180 when there is none).

@@ -54,6 +54,17 @@ cli_test(run_coast_fjord_projected ${CMAKE_CURRENT_SOURCE_DIR}/coast_crs.sh ${ex
 cli_test(run_coast_fjord_bed_never_worse
          ${expect} 0 "seabed region 29 .*lifted plan kept, min angle 19.3 deg lifted, 3.9 deg remeshed"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_bed)
+# Issue 12 point 5: at z x 128 the fjord's bed is a cliff in the meshing space (it falls ~10 km
+# within 200-400 m of the shore); the remesh is worse than the lifted plan in every region, and
+# the log names each with both minima, so the failure that follows is diagnosed at the surface.
+cli_test(run_coast_fjord_cliff_bed_named
+         ${expect} 0 "worse than the lifted plan in every one of its 6 region\\(s\\) \\(min angle 1.6 deg lifted, 0.1 deg remeshed\\)"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_cliff
+         --set domain.vertical_scale=128 --set sizing.min=1920 --set sizing.default=2400)
+cli_test(run_coast_fjord_cliff_bed_regions
+         ${expect} 0 "seabed region 2 \\(water body 1, 131 facets, centre \\(585745, 6635440\\)\\): lifted plan kept, min angle 1.6 deg lifted, 0.1 deg remeshed"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_cliff_regions
+         --set domain.vertical_scale=128 --set sizing.min=1920 --set sizing.default=2400)
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.
 cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)

@@ -25,12 +25,22 @@ double shape(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // A triangle replacing one of unit normal `old_normal` is acceptable: not degenerate, turned
-// by less than the guard angle and, for a height field, facing up or down as before.
+// by less than the guard angle and, for a height field, facing up or down as before. Each
+// refusal is counted by the guard that made it (the report's guard_refusals_*), which tells
+// why a surface could not be remeshed (a cliff of a height field: the z-sign guard).
 bool acceptable(const RemeshContext& ctx, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& old_normal) {
-  if (shape(a, b, c) < kMinShape) return false;
+  if (shape(a, b, c) < kMinShape) {
+    ++ctx.report.guard_refusals_shape;
+    return false;
+  }
   const Vec3 normal = normalized(cross(b - a, c - a));
-  if (ctx.keep_normal_z_sign && !(normal.z * old_normal.z > 0.0)) return false;
-  return dot(normal, old_normal) >= ctx.cos_max_normal_change;
+  if (ctx.keep_normal_z_sign && !(normal.z * old_normal.z > 0.0)) {
+    ++ctx.report.guard_refusals_height_field;
+    return false;
+  }
+  if (dot(normal, old_normal) >= ctx.cos_max_normal_change) return true;
+  ++ctx.report.guard_refusals_fold;
+  return false;
 }
 
 Vec3 unit_normal(const RemeshMesh& m, Index f) { return normalized(m.face_normal_unnormalized(f)); }

@@ -230,3 +230,36 @@ TEST_CASE("remesh_seabed: the lifted plan is kept per region where the remesh is
   REQUIRE(ordered.shells.size() == 1);
   CHECK(ordered.facets_flipped == 0);
 }
+
+// Issue 12 point 5: stretched 16 times more (z x 128), the cliff falls 2176 over 25 in the
+// meshing space; more regions keep the lifted plan than at z x 8, and the figures say how much
+// worse the refused remesh was and count the guards' refusals.
+TEST_CASE("remesh_seabed: on a steeper cliff more regions keep the plan, and the figures say why",
+          "[pipeline][coastal][seabed]") {
+  const Built off = build("cliff_figures", "    remesh_seabed: false\n");
+  const SurfaceMesh& lifted = off.domain.surface;
+  std::size_t top = 0;
+  for (Tag t : lifted.tags) top += t == coastal::kTopTag;
+  const SurfaceSpacing spacing = [](const Vec3&) { return 80.0; };
+  const auto remeshed_at = [&](double scale, StageReport& report) {
+    stages::SeabedRemeshOptions options;
+    options.min_depth = 2.0;
+    options.vertical_scale = scale;
+    stages::SeabedRemeshFigures f;
+    stages::remesh_seabed(lifted, top, top, coastal::kBottomTag, *off.domain.bathymetry, spacing, options, report, &f);
+    return f;
+  };
+  StageReport at_8, at_128;
+  const stages::SeabedRemeshFigures f8 = remeshed_at(8.0, at_8), f128 = remeshed_at(128.0, at_128);
+  INFO("z x 8: height field " << f8.height_field_refusals << ", fold " << f8.fold_refusals << ", kept "
+                              << f8.regions_kept << "/" << f8.regions << "; z x 128: height field "
+                              << f128.height_field_refusals << ", fold " << f128.fold_refusals << ", kept "
+                              << f128.regions_kept << "/" << f128.regions << ", bed " << f128.min_angle_deg_before
+                              << " deg lifted, " << f128.refused_min_angle_deg << " remeshed");
+  CHECK(f128.regions_kept > f8.regions_kept);
+  CHECK(f128.height_field_refusals + f128.fold_refusals > 0);
+  CHECK(f128.refused_min_angle_deg < f128.min_angle_deg_before);
+  CHECK(at_128.figure("seabed_remesh_refused_min_angle_deg") == f128.refused_min_angle_deg);
+  CHECK(at_128.figure("seabed_remesh_height_field_refusals") == static_cast<double>(f128.height_field_refusals));
+  CHECK(at_128.figure("seabed_remesh_fold_refusals") == static_cast<double>(f128.fold_refusals));
+}
