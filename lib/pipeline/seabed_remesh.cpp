@@ -66,30 +66,43 @@ double edges_within_1_5(const SurfaceMesh& surface, const SurfaceSpacing& spacin
   return edges.empty() ? 1.0 : static_cast<double>(within) / static_cast<double>(edges.size());
 }
 
-// Edges between two facets tagged `tag` whose normals differ by more than `angle_deg`: the
-// creases the remesher keeps inside the seabed. O(F log F).
-std::size_t creases_of_tag(const SurfaceMesh& surface, Tag tag, double angle_deg) {
+// Calls visit(s, t, sharpness_deg) for every edge shared by facets s < t of `surface` for which
+// select(s, t) holds. sharpness_deg is 180 minus the angle between the two facets' normals: 180
+// where the surface is flat, 0 where the two facets lie on each other (a fold: a knife edge
+// of water or a crack of land, either way a dihedral the volume mesh cannot open). O(F log F).
+template <class Select, class Visit>
+void for_each_edge_between(const SurfaceMesh& surface, Select select, Visit visit) {
   struct Side {
     Index a, b, facet;
     bool operator<(const Side& o) const { return std::tie(a, b, facet) < std::tie(o.a, o.b, o.facet); }
   };
   std::vector<Side> sides;
+  sides.reserve(3 * surface.size());
   for (Index t = 0; t < surface.size(); ++t)
-    if (surface.tags[t] == tag)
-      for (int k = 0; k < 3; ++k) {
-        const auto [a, b] = std::minmax(surface.triangles[t][k], surface.triangles[t][(k + 1) % 3]);
-        sides.push_back({a, b, t});
-      }
+    for (int k = 0; k < 3; ++k) {
+      const auto [a, b] = std::minmax(surface.triangles[t][k], surface.triangles[t][(k + 1) % 3]);
+      sides.push_back({a, b, t});
+    }
   std::sort(sides.begin(), sides.end());
   const auto normal = [&](Index t) {
     const auto [p, q, r] = surface.corners(t);
     return normalized(cross(q - p, r - p));
   };
-  const double limit = std::cos(angle_deg * kPi / 180.0);
+  for (std::size_t i = 0; i + 1 < sides.size(); ++i) {
+    const Side &s = sides[i], &t = sides[i + 1];
+    if (s.a != t.a || s.b != t.b || !select(s.facet, t.facet)) continue;
+    const double cosine = std::clamp(dot(normal(s.facet), normal(t.facet)), -1.0, 1.0);
+    visit(s.facet, t.facet, 180.0 - std::acos(cosine) * 180.0 / kPi);
+  }
+}
+
+// Edges between two facets tagged `tag` whose normals differ by more than `angle_deg`: the
+// creases the remesher keeps inside the seabed. O(F log F).
+std::size_t creases_of_tag(const SurfaceMesh& surface, Tag tag, double angle_deg) {
   std::size_t creases = 0;
-  for (std::size_t i = 0; i + 1 < sides.size(); ++i)
-    if (sides[i].a == sides[i + 1].a && sides[i].b == sides[i + 1].b)
-      creases += dot(normal(sides[i].facet), normal(sides[i + 1].facet)) < limit;
+  for_each_edge_between(
+      surface, [&](Index s, Index t) { return surface.tags[s] == tag && surface.tags[t] == tag; },
+      [&](Index, Index, double sharpness) { creases += sharpness < 180.0 - angle_deg; });
   return creases;
 }
 
@@ -291,6 +304,8 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
                  static_cast<double>(options.region_facets), "[1, inf)");
   require_option(options.max_rounds >= 1, "surface", "remesh_seabed max_rounds",
                  static_cast<double>(options.max_rounds), "[1, inf)");
+  require_option(options.min_fold_angle_deg >= 0.0 && options.min_fold_angle_deg < 180.0, "surface",
+                 "remesh_seabed min_fold_angle_deg", options.min_fold_angle_deg, "[0, 180)");
   SeabedRemeshFigures local;
   SeabedRemeshFigures& f = figures ? *figures : local;
   f = SeabedRemeshFigures{};
@@ -316,6 +331,22 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   f.regions = regions.lifted_min_angle_deg.size();
   f.water_bodies = regions.water_bodies;
   const SeabedLocator locator(stretched, first_facet, facet_count);
+  // The sharpest fold at an edge of each region's lifted facets (with a wall or another seabed
+  // facet): the remesh may not make a region's sharper than this and min_fold_angle_deg.
+  const auto is_seabed = [first_facet, facet_count](Index t) {
+    return t >= first_facet && t < first_facet + facet_count;
+  };
+  std::vector<double> lifted_fold(f.regions, 180.0);
+  for_each_edge_between(
+      stretched, [&](Index s, Index t) { return is_seabed(s) || is_seabed(t); },
+      [&](Index s, Index t, double sharpness) {
+        for (const Index x : {s, t})
+          if (is_seabed(x)) {
+            double& fold = lifted_fold[regions.of_facet[x - first_facet]];
+            fold = std::min(fold, sharpness);
+          }
+      });
+  f.sharpest_fold_deg_before = *std::min_element(lifted_fold.begin(), lifted_fold.end());
 
   const double fs = options.free_surface, min_depth = options.min_depth;
   const auto onto_bed = [&bathymetry, fs, min_depth, scale](const Vec3& q) {
@@ -341,8 +372,9 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   // remesh the rest again with their borders fixed, until no region is worse. The kept set only
   // grows, so this ends; after max_rounds every region still open is kept.
   std::vector<char> kept(f.regions, 0);
-  std::vector<double> remeshed_min(f.regions, 180.0);
+  std::vector<double> remeshed_min(f.regions, 180.0), remeshed_fold(f.regions, 180.0);
   std::vector<double> kept_with(f.regions, 180.0);  // the remeshed minimum that kept a region
+  std::vector<double> kept_fold(f.regions, 180.0);  // the remeshed fold that kept it (180: not a fold)
   SurfaceMesh out;
   bool settled = false;
   for (int round = 0; round < options.max_rounds && !settled; ++round) {
@@ -387,14 +419,29 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
         const auto [a, b, c] = out.corners(t);
         remeshed_min[r] = std::min(remeshed_min[r], smallest_angle_deg(a, b, c));
       }
+    std::fill(remeshed_fold.begin(), remeshed_fold.end(), 180.0);
+    for_each_edge_between(
+        out, [&](Index s, Index t) { return out.tags[s] == seabed_only || out.tags[t] == seabed_only; },
+        [&](Index s, Index t, double sharpness) {
+          for (const Index x : {s, t})
+            if (out.tags[x] == seabed_only) {
+              double& fold = remeshed_fold[locator.region_of(out, x, regions)];
+              fold = std::min(fold, sharpness);
+            }
+        });
     settled = true;
-    for (std::size_t r = 0; r < f.regions; ++r)
-      if (!kept[r] && (crosses[r] || remeshed_min[r] < std::min(regions.lifted_min_angle_deg[r], good_enough))) {
+    for (std::size_t r = 0; r < f.regions; ++r) {
+      if (kept[r]) continue;
+      const bool worse_angle = remeshed_min[r] < std::min(regions.lifted_min_angle_deg[r], good_enough);
+      const bool worse_fold = remeshed_fold[r] < std::min(lifted_fold[r], options.min_fold_angle_deg);
+      if (crosses[r] || worse_angle || worse_fold) {
         kept[r] = 1;
         kept_with[r] = remeshed_min[r];
         settled = false;
         if (crosses[r]) ++f.regions_kept_for_crossing;
+        else if (!worse_angle) ++f.regions_kept_for_fold, kept_fold[r] = remeshed_fold[r];
       }
+    }
   }
   if (!settled) std::fill(kept.begin(), kept.end(), 1);
   f.regions_kept = static_cast<std::size_t>(std::count(kept.begin(), kept.end(), 1));
@@ -434,6 +481,10 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   for (Tag& t : out.tags)
     if (t == seabed_kept) t = seabed_only;
   f.min_angle_deg_after = min_angle_of_tag(out, seabed_only);
+  f.sharpest_fold_deg_after = 180.0;
+  for_each_edge_between(
+      out, [&](Index s, Index t) { return out.tags[s] == seabed_only || out.tags[t] == seabed_only; },
+      [&](Index, Index, double sharpness) { f.sharpest_fold_deg_after = std::min(f.sharpest_fold_deg_after, sharpness); });
   f.edges_within_1_5 = edges_within_1_5(out, spacing, seabed_only);
   f.surface_edges_within_1_5 = edges_within_1_5(out, spacing);
   f.folds = folds_of_tag(out, seabed_only);
@@ -467,6 +518,9 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   report.add("seabed_remesh_regions", static_cast<double>(f.regions));
   report.add("seabed_remesh_regions_kept", static_cast<double>(f.regions_kept));
   report.add("seabed_remesh_regions_kept_for_crossing", static_cast<double>(f.regions_kept_for_crossing));
+  report.add("seabed_remesh_regions_kept_for_fold", static_cast<double>(f.regions_kept_for_fold));
+  report.add("seabed_remesh_sharpest_fold_deg_before", f.sharpest_fold_deg_before);
+  report.add("seabed_remesh_sharpest_fold_deg", f.sharpest_fold_deg_after);
   report.add("seabed_remesh_facets_kept", static_cast<double>(f.facets_kept));
   report.add("seabed_remesh_water_bodies", static_cast<double>(f.water_bodies));
   report.add("seabed_remesh_water_bodies_kept", static_cast<double>(f.water_bodies_kept));
@@ -477,11 +531,13 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   std::size_t named = 0;
   for (std::size_t r = 0; r < f.regions; ++r) {
     if (!kept[r] || kept_with[r] == 180.0) continue;
-    const std::string line = fmt::format(
+    std::string line = fmt::format(
         "seabed region {} (water body {}, {} facets, centre ({:.0f}, {:.0f})): lifted plan kept, min angle {:.1f} deg "
         "lifted, {:.1f} deg remeshed",
         r, regions.water_body[r], regions.facets[r], regions.centre[r].x, regions.centre[r].y,
         regions.lifted_min_angle_deg[r], kept_with[r]);
+    if (kept_fold[r] < 180.0)
+      line += fmt::format("; the remesh folded it to {:.2f} deg at an edge (lifted: {:.1f} deg)", kept_fold[r], lifted_fold[r]);
     if (named++ < 20) report.note(line);
   }
   if (named > 20) report.note(fmt::format("... and {} more seabed region(s) kept as lifted", named - 20));

@@ -31,8 +31,9 @@
 // Keep the better of the two, per region: the lifted seabed is cut into regions (patches of
 // about region_facets facets grown over shared edges, never across water bodies); each facet
 // of the remeshed seabed belongs to the region whose lifted facet holds its centroid in plan.
-// A region whose remeshed facets have a smaller minimum angle than its lifted facets, or that
-// holds a facet of a crossing pair (after both guards), keeps its lifted facets: they get a
+// A region whose remeshed facets have a smaller minimum angle than its lifted facets, or fold
+// the bed sharper than its lifted facets and min_fold_angle_deg, or that holds a facet of a
+// crossing pair (after both guards), keeps its lifted facets: they get a
 // tag of their own, so that the next round's remesher copies them bit for bit and keeps their
 // border edges (the seams conform), and the other regions are remeshed again. The kept set
 // only grows; after max_rounds rounds, or when every region is kept, the lifted plan is kept
@@ -78,6 +79,13 @@ struct SeabedRemeshOptions {
   // Rounds of (remesh the regions not kept, keep those worse than lifted) before every region
   // still open is kept too. >= 1.
   int max_rounds = 6;
+  // A region is worse remeshed when it folds the bed sharper than this and than its lifted
+  // facets: at an edge of its facets (with another seabed facet or a wall), 180 minus the
+  // angle between the two normals, in the meshing space. A fold bounds every tet's dihedral at
+  // that edge: on the Cyclades at z x 32 a remeshed curtain of near-vertical facets met at
+  // 0.018 deg and left a 0.015 deg sliver. 20 deg keeps it clear of the 10 deg sliver bound.
+  // [0, 180).
+  double min_fold_angle_deg = 20.0;
 };
 
 struct SeabedRemeshFigures {
@@ -111,6 +119,9 @@ struct SeabedRemeshFigures {
   // much worse the refused remesh was.
   double refused_min_angle_deg = 180.0;
   std::size_t regions = 0, regions_kept = 0, regions_kept_for_crossing = 0;
+  std::size_t regions_kept_for_fold = 0;  // kept for min_fold_angle_deg alone
+  // The sharpest fold at an edge of a seabed facet (see min_fold_angle_deg), meshing space.
+  double sharpest_fold_deg_before = 180.0, sharpest_fold_deg_after = 180.0;
   std::size_t facets_kept = 0;        // lifted facets in the kept regions
   std::size_t water_bodies = 0;       // connected components of the seabed
   std::size_t water_bodies_kept = 0;      // ... every region of which was kept as lifted

@@ -65,6 +65,12 @@ cli_test(run_coast_fjord_cliff_bed_regions
          ${expect} 0 "seabed region 2 \\(water body 1, 131 facets, centre \\(585745, 6635440\\)\\): lifted plan kept, min angle 1.6 deg lifted, 0.1 deg remeshed"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_cliff_regions
          --set domain.vertical_scale=128 --set sizing.min=1920 --set sizing.default=2400)
+# A remeshed seabed region that folds the bed (two near-vertical facets back to back, 0.02 deg
+# apart, on the Cyclades at z x 32) is kept as lifted: before the fold rule it left a 0.015 deg
+# sliver the improvers could not open and OpenFOAM's checkMesh failed.
+cli_test(run_coast_seabed_fold_kept_lifted
+         ${expect} 0 "seabed region 136 \\(water body 0, 128 facets, centre \\(517044, 4051109\\)\\): lifted plan kept, min angle 14.9 deg lifted, 16.9 deg remeshed. the remesh folded it to 0.02 deg at an edge \\(lifted: 79.3 deg\\)"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml --until surface -o ${work}/cyclades_fold)
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.
 cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)
