@@ -10,9 +10,11 @@
 //   mean_radius_ratio, min_radius_ratio, tets_below_0.3 (quality before repair), seconds.
 #include "front/front.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "core/assert.hpp"
 #include "core/error.hpp"
@@ -40,14 +42,48 @@ void check_options(const FrontOptions& o) {
   require(o.max_cavity_radius_factor >= 1.0 && o.max_cavity_radius_factor <= 64.0, "max_cavity_radius_factor in [1, 64]");
   require(o.regeneration_budget >= 0.0 && o.regeneration_budget <= 10.0, "regeneration_budget in [0, 10]");
   require(o.closure_work_factor >= 0.0 && o.closure_work_factor <= 100.0, "closure_work_factor in [0, 100]");
+  require(o.front_work_factor >= 1.0 && o.front_work_factor <= 1000.0, "front_work_factor in [1, 1000]");
 }
 
-// The ordinary front: take faces from the queue until it is empty.
+// How often a long front says where it is at the default log level.
+constexpr std::chrono::seconds kHeartbeat{10};
+
+// The ordinary front: take faces from the queue until it is empty, or until its work budget
+// is spent (expected_tets > 0: the first call; closure's re-advances pass 0 and are bounded by
+// closure's own budget), when every face left is parked and the front marked out of work.
 void advance_queue(front_detail::FrontState& s, front_detail::Advancer& advancer, const StageReport& report,
                    std::size_t expected_tets) {
   const FrontOptions& o = s.options;
+  front_detail::FrontCounters& c = s.counters;
+  auto last_heartbeat = std::chrono::steady_clock::now();
+  std::size_t pops = 0;
   Index face;
   while (s.pop(face)) {
+    if (expected_tets > 0 && (++pops & 0xff) == 0) {
+      const std::size_t limit = std::max(
+          o.front_min_work,
+          static_cast<std::size_t>(o.front_work_factor * static_cast<double>(std::max(expected_tets, s.tets.size()))));
+      if (c.candidates_examined > limit) {
+        spdlog::warn("front: stopped after giving {} candidates the exact checks ({:.0f} per tet made), past its "
+                     "budget of {} ({:g} per expected tet, at least {}): its faces are too stretched or too thin "
+                     "to fill (in a coastal deck: a smaller domain.vertical_scale); the faces left are reported "
+                     "as unclosed",
+                     c.candidates_examined,
+                     static_cast<double>(c.candidates_examined) / static_cast<double>(std::max<std::size_t>(1, s.tets.size())),
+                     limit, o.front_work_factor, o.front_min_work);
+        c.front_out_of_work = true;
+        s.park(face);
+        while (s.pop(face)) s.park(face);
+        return;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_heartbeat >= kHeartbeat) {
+        last_heartbeat = now;
+        spdlog::info("front: {} tets, {} faces on the front, {} candidates checked ({:.1f} per tet)", s.tets.size(),
+                     s.live_faces(), c.candidates_examined,
+                     static_cast<double>(c.candidates_examined) / static_cast<double>(std::max<std::size_t>(1, s.tets.size())));
+      }
+    }
     const front_detail::Choice choice = advancer.best_candidate(face);
     const int deferrals = s.face(face).deferrals;
     const bool last_chance = deferrals >= o.max_deferrals;
@@ -136,6 +172,7 @@ FrontResult run_front(const SurfaceMesh& surface, const std::vector<Vec3>& inter
   report.add("star_fans_rejected", static_cast<double>(c.star_fans_rejected));
   report.add("grown_fans_rejected", static_cast<double>(c.grown_fans_rejected));
   report.add("closure_seconds", closure_seconds);
+  report.add("front_stopped_at_budget", c.front_out_of_work ? 1.0 : 0.0);
   report.add("unclosed_regions", static_cast<double>(result.unclosed.size()));
   report.add("interior_nodes_used", static_cast<double>(assembled.interior_nodes_used));
   report.add("interior_nodes_dropped", static_cast<double>(interior_nodes.size() - assembled.interior_nodes_used));

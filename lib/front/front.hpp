@@ -100,6 +100,17 @@ struct FrontOptions {
   // with hard gaps still gets its regenerations and fans (the hardest jagged slab of the front
   // tests needs 637,000, 37 x its front's). Unit: candidates. Default 1,000,000, range >= 0.
   std::size_t closure_min_work = 1000000;
+  // Budget of the ordinary front's work: the candidates it gives the exact checks, at most
+  // max(front_min_work, this x the tets it is expected to make (6 per interior node plus one
+  // per surface facet, or the tets made when more)). Past it the front stops, closure is not
+  // tried, and every face left is returned Unclosed. A front that fills its domain checks
+  // 1.1-1.6 candidates per tet on every example deck; one on needle triangles (a seabed that
+  // is a cliff in the meshing space) checked over 100 per tet and ran for minutes before
+  // failing anyway. Unit: 1 (candidates per tet). Default 20, range [1, 1000].
+  double front_work_factor = 20.0;
+  // The least work the ordinary front may do before that budget applies. Unit: candidates.
+  // Default 1,000,000, range >= 0.
+  std::size_t front_min_work = 1000000;
   // Allow Steiner points at all; without them a gap that regeneration cannot close is
   // returned as Unclosed. Default true.
   bool allow_steiner = true;

@@ -71,6 +71,15 @@ cli_test(run_coast_fjord_cliff_bed_regions
 cli_test(run_coast_seabed_fold_kept_lifted
          ${expect} 0 "seabed region 136 \\(water body 0, 128 facets, centre \\(517044, 4051109\\)\\): lifted plan kept, min angle 14.9 deg lifted, 16.9 deg remeshed. the remesh folded it to 0.02 deg at an edge \\(lifted: 79.3 deg\\)"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml --until surface -o ${work}/cyclades_fold)
+# The Cyclades at the real sea's scale (200 -> 256): the bed slopes 16.9 in the meshing space,
+# the front checks over 30 candidates per tet and stops at its own budget with exit 3 in well
+# under a minute (it ran 230 s, then closure 140 s, before the budget). No mesh is written.
+cli_test(run_coast_front_budget_stops
+         ${expect} 3 "front: stopped after giving [0-9]+ candidates the exact checks .* past its budget of 1000000"
+         --no-file ${work}/cyclades_256/coast-cyclades.msh
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml -o ${work}/cyclades_256
+         --set domain.vertical_scale=200 --set sizing.min=3000)
+set_tests_properties(cli.run_coast_front_budget_stops PROPERTIES LABELS "cli;slow")
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.
 cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)

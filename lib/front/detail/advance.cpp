@@ -159,6 +159,10 @@ void Advancer::gather(Index face, const Vec3& centre, double radius) {
                                          (2.0 * normal2)
                                 : (c1 + c2 + c3) / 3.0;
   const double r0 = squared_distance(c0, c1);
+  // sin^2 of the face's angle at c1 above 1e-8 (0.006 deg): the float circumcentre, and so the
+  // keys, are then accurate to far less than delaunay_best's cutoff margin.
+  keys_reliable_ = normal2 > 1e-8 * squared_norm(u) * squared_norm(v);
+  key_scale_ = keys_reliable_ ? std::sqrt(r0 / normal2) : 0.0;
   const Vec3 inner = -normal;
   const double radius2 = radius * radius;
   s_.point_grid.for_each_in_ball(centre, radius, [&](Index q) {
@@ -214,6 +218,13 @@ std::size_t Advancer::delaunay_best(Index face) const {
   // a strict total order (the perturbed key of gather), so the scan finds its minimum whatever
   // the order; gather's floating order only makes the first candidate the winner, which keeps
   // the comparisons away from near-ties.
+  //
+  // The candidates come sorted by key, so once a candidate's key exceeds the best's by a clear
+  // margin, it and every later one lie outside the best's sphere: the scan stops there. The
+  // margin (1e-6 relative) is far above the keys' rounding on a face whose angles are not
+  // tiny (keys_reliable_), and infinite keys (a candidate nearly in the face's plane) are
+  // always compared exactly. On needle faces, where hundreds of candidates are gathered and
+  // each rejected pick rescans them, the exact tests were a third of the front's time.
   const TriangleIds f = s_.face(face).v;
   std::size_t best = candidates_.size();
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
@@ -222,6 +233,10 @@ std::size_t Advancer::delaunay_best(Index face) const {
       best = i;
       continue;
     }
+    const double kb = candidates_[best].key, ki = candidates_[i].key;
+    if (keys_reliable_ && std::isfinite(kb) && std::isfinite(ki) &&
+        ki - kb > 1e-6 * (std::fabs(kb) + std::fabs(ki) + key_scale_))
+      break;
     const Index tet[5] = {f[0], f[2], f[1], candidates_[best].node, candidates_[i].node};
     if (inside_perturbed(tet)) best = i;
   }

@@ -61,6 +61,10 @@ class Advancer {
 
   FrontState& s_;
   std::vector<Candidate> candidates_;
+  // Whether gather's keys order the candidates reliably enough for delaunay_best to stop at a
+  // clear gap (the face is not so skinny that its circumcentre is ill-conditioned).
+  bool keys_reliable_ = false;
+  double key_scale_ = 0.0;  // a key's size for a good apex (the face's circumradius / twice its area)
   std::vector<std::uint32_t> checked_stamp_;  // == checked_epoch_: checked for the current face
   std::uint32_t checked_epoch_ = 0;
   // Per node: (check epoch << 8) | plane mask, the vertex masks of check_tet's face test.

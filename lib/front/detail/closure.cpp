@@ -100,7 +100,9 @@ void Closer::close_all(std::vector<UnclosedRegion>& unclosed) {
   work_limit_ = front_work + std::max(s_.options.closure_min_work,
                                       static_cast<std::size_t>(s_.options.closure_work_factor *
                                                                static_cast<double>(front_work)));
-  bool stop_logged = false;
+  // A front that spent its own budget has said so; closure does not try (work_limit_ is spent).
+  if (s_.counters.front_out_of_work) work_limit_ = 0;
+  bool stop_logged = s_.counters.front_out_of_work;
   std::size_t rounds_left = 4 * s_.live_parked().size() + 64;
   last_progress_ = std::chrono::steady_clock::now();
   for (;;) {

@@ -89,6 +89,9 @@ struct FrontCounters {
   // (fill_star_cavity) and grown (fill_grown_cavity) ones.
   std::size_t star_fans_rejected = 0;
   std::size_t grown_fans_rejected = 0;
+  // The ordinary front stopped at its work budget (FrontOptions::front_work_factor): closure
+  // is not tried and every face left is returned Unclosed.
+  bool front_out_of_work = false;
 };
 
 class FrontState {

@@ -198,3 +198,32 @@ TEST_CASE("run_front: a closure past its work budget stops at once and names wha
   INFO("work " << work << " against " << full_work << " uncapped");
   CHECK(work < 0.5 * full_work);
 }
+
+TEST_CASE("run_front: a front past its own work budget stops, skips closure and names what is left", "[front]") {
+  // The default budget (20 candidates per expected tet, at least 1,000,000) leaves an ordinary
+  // front alone, and it bounds only the ordinary front: closure, which does most of this
+  // slab's work, has its own. With the floor removed and 1 per expected tet the front stops
+  // part way: Unclosed, every face left in a named region, no closure work (no regeneration,
+  // no Steiner point), and the figure says why.
+  const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, 8);
+  const std::vector<Vec3> nodes = slab_nodes(s, 10, 15.0, 15.0);
+  StageReport full_report;
+  const FrontResult full = run_simple(s, nodes, 15.0, &full_report);
+  REQUIRE(full.status == FrontStatus::Closed);
+  CHECK(full_report.figure("front_stopped_at_budget") == 0.0);
+
+  FrontOptions options;
+  options.front_min_work = 0;
+  options.front_work_factor = 1.0;
+  StageReport report;
+  const FrontResult r = run_simple(s, nodes, 15.0, &report, options);
+  CHECK(report.figure("front_stopped_at_budget") == 1.0);
+  CHECK(r.status == FrontStatus::Unclosed);
+  REQUIRE_FALSE(r.unclosed.empty());
+  std::size_t faces_left = 0;
+  for (const UnclosedRegion& region : r.unclosed) faces_left += region.faces_left;
+  CHECK(faces_left > 0);
+  CHECK(report.figure("gap_regenerations") == 0.0);
+  CHECK(report.figure("steiner_points") == 0.0);
+  CHECK(report.figure("tets") < full_report.figure("tets"));
+}
