@@ -56,32 +56,33 @@ void advance_queue(front_detail::FrontState& s, front_detail::Advancer& advancer
   const FrontOptions& o = s.options;
   front_detail::FrontCounters& c = s.counters;
   auto last_heartbeat = std::chrono::steady_clock::now();
+  const auto per_tet = [&] {
+    return static_cast<double>(c.candidates_examined) / static_cast<double>(std::max<std::size_t>(1, s.tets.size()));
+  };
   std::size_t pops = 0;
   Index face;
   while (s.pop(face)) {
-    if (expected_tets > 0 && (++pops & 0xff) == 0) {
+    if ((++pops & 0xff) == 0) {
       const std::size_t limit = std::max(
           o.front_min_work,
           static_cast<std::size_t>(o.front_work_factor * static_cast<double>(std::max(expected_tets, s.tets.size()))));
-      if (c.candidates_examined > limit) {
+      if (expected_tets > 0 && c.candidates_examined > limit) {
         spdlog::warn("front: stopped after giving {} candidates the exact checks ({:.0f} per tet made), past its "
                      "budget of {} ({:g} per expected tet, at least {}): its faces are too stretched or too thin "
                      "to fill (in a coastal deck: a smaller domain.vertical_scale); the faces left are reported "
                      "as unclosed",
-                     c.candidates_examined,
-                     static_cast<double>(c.candidates_examined) / static_cast<double>(std::max<std::size_t>(1, s.tets.size())),
-                     limit, o.front_work_factor, o.front_min_work);
+                     c.candidates_examined, per_tet(), limit, o.front_work_factor, o.front_min_work);
         c.front_out_of_work = true;
         s.park(face);
         while (s.pop(face)) s.park(face);
         return;
       }
+      // Also in closure's re-advances, which can run long between closure's own progress lines.
       const auto now = std::chrono::steady_clock::now();
       if (now - last_heartbeat >= kHeartbeat) {
         last_heartbeat = now;
         spdlog::info("front: {} tets, {} faces on the front, {} candidates checked ({:.1f} per tet)", s.tets.size(),
-                     s.live_faces(), c.candidates_examined,
-                     static_cast<double>(c.candidates_examined) / static_cast<double>(std::max<std::size_t>(1, s.tets.size())));
+                     s.live_faces(), c.candidates_examined, per_tet());
       }
     }
     const front_detail::Choice choice = advancer.best_candidate(face);
