@@ -48,14 +48,15 @@ TetMesh repair_stage(const deck::RepairOptions& options, TetMesh mesh, StageRepo
 }
 
 TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptions& repair_options, TetMesh mesh,
-                     StageReport& report) {
+                     double vertical_scale, StageReport& report) {
   if (options.iterations == 0) {
     report.note("smooth.iterations is 0: no smoothing");
     return mesh;
   }
   smooth::SmoothReport result;
   TetMesh smoothed = smooth::smooth_mesh(std::move(mesh), options, repair_options, result,
-                                         [&report](double fraction) { report.report_progress(fraction); });
+                                         [&report](double fraction) { report.report_progress(fraction); },
+                                         smooth::SkewOptions{vertical_scale});
   report.add("geometric_mean_rho_before", result.geometric_mean_rho_before);
   repair::RoundsRecord repaired;
   std::size_t moved = 0;
@@ -79,6 +80,16 @@ TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptio
   report.add("vertices_moved", static_cast<double>(moved));
   add_operations(report, repaired.operations, "repair_");
   add_slivers_removed(report, repaired, "repair_");
+  if (result.skew) {
+    // OpenFOAM's boundary-face skewness in true coordinates (repair/skew_pass.cpp).
+    report.add("boundary_skewness_max_before", result.skew->max_before);
+    report.add("boundary_skewness_max", result.skew->max_after);
+    report.add("skew_faces_before", static_cast<double>(result.skew->faces_above_before));
+    report.add("skew_faces_after", static_cast<double>(result.skew->faces_above_after));
+    report.add("skew_edge_removals", static_cast<double>(result.skew->operations.edge_removals));
+    report.add("skew_face_removals", static_cast<double>(result.skew->operations.face_removals));
+    report.add("skew_vertex_moves", static_cast<double>(result.skew->operations.vertex_moves));
+  }
   report.add("tets", static_cast<double>(smoothed.tets.size()));
   return smoothed;
 }

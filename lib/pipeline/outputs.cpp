@@ -252,6 +252,17 @@ std::string Outputs::report_json(const RunResult& result, const StageReport& wri
     json.key("quality_front");
     write_quality_json(json, *result.quality_front);
   }
+  if (result.skewness) {
+    const SkewnessStats& skew = *result.skewness;
+    json.key("skewness").begin_object();
+    json.field("definition", "OpenFOAM's face skewness (checkMesh), in the mesh's coordinates");
+    json.field("limit", kFoamSkewnessLimit);
+    json.field("boundary_skewness_max", skew.boundary_max);
+    json.field("boundary_faces_over_limit", static_cast<std::uint64_t>(skew.boundary_over_limit));
+    json.field("interior_skewness_max", skew.interior_max);
+    json.field("interior_faces_over_limit", static_cast<std::uint64_t>(skew.interior_over_limit));
+    json.end_object();
+  }
   // The count, then the worst kMaxSliversListed (smallest dihedral first, ties by tet): a real
   // coast at vertical_scale 1 can leave 239k, a 71 MB report when all were listed.
   std::vector<repair::Sliver> listed = result.slivers_left;

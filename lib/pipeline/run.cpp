@@ -212,7 +212,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   if (stages.stop_after(Stage::Repair)) return result;
 
   mesh = stages.run(Stage::Smooth, [&](StageReport& r) {
-    return stages::smooth_stage(deck.smooth, deck.repair, std::move(mesh), r);
+    return stages::smooth_stage(deck.smooth, deck.repair, std::move(mesh), scale, r);
   });
   check_mesh(Stage::Smooth, mesh, bounding, options.check);
   // The sliver rule applies where the tets were shaped, the meshing space; positions are given
@@ -228,6 +228,16 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   }
   result.quality = compute_quality(mesh);
   spdlog::info("final quality{}:\n{}", stretched ? ", in true coordinates" : "", format_quality_table(*result.quality));
+  // What OpenFOAM's checkMesh measures, in the coordinates the mesh is written in.
+  const SkewnessStats& skew = result.skewness.emplace(face_skewness(mesh));
+  spdlog::info("OpenFOAM face skewness{}: boundary max {:.3g} ({} over {}), interior max {:.3g} ({} over {})",
+               stretched ? ", in true coordinates" : "", skew.boundary_max, skew.boundary_over_limit, kFoamSkewnessLimit,
+               skew.interior_max, skew.interior_over_limit, kFoamSkewnessLimit);
+  if (skew.boundary_over_limit + skew.interior_over_limit > 0)
+    spdlog::warn("{} boundary and {} interior face(s) have an OpenFOAM skewness over {} (the largest on the boundary, "
+                 "{:.3g}, at ({:.9g}, {:.9g}, {:.9g})): checkMesh will fail them as highly skew",
+                 skew.boundary_over_limit, skew.interior_over_limit, kFoamSkewnessLimit, skew.boundary_max,
+                 skew.worst_boundary_face.x, skew.worst_boundary_face.y, skew.worst_boundary_face.z);
   log_slivers_left(result.slivers_left);
   if (options.dump_stages) result.written.push_back(outputs.dump_mesh(Stage::Smooth, mesh));
 

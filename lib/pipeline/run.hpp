@@ -16,6 +16,7 @@
 #include "deck/deck.hpp"
 #include "pipeline/stage.hpp"
 #include "quality/quality_stats.hpp"
+#include "quality/skewness.hpp"
 #include "repair/repair.hpp"
 
 namespace tetfront {
@@ -40,6 +41,8 @@ struct RunResult {
                                                   //   domain.vertical_scale is not 1
   std::optional<QualityStats> quality_front;     // of the front's mesh (true coordinates),
                                                   //   before repair and smoothing
+  std::optional<SkewnessStats> skewness;         // OpenFOAM's face skewness of the final mesh
+                                                  //   (true coordinates)
   std::vector<repair::Sliver> slivers_left;      // after repair and smoothing (meshing space)
   std::vector<std::filesystem::path> written;  // every file written, in order
   Stage last_stage = Stage::Surface;           // the last stage that ran

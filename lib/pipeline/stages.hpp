@@ -89,8 +89,10 @@ void check_refine_for_run(const deck::Deck& deck);
 // in the meshing space; the boundary is kept bit for bit.
 TetMesh repair_stage(const deck::RepairOptions& options, TetMesh mesh, StageReport& report);
 
-// smooth: vertex smoothing passes alternating with repair rounds (smooth/smooth.hpp).
+// smooth: vertex smoothing passes alternating with repair rounds (smooth/smooth.hpp), then the
+// skew pass at the boundary faces OpenFOAM would find too skew with z divided by
+// `vertical_scale` (the output's coordinates; repair/skew_pass.cpp).
 TetMesh smooth_stage(const deck::SmoothOptions& options, const deck::RepairOptions& repair_options, TetMesh mesh,
-                     StageReport& report);
+                     double vertical_scale, StageReport& report);
 
 }  // namespace tetfront::stages

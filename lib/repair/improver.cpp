@@ -36,6 +36,8 @@ Improver::Improver(TetMesh mesh, double ascent_below) : complex_(std::move(mesh)
   for (Index t = 0; t < complex_.slot_count(); ++t) measure(t);
 }
 
+bool Improver::all_positive(const std::vector<TetIds>& tets) const { return repair::all_positive(tets, complex_); }
+
 TetMesh Improver::finish() && { return std::move(complex_).to_mesh(); }
 
 std::pair<double, Index> Improver::worst() const {
@@ -179,7 +181,7 @@ bool Improver::remove_edge(Index a, Index b, Index tet) {
     chords.emplace_back(i, k);
     chords.emplace_back(k, j);
   }
-  if (!all_positive(added, complex_)) return false;
+  if (!all_positive(added)) return false;
   const std::vector<Index> removed = ring_tets_;
   commit(removed, added, complex_.region(removed.front()));
   ++counts_.edge_removals;
@@ -277,7 +279,7 @@ bool Improver::remove_face(Index tet, int face) {
   // axis ab whose outer edges run once around it, so a face set closing around a vertex (an
   // edge met from both sides, one wedge negative) or touching itself at a vertex (a direction
   // met twice in one turn) cannot pass.
-  if (!all_positive(added, complex_)) return false;
+  if (!all_positive(added)) return false;
   commit(removed, added, complex_.region(tet));
   ++counts_.face_removals;
   return true;
@@ -519,7 +521,7 @@ bool Improver::remove_vertex(Index v) {
     const TriangleIds f = tet_face(tet, complex_.local_index(star_[k], v));
     added.push_back({best_u, f[0], f[1], f[2]});
   }
-  if (!all_positive(added, complex_)) return false;
+  if (!all_positive(added)) return false;
   const std::vector<Index> removed = star_;
   commit(removed, added, complex_.region(removed.front()));
   ++counts_.removals;

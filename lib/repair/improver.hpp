@@ -29,6 +29,7 @@
 // they are given, so a good mesh costs one scan of its qualities.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -101,6 +102,19 @@ class Improver {
   bool insert_vertex(Index tet);
   bool remove_vertex(Index v);
 
+  // Lowers OpenFOAM's boundary-face skewness (geom/face_skewness.hpp) measured with z divided by
+  // `vertical_scale` (the output's true coordinates; repair/skew_pass.cpp): at every boundary
+  // face whose skewness is above `bound`, the flips that give it another fourth vertex and the
+  // moves of its fourth vertex toward the face's normal line, each kept when it is exactly
+  // valid, lowers the largest skewness over the faces of the cavity it changes, and leaves the
+  // cavity's worst quality (in the meshing space) at least min(its old worst, `floor`).
+  struct SkewPass {
+    std::size_t faces_above_before = 0, faces_above_after = 0;  // boundary faces over `bound`
+    double max_before = 0.0, max_after = 0.0;                    // the largest boundary skewness
+    OperationCounts operations;
+  };
+  SkewPass skew_pass(double vertical_scale, double bound, double floor);
+
  private:
   bool improve_tet_by_flips(Index t);
   bool insert_vertex_in_cavity(Index tet, bool delaunay);
@@ -109,6 +123,16 @@ class Improver {
   // polyhedron").
   Vec3 link_centroid();
   void commit(const std::vector<Index>& removed, const std::vector<TetIds>& added, Tag region);
+  // skew_pass.cpp: the outside tet across each outer face of `removed` (kNoTet on the boundary),
+  // and the largest true-coordinate skewness over the faces of `tets` tiling the same cavity.
+  struct OuterFace {
+    std::array<Index, 3> key;
+    Index across;
+  };
+  void outer_faces(const std::vector<Index>& removed, std::vector<OuterFace>& outer) const;
+  double cavity_skewness(const std::vector<TetIds>& tets, const std::vector<OuterFace>& outer, double scale) const;
+  bool reduce_face_skew(Index tet, int face, double scale, double bound, double floor);
+  bool all_positive(const std::vector<TetIds>& tets) const;  // every tet positive by exact orient3d
 
   void measure(Index t);  // quality_ and rho_ of slot t from its corners
   void touch_tet(Index t);

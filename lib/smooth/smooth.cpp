@@ -1,5 +1,6 @@
 #include "smooth/smooth.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -34,7 +35,8 @@ double pass_bar(const deck::SmoothOptions& options, int pass) {
 }  // namespace
 
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
-                    SmoothReport& report, const std::function<void(double)>& progress) {
+                    SmoothReport& report, const std::function<void(double)>& progress,
+                    const std::optional<SkewOptions>& skew) {
   repair::Improver improver(std::move(mesh), repair_options.target_quality);
   double measure = improver.geometric_mean_rho();
   report.geometric_mean_rho_before = measure;
@@ -64,6 +66,10 @@ TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck
     report.passes.push_back(record);
     if (progress) progress(static_cast<double>(pass + 1) / options.iterations);
     if (record.vertices_moved == 0 || gain < options.tolerance * measure) break;
+  }
+  if (skew) {
+    const double floor = std::min(repair_options.target_quality, std::max(improver.worst().first, skew->min_quality));
+    report.skew = improver.skew_pass(skew->vertical_scale, skew->bound, floor);
   }
   return std::move(improver).finish();
 }

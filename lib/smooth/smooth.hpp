@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "deck/deck.hpp"
@@ -34,6 +35,20 @@ struct SmoothPass {
 struct SmoothReport {
   double geometric_mean_rho_before = 0.0;
   std::vector<SmoothPass> passes;
+  std::optional<repair::Improver::SkewPass> skew;  // when SkewOptions were given
+};
+
+// After the last pass: the boundary faces whose OpenFOAM skewness with z divided by
+// `vertical_scale` (the output's coordinates) is above `bound` (checkMesh fails above 4) get the
+// improver's skew pass (repair/improver.hpp). It keeps the worst quality of what it changes at
+// least min(its old worst, floor), floor = min(the repair target, max(the mesh's worst quality,
+// `min_quality`)): a skew face costs quality only down to what the mesh already has (its worst
+// quality stays), and never below `min_quality` (0.2: every dihedral at least 10.9 deg, over the
+// sliver bound).
+struct SkewOptions {
+  double vertical_scale = 1.0;
+  double bound = 3.5;
+  double min_quality = 0.2;
 };
 
 // The paper's measure prod rho_i^(1/n) over the tets (0 when a tet is flat).
@@ -41,6 +56,7 @@ double geometric_mean_radius_ratio(const TetMesh& mesh);
 
 // `progress` (may be empty) gets the fraction of the largest number of passes done, after each.
 TetMesh smooth_mesh(TetMesh mesh, const deck::SmoothOptions& options, const deck::RepairOptions& repair_options,
-                    SmoothReport& report, const std::function<void(double)>& progress = {});
+                    SmoothReport& report, const std::function<void(double)>& progress = {},
+                    const std::optional<SkewOptions>& skew = std::nullopt);
 
 }  // namespace tetfront::smooth

@@ -174,3 +174,12 @@ cli_test(run_vertical_scale_too_steep ${expect} 0 "z x 128\\): the seabed of .*r
 # The drowned terrain (issue 12's reservoir kind): checkMesh accepts it, skewness included.
 cli_test(openfoam_reservoir ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml ${work}/openfoam_reservoir free_surface seabed land)
+# Issue 12's real coast: the Cyclades at z x 32 left 3 seabed faces OpenFOAM calls highly skew
+# (5.43 > 4) in true coordinates, tets good in the stretched space beside thin faces; the skew
+# pass (repair/skew_pass.cpp) gives them other fourth vertices and checkMesh passes.
+cli_test(openfoam_cyclades ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
+         ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml ${work}/openfoam_cyclades free_surface seabed open_sea land)
+# The log gives checkMesh's skewness without OpenFOAM: the reservoir's is 1.99 (checkMesh: 1.99027).
+cli_test(run_reports_foam_skewness
+         ${expect} 0 "OpenFOAM face skewness, in true coordinates: boundary max 1.99 \\(0 over 4\\), interior max 0.5[0-9]+ \\(0 over 4\\)"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml -o ${work}/foam_skewness)
