@@ -16,6 +16,7 @@
 #include "pipeline/stages.hpp"
 #include "quality/quality_report.hpp"
 #include "quality/section.hpp"
+#include "quality/skewness.hpp"
 #include "quality/validate.hpp"
 
 namespace tetfront {
@@ -74,8 +75,10 @@ CheckOutcome check_mesh_file(const fs::path& mesh_file, const fs::path& surface_
 
 std::string quality_of_mesh_file(const fs::path& mesh_file, const fs::path& json_file, const fs::path& svg_file,
                                  const fs::path& before_file) {
-  const QualityStats stats = compute_quality(read_mesh_with_tets(mesh_file));
-  std::string text = fmt::format("{}:\n{}", mesh_file.string(), format_quality_table(stats));
+  const TetMesh mesh = read_mesh_with_tets(mesh_file);
+  const QualityStats stats = compute_quality(mesh);
+  std::string text = fmt::format("{}:\n{}  OpenFOAM face skewness: {}\n", mesh_file.string(), format_quality_table(stats),
+                                 skewness_summary(face_skewness(mesh)));
   std::optional<QualityStats> before;
   if (!before_file.empty()) {
     before = compute_quality(read_mesh_with_tets(before_file));

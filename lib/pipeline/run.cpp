@@ -230,9 +230,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
   spdlog::info("final quality{}:\n{}", stretched ? ", in true coordinates" : "", format_quality_table(*result.quality));
   // What OpenFOAM's checkMesh measures, in the coordinates the mesh is written in.
   const SkewnessStats& skew = result.skewness.emplace(face_skewness(mesh));
-  spdlog::info("OpenFOAM face skewness{}: boundary max {:.3g} ({} over {}), interior max {:.3g} ({} over {})",
-               stretched ? ", in true coordinates" : "", skew.boundary_max, skew.boundary_over_limit, kFoamSkewnessLimit,
-               skew.interior_max, skew.interior_over_limit, kFoamSkewnessLimit);
+  spdlog::info("OpenFOAM face skewness{}: {}", stretched ? ", in true coordinates" : "", skewness_summary(skew));
   if (skew.boundary_over_limit + skew.interior_over_limit > 0)
     spdlog::warn("{} boundary and {} interior face(s) have an OpenFOAM skewness over {} (the largest on the boundary, "
                  "{:.3g}, at ({:.9g}, {:.9g}, {:.9g})): checkMesh will fail them as highly skew",

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "mesh/adjacency.hpp"
 
 namespace tetfront {
@@ -29,6 +31,11 @@ SkewnessStats face_skewness(const TetMesh& mesh) {
     }
   });
   return stats;
+}
+
+std::string skewness_summary(const SkewnessStats& s) {
+  return fmt::format("boundary max {:.3g} ({} over {}), interior max {:.3g} ({} over {})", s.boundary_max,
+                     s.boundary_over_limit, kFoamSkewnessLimit, s.interior_max, s.interior_over_limit, kFoamSkewnessLimit);
 }
 
 }  // namespace tetfront

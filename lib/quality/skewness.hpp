@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "geom/face_skewness.hpp"
 #include "mesh/tet_mesh.hpp"
@@ -18,5 +19,9 @@ struct SkewnessStats {
 };
 
 SkewnessStats face_skewness(const TetMesh& mesh);
+
+// "boundary max 3.48 (0 over 4), interior max 0.559 (0 over 4)": the run's log line and the
+// quality command's.
+std::string skewness_summary(const SkewnessStats& stats);
 
 }  // namespace tetfront
