@@ -1,11 +1,12 @@
 // run_front: the driver of the stage (see front.hpp for the algorithm). It checks the options,
-// runs the front until its queue is empty, hands the remaining faces to closure, assembles
-// the mesh and fills the stage report:
+// runs the front until its queue is empty (or its work budget is spent), hands the remaining
+// faces to closure, assembles the mesh and fills the stage report:
 //   tets, faces_tried, candidates_per_tet, rejected_wrong_side, rejected_node_inside,
 //   rejected_intersection, rejected_quality, deferrals, parked_faces, gap_regenerations,
 //   regeneration_tets_removed, largest_regeneration, steiner_points, steiner_fan_tets,
 //   star_fans_rejected, grown_fans_rejected,
-//   closure_seconds (gap closure alone), unclosed_regions,
+//   closure_seconds (gap closure alone), front_stopped_at_budget (1 when the ordinary front
+//   spent FrontOptions::front_work_factor's budget), unclosed_regions,
 //   interior_nodes_used, interior_nodes_dropped, tets_per_second, bytes_per_tet,
 //   mean_radius_ratio, min_radius_ratio, tets_below_0.3 (quality before repair), seconds.
 #include "front/front.hpp"
