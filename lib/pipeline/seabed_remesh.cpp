@@ -346,7 +346,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
             fold = std::min(fold, sharpness);
           }
       });
-  f.sharpest_fold_deg_before = *std::min_element(lifted_fold.begin(), lifted_fold.end());
+  for (const double fold : lifted_fold) f.sharpest_fold_deg_before = std::min(f.sharpest_fold_deg_before, fold);
 
   const double fs = options.free_surface, min_depth = options.min_depth;
   const auto onto_bed = [&bathymetry, fs, min_depth, scale](const Vec3& q) {
