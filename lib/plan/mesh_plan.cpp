@@ -1,8 +1,12 @@
 #include "plan/mesh_plan.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fmt/format.h>
 #include <numbers>
+#include <set>
+#include <utility>
 
 #include "core/error.hpp"
 #include "plan/detail/advancing_front_2d.hpp"
@@ -15,6 +19,9 @@ namespace tetfront::plan {
 namespace {
 
 constexpr double kSharpCornerDeg = 50.0;  // measure_plan_mesh's default
+// More such boundary edges than this and the second plan is not tried: the thin triangles are
+// not at a few places but everywhere, and a local refinement is not the answer.
+constexpr std::size_t kMaxThinEdges = 256;
 
 struct RingRef {
   const Ring* ring;
@@ -80,16 +87,19 @@ std::vector<DiscreteRing> discretize_all(const std::vector<RingRef>& rings, cons
   }
 }
 
-}  // namespace
+// One plan: the rings discretized at `spacing`, each region filled by the front and improved.
+struct PlanAttempt {
+  PlanMesh mesh;
+  std::size_t repairs = 0, boundary_nodes = 0, fallbacks = 0, deferred = 0, swaps = 0, moves = 0;
+  double front_seconds = 0.0, improve_seconds = 0.0;
+};
 
-PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
-                   StageReport& report) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<RingRef> rings = rings_of(domain);
+PlanAttempt mesh_once(const PlanDomain& domain, const std::vector<RingRef>& rings, const PlanSpacing& spacing,
+                      const PlanMeshOptions& options, StageReport& report) {
+  PlanAttempt out;
   DiscretizeOptions discretize_options;
   discretize_options.corner_angle_deg = options.corner_angle_deg;
-  std::size_t repairs = 0;
-  const std::vector<DiscreteRing> discrete = discretize_all(rings, spacing, discretize_options, repairs);
+  const std::vector<DiscreteRing> discrete = discretize_all(rings, spacing, discretize_options, out.repairs);
 
   detail::Front2dOptions front_options;
   front_options.min_distance_ratio = options.min_distance_ratio;
@@ -101,11 +111,9 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   improve_options.rounds = options.smoothing_passes;
   improve_options.smoothing_passes = options.smoothing_passes > 0 ? 1 : 0;
 
-  PlanMesh mesh;
+  PlanMesh& mesh = out.mesh;
   mesh.tag_names = domain.tag_names;
-  std::size_t boundary_nodes = 0, fallbacks = 0, deferred = 0, swaps = 0, moves = 0;
   std::size_t next_ring = 0;
-  double front_seconds = 0.0, improve_seconds = 0.0;
   for (std::size_t region = 0; region < domain.regions.size(); ++region) {
     // The region's boundary nodes, loop by loop, in local ids.
     std::vector<Vec2> points;
@@ -127,8 +135,8 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
     const auto improve_start = std::chrono::steady_clock::now();
     const detail::ImproveResult improved =
         detail::improve_triangulation(front.points, front.triangles, fixed, improve_options);
-    front_seconds += std::chrono::duration<double>(improve_start - front_start).count();
-    improve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - improve_start).count();
+    out.front_seconds += std::chrono::duration<double>(improve_start - front_start).count();
+    out.improve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - improve_start).count();
 
     const auto offset = static_cast<Index>(mesh.points.size());
     mesh.points.insert(mesh.points.end(), front.points.begin(), front.points.end());
@@ -145,13 +153,83 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
       loop.ring = rings[loop_rings[l]].index;
       mesh.loops.push_back(std::move(loop));
     }
-    boundary_nodes += fixed;
-    fallbacks += front.fallback_triangles;
-    deferred += front.deferred_edges;
-    swaps += improved.swaps;
-    moves += improved.moves;
+    out.boundary_nodes += fixed;
+    out.fallbacks += front.fallback_triangles;
+    out.deferred += front.deferred_edges;
+    out.swaps += improved.swaps;
+    out.moves += improved.moves;
     report.report_progress(static_cast<double>(region + 1) / static_cast<double>(domain.regions.size()));
   }
+
+  return out;
+}
+
+// The boundary edges of the triangles under 25 deg away from the outline's sharp corners. The
+// plan front builds its first triangles on the boundary edges, and where the spacing falls
+// fast inward (the depth limit near a shore) an interior node lands too close to one end of a
+// boundary edge; the edge's two ends are fixed, so no swap or smoothing opens the triangle.
+// Per edge: its midpoint and length.
+std::vector<std::pair<Vec2, double>> boundary_edges_of_thin_triangles(const PlanMesh& mesh) {
+  std::vector<double> corner_angle(mesh.points.size(), 360.0);
+  std::set<std::pair<Index, Index>> boundary;
+  for (const BoundaryLoop& loop : mesh.loops) {
+    const auto angles = loop_interior_angles_deg(mesh, loop);
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      corner_angle[loop.nodes[k]] = angles[k];
+      boundary.insert(std::minmax(loop.nodes[k], loop.nodes[(k + 1) % loop.nodes.size()]));
+    }
+  }
+  std::vector<std::pair<Vec2, double>> edges;
+  for (const auto& t : mesh.triangles) {
+    const double angle =
+        detail::min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]) * 180.0 / std::numbers::pi;
+    if (angle >= 25.0 || std::any_of(t.begin(), t.end(), [&](Index v) { return corner_angle[v] < kSharpCornerDeg; }))
+      continue;
+    for (int k = 0; k < 3; ++k) {
+      const Index a = t[k], b = t[(k + 1) % 3];
+      if (boundary.count(std::minmax(a, b)) == 0) continue;
+      const Vec2 d = mesh.points[b] - mesh.points[a];
+      edges.push_back({0.5 * (mesh.points[a] + mesh.points[b]), std::sqrt(dot(d, d))});
+    }
+  }
+  return edges;
+}
+
+}  // namespace
+
+PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
+                   StageReport& report) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<RingRef> rings = rings_of(domain);
+  PlanAttempt attempt = mesh_once(domain, rings, spacing, options, report);
+  // A second plan where a boundary edge carries a thin triangle: the spacing 30 % finer within
+  // 1.5 edge lengths of each such edge (tapering to none), so that its chain and the nodes
+  // inside it are placed afresh there; kept only when its smallest angle away from sharp
+  // corners is better.
+  const std::vector<std::pair<Vec2, double>> thin_edges = boundary_edges_of_thin_triangles(attempt.mesh);
+  std::size_t refined_edges = 0;
+  if (!thin_edges.empty() && thin_edges.size() <= kMaxThinEdges) {
+    const PlanSpacing finer = [&spacing, &thin_edges](Vec2 x) {
+      double factor = 1.0;
+      for (const auto& [mid, length] : thin_edges) {
+        const Vec2 d = x - mid;
+        const double reach = std::sqrt(dot(d, d)) / (1.5 * length);
+        if (reach < 1.0) factor = std::min(factor, 0.7 + 0.3 * reach);
+      }
+      return factor * spacing(x);
+    };
+    StageReport scratch;
+    PlanAttempt second = mesh_once(domain, rings, finer, options, scratch);
+    if (measure_plan_mesh(second.mesh, spacing).min_angle_away_from_sharp_corners_deg >
+        measure_plan_mesh(attempt.mesh, spacing).min_angle_away_from_sharp_corners_deg) {
+      attempt = std::move(second);
+      refined_edges = thin_edges.size();
+    }
+  }
+  PlanMesh& mesh = attempt.mesh;
+  const std::size_t repairs = attempt.repairs, boundary_nodes = attempt.boundary_nodes, fallbacks = attempt.fallbacks,
+                    deferred = attempt.deferred, swaps = attempt.swaps, moves = attempt.moves;
+  const double front_seconds = attempt.front_seconds, improve_seconds = attempt.improve_seconds;
 
   const PlanMeshQuality quality = measure_plan_mesh(mesh, spacing);
   report.add("plan nodes", static_cast<double>(mesh.points.size()));
@@ -165,6 +243,7 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   report.add("fallback triangles", static_cast<double>(fallbacks));
   report.add("deferred edges", static_cast<double>(deferred));
   report.add("boundary chains re-discretized", static_cast<double>(repairs));
+  report.add("plan_boundary_edges_of_thin_triangles_refined", static_cast<double>(refined_edges));
   report.add("swaps", static_cast<double>(swaps));
   report.add("smoothing moves", static_cast<double>(moves));
   if (fallbacks > 0)

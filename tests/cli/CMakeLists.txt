@@ -80,6 +80,12 @@ cli_test(run_coast_front_budget_stops
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml -o ${work}/cyclades_256
          --set domain.vertical_scale=200 --set sizing.min=3000)
 set_tests_properties(cli.run_coast_front_budget_stops PROPERTIES LABELS "cli;slow")
+# A plan triangle under 25 deg on a boundary edge (the reservoir's inlet tip, where the spacing
+# falls fast inward: 21.5 deg) gets a second plan with the spacing finer around that edge:
+# every triangle away from the outline's sharp corners is then at least 25 deg.
+cli_test(run_plan_thin_boundary_triangles_refined
+         ${expect} 0 "min angle away from sharp corners deg=2[5-9][.].*plan_boundary_edges_of_thin_triangles_refined=[1-9]"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml --until surface -o ${work}/reservoir_plan)
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.
 cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)
