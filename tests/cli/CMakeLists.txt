@@ -194,6 +194,13 @@ cli_test(openfoam_reservoir ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PRO
 # pass (repair/skew_pass.cpp) gives them other fourth vertices and checkMesh passes.
 cli_test(openfoam_cyclades ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml ${work}/openfoam_cyclades free_surface seabed open_sea land)
+# Issue 12 judges every real-coast deck by checkMesh too: the estuary, the fjord, the archipelago.
+foreach(coast chesapeake oslofjord zadar)
+  cli_test(openfoam_coast_${coast} ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
+           ${PROJECT_SOURCE_DIR}/decks/coast-${coast}.yaml ${work}/openfoam_coast_${coast} free_surface seabed open_sea land)
+  set_tests_properties(cli.openfoam_coast_${coast} PROPERTIES LABELS "cli;slow")
+endforeach()
+set_tests_properties(cli.openfoam_cyclades PROPERTIES LABELS "cli;slow")
 # The log gives checkMesh's skewness without OpenFOAM: the reservoir's is 1.99 (checkMesh: 1.99027).
 cli_test(run_reports_foam_skewness
          ${expect} 0 "OpenFOAM face skewness, in true coordinates: boundary max 1.99 \\(0 over 4\\), interior max 0.5[0-9]+ \\(0 over 4\\)"
