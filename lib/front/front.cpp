@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -64,10 +65,12 @@ void advance_queue(front_detail::FrontState& s, front_detail::Advancer& advancer
   Index face;
   while (s.pop(face)) {
     if ((++pops & 0xff) == 0) {
-      const std::size_t limit = std::max(
-          o.front_min_work,
-          static_cast<std::size_t>(o.front_work_factor * static_cast<double>(std::max(expected_tets, s.tets.size()))));
-      if (expected_tets > 0 && c.candidates_examined > limit) {
+      const std::size_t limit =
+          expected_tets == 0
+              ? std::numeric_limits<std::size_t>::max()
+              : std::max(o.front_min_work, static_cast<std::size_t>(o.front_work_factor *
+                                                                    static_cast<double>(std::max(expected_tets, s.tets.size()))));
+      if (c.candidates_examined > limit) {
         spdlog::warn("front: stopped after giving {} candidates the exact checks ({:.0f} per tet made), past its "
                      "budget of {} ({:g} per expected tet, at least {}): its faces are too stretched or too thin "
                      "to fill (in a coastal deck: a smaller domain.vertical_scale); the faces left are reported "

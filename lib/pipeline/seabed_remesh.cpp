@@ -376,6 +376,10 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   std::vector<double> kept_with(f.regions, 180.0);  // the remeshed minimum that kept a region
   std::vector<double> kept_fold(f.regions, 180.0);  // the remeshed fold that kept it (180: not a fold)
   SurfaceMesh out;
+  // An edge of `out` with a remeshed seabed facet on at least one side (for the fold rule).
+  const auto touches_remeshed = [&out, seabed_only](Index s, Index t) {
+    return out.tags[s] == seabed_only || out.tags[t] == seabed_only;
+  };
   bool settled = false;
   for (int round = 0; round < options.max_rounds && !settled; ++round) {
     if (std::all_of(kept.begin(), kept.end(), [](char k) { return k != 0; })) break;
@@ -421,7 +425,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
       }
     std::fill(remeshed_fold.begin(), remeshed_fold.end(), 180.0);
     for_each_edge_between(
-        out, [&](Index s, Index t) { return out.tags[s] == seabed_only || out.tags[t] == seabed_only; },
+        out, touches_remeshed,
         [&](Index s, Index t, double sharpness) {
           for (const Index x : {s, t})
             if (out.tags[x] == seabed_only) {
@@ -483,7 +487,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   f.min_angle_deg_after = min_angle_of_tag(out, seabed_only);
   f.sharpest_fold_deg_after = 180.0;
   for_each_edge_between(
-      out, [&](Index s, Index t) { return out.tags[s] == seabed_only || out.tags[t] == seabed_only; },
+      out, touches_remeshed,
       [&](Index, Index, double sharpness) { f.sharpest_fold_deg_after = std::min(f.sharpest_fold_deg_after, sharpness); });
   f.edges_within_1_5 = edges_within_1_5(out, spacing, seabed_only);
   f.surface_edges_within_1_5 = edges_within_1_5(out, spacing);

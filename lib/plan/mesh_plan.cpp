@@ -164,21 +164,27 @@ PlanAttempt mesh_once(const PlanDomain& domain, const std::vector<RingRef>& ring
   return out;
 }
 
+// Per point: the water-side angle of the outline there (360 away from the boundary).
+std::vector<double> corner_angles_deg(const PlanMesh& mesh) {
+  std::vector<double> corner_angle(mesh.points.size(), 360.0);
+  for (const BoundaryLoop& loop : mesh.loops) {
+    const auto angles = loop_interior_angles_deg(mesh, loop);
+    for (std::size_t k = 0; k < angles.size(); ++k) corner_angle[loop.nodes[k]] = angles[k];
+  }
+  return corner_angle;
+}
+
 // The boundary edges of the triangles under 25 deg away from the outline's sharp corners. The
 // plan front builds its first triangles on the boundary edges, and where the spacing falls
 // fast inward (the depth limit near a shore) an interior node lands too close to one end of a
 // boundary edge; the edge's two ends are fixed, so no swap or smoothing opens the triangle.
 // Per edge: its midpoint and length.
 std::vector<std::pair<Vec2, double>> boundary_edges_of_thin_triangles(const PlanMesh& mesh) {
-  std::vector<double> corner_angle(mesh.points.size(), 360.0);
+  const std::vector<double> corner_angle = corner_angles_deg(mesh);
   std::set<std::pair<Index, Index>> boundary;
-  for (const BoundaryLoop& loop : mesh.loops) {
-    const auto angles = loop_interior_angles_deg(mesh, loop);
-    for (std::size_t k = 0; k < angles.size(); ++k) {
-      corner_angle[loop.nodes[k]] = angles[k];
+  for (const BoundaryLoop& loop : mesh.loops)
+    for (std::size_t k = 0; k < loop.nodes.size(); ++k)
       boundary.insert(std::minmax(loop.nodes[k], loop.nodes[(k + 1) % loop.nodes.size()]));
-    }
-  }
   std::vector<std::pair<Vec2, double>> edges;
   for (const auto& t : mesh.triangles) {
     const double angle =
@@ -202,6 +208,7 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RingRef> rings = rings_of(domain);
   PlanAttempt attempt = mesh_once(domain, rings, spacing, options, report);
+  PlanMeshQuality quality = measure_plan_mesh(attempt.mesh, spacing);
   // A second plan where a boundary edge carries a thin triangle: the spacing 30 % finer within
   // 1.5 edge lengths of each such edge (tapering to none), so that its chain and the nodes
   // inside it are placed afresh there; kept only when its smallest angle away from sharp
@@ -220,47 +227,39 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
     };
     StageReport scratch;
     PlanAttempt second = mesh_once(domain, rings, finer, options, scratch);
-    if (measure_plan_mesh(second.mesh, spacing).min_angle_away_from_sharp_corners_deg >
-        measure_plan_mesh(attempt.mesh, spacing).min_angle_away_from_sharp_corners_deg) {
+    const PlanMeshQuality second_quality = measure_plan_mesh(second.mesh, spacing);
+    if (second_quality.min_angle_away_from_sharp_corners_deg > quality.min_angle_away_from_sharp_corners_deg) {
       attempt = std::move(second);
+      quality = second_quality;
       refined_edges = thin_edges.size();
     }
   }
   PlanMesh& mesh = attempt.mesh;
-  const std::size_t repairs = attempt.repairs, boundary_nodes = attempt.boundary_nodes, fallbacks = attempt.fallbacks,
-                    deferred = attempt.deferred, swaps = attempt.swaps, moves = attempt.moves;
-  const double front_seconds = attempt.front_seconds, improve_seconds = attempt.improve_seconds;
-
-  const PlanMeshQuality quality = measure_plan_mesh(mesh, spacing);
   report.add("plan nodes", static_cast<double>(mesh.points.size()));
   report.add("plan triangles", static_cast<double>(mesh.triangles.size()));
-  report.add("boundary nodes", static_cast<double>(boundary_nodes));
+  report.add("boundary nodes", static_cast<double>(attempt.boundary_nodes));
   report.add("loops", static_cast<double>(mesh.loops.size()));
   report.add("min angle deg", quality.min_angle_deg);
   report.add("min angle away from sharp corners deg", quality.min_angle_away_from_sharp_corners_deg);
   report.add("triangles at sharp corners", static_cast<double>(quality.triangles_at_sharp_corners));
   report.add("edges within 1.5 of spacing", quality.edges_within_1_5);
-  report.add("fallback triangles", static_cast<double>(fallbacks));
-  report.add("deferred edges", static_cast<double>(deferred));
-  report.add("boundary chains re-discretized", static_cast<double>(repairs));
+  report.add("fallback triangles", static_cast<double>(attempt.fallbacks));
+  report.add("deferred edges", static_cast<double>(attempt.deferred));
+  report.add("boundary chains re-discretized", static_cast<double>(attempt.repairs));
   report.add("plan_boundary_edges_of_thin_triangles_refined", static_cast<double>(refined_edges));
-  report.add("swaps", static_cast<double>(swaps));
-  report.add("smoothing moves", static_cast<double>(moves));
-  if (fallbacks > 0)
-    report.note(fmt::format("plan: {} triangles closed by the fallback (front stalled)", fallbacks));
-  if (repairs > 0)
+  report.add("swaps", static_cast<double>(attempt.swaps));
+  report.add("smoothing moves", static_cast<double>(attempt.moves));
+  if (attempt.fallbacks > 0)
+    report.note(fmt::format("plan: {} triangles closed by the fallback (front stalled)", attempt.fallbacks));
+  if (attempt.repairs > 0)
     report.note(fmt::format("plan: {} boundary chains kept their input vertices so as not to cut a narrow passage",
-                            repairs));
+                            attempt.repairs));
   // Corners the outline forces (a water-side angle under 50 deg, plan_quality.hpp) where a
   // triangle stays under 25 deg: named with their position and angles.
   {
     std::size_t forced = 0;
     double forced_min = 180.0;
-    std::vector<double> corner_angle(mesh.points.size(), 360.0);
-    for (const BoundaryLoop& loop : mesh.loops) {
-      const auto angles = loop_interior_angles_deg(mesh, loop);
-      for (std::size_t k = 0; k < angles.size(); ++k) corner_angle[loop.nodes[k]] = angles[k];
-    }
+    const std::vector<double> corner_angle = corner_angles_deg(mesh);
     std::vector<double> worst(mesh.points.size(), 180.0);
     for (const auto& t : mesh.triangles) {
       const double angle =
@@ -280,8 +279,8 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
     report.add("plan_forced_corners", static_cast<double>(forced));
     if (forced > 0) report.add("plan_forced_corner_min_angle_deg", forced_min);
   }
-  report.add("front seconds", front_seconds);
-  report.add("improve seconds", improve_seconds);
+  report.add("front seconds", attempt.front_seconds);
+  report.add("improve seconds", attempt.improve_seconds);
   report.add("seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return mesh;
 }
