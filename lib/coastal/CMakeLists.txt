@@ -33,6 +33,7 @@ tetfront_add_library(coastal
     detail/simplify_rings.cpp
     detail/border_corners.cpp
     detail/project_grid.cpp
+    seabed.cpp
     build_coastal.cpp
   DEPS ${TETFRONT_COASTAL_DEPS}
   PRIVATE_DEPS fmt::fmt ${CMAKE_DL_LIBS})

@@ -53,29 +53,65 @@ double Bathymetry::elevation_at(double x, double y) const {
   return weight_sum > 0.0 ? value_sum / weight_sum : std::nan("");
 }
 
+namespace {
+
+// Cell (i, j)'s value in the grid extended over its data's edge (Bathymetry::elevation_near):
+// its own where it has data, else, within `reach` rings of the data, the mean of its
+// neighbours' values from the rings inside its own. The ring of a no-data cell is its
+// Chebyshev distance to the nearest cell with data. Recursive: reach is a few cells.
+int ring_of(const Bathymetry& grid, std::ptrdiff_t i, std::ptrdiff_t j, int reach) {
+  const auto nx = static_cast<std::ptrdiff_t>(grid.nx), ny = static_cast<std::ptrdiff_t>(grid.ny);
+  for (int r = 0; r <= reach; ++r)
+    for (std::ptrdiff_t b = std::max<std::ptrdiff_t>(j - r, 0); b <= std::min<std::ptrdiff_t>(j + r, ny - 1); ++b)
+      for (std::ptrdiff_t a = std::max<std::ptrdiff_t>(i - r, 0); a <= std::min<std::ptrdiff_t>(i + r, nx - 1); ++a)
+        if (!std::isnan(grid.at(static_cast<std::size_t>(a), static_cast<std::size_t>(b)))) return r;
+  return reach + 1;
+}
+
+double extended_value(const Bathymetry& grid, std::ptrdiff_t i, std::ptrdiff_t j, int ring, int reach) {
+  if (ring == 0) return grid.at(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+  if (ring > reach) return std::nan("");
+  const auto nx = static_cast<std::ptrdiff_t>(grid.nx), ny = static_cast<std::ptrdiff_t>(grid.ny);
+  double sum = 0.0;
+  int count = 0;
+  for (std::ptrdiff_t b = std::max<std::ptrdiff_t>(j - 1, 0); b <= std::min<std::ptrdiff_t>(j + 1, ny - 1); ++b)
+    for (std::ptrdiff_t a = std::max<std::ptrdiff_t>(i - 1, 0); a <= std::min<std::ptrdiff_t>(i + 1, nx - 1); ++a) {
+      if (a == i && b == j) continue;
+      const int inner = ring_of(grid, a, b, ring - 1);
+      if (inner >= ring) continue;
+      sum += extended_value(grid, a, b, inner, reach);
+      ++count;
+    }
+  return count > 0 ? sum / count : std::nan("");
+}
+
+}  // namespace
+
 double Bathymetry::elevation_near(double x, double y, int reach_cells) const {
-  const double exact = elevation_at(x, y);
-  if (!std::isnan(exact) || nx == 0 || ny == 0) return exact;
-  const double u = (x - x0) / dx, v = (y - y0) / dy;
+  if (nx == 0 || ny == 0) return std::nan("");
+  double u = (x - x0) / dx, v = (y - y0) / dy;
   const double reach = static_cast<double>(reach_cells);
   if (u < -reach || v < -reach || u > static_cast<double>(nx - 1) + reach || v > static_cast<double>(ny - 1) + reach)
     return std::nan("");
-  const auto clamp_index = [](double w, std::size_t n) {
-    return static_cast<std::ptrdiff_t>(std::clamp(std::floor(w), 0.0, static_cast<double>(n - 1)));
-  };
-  const std::ptrdiff_t ci = clamp_index(u, nx), cj = clamp_index(v, ny);
-  double best = std::nan(""), best_distance = HUGE_VAL;
-  for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(cj - reach_cells, 0);
-       j <= std::min<std::ptrdiff_t>(cj + reach_cells + 1, static_cast<std::ptrdiff_t>(ny) - 1); ++j)
-    for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(ci - reach_cells, 0);
-         i <= std::min<std::ptrdiff_t>(ci + reach_cells + 1, static_cast<std::ptrdiff_t>(nx) - 1); ++i) {
-      const double value = at(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
-      const double du = static_cast<double>(i) - u, dv = static_cast<double>(j) - v;
-      if (std::isnan(value) || std::max(std::abs(du), std::abs(dv)) > reach) continue;
-      const double distance = du * du * dx * dx + dv * dv * dy * dy;
-      if (distance < best_distance) best = value, best_distance = distance;
-    }
-  return best;
+  u = std::clamp(u, 0.0, static_cast<double>(nx - 1));
+  v = std::clamp(v, 0.0, static_cast<double>(ny - 1));
+  std::size_t i = 0, j = 0;
+  double s = 0.0, t = 0.0;
+  locate(u, nx, i, s);
+  locate(v, ny, j, t);
+  const std::size_t i1 = std::min(i + 1, nx - 1), j1 = std::min(j + 1, ny - 1);
+  const std::size_t ci[4] = {i, i1, i, i1}, cj[4] = {j, j, j1, j1};
+  const double weight[4] = {(1 - s) * (1 - t), s * (1 - t), (1 - s) * t, s * t};
+  double weight_sum = 0.0, value_sum = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    if (weight[k] == 0.0) continue;
+    const auto a = static_cast<std::ptrdiff_t>(ci[k]), b = static_cast<std::ptrdiff_t>(cj[k]);
+    const double value = extended_value(*this, a, b, ring_of(*this, a, b, reach_cells), reach_cells);
+    if (std::isnan(value)) continue;
+    weight_sum += weight[k];
+    value_sum += weight[k] * value;
+  }
+  return weight_sum > 0.0 ? value_sum / weight_sum : std::nan("");
 }
 
 Box2 Bathymetry::box() const {

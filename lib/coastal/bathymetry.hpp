@@ -51,10 +51,16 @@ struct Bathymetry {
   // weight zero (exactly on a no-data centre). O(1).
   double elevation_at(double x, double y) const;
 
-  // elevation_at, or where it has no answer, the value of the nearest cell centre with data
-  // within `reach_cells` cells (Chebyshev) of (x, y): the edge of the data, where a shoreline
-  // contour or an open boundary runs half a cell outside the last valid centres. Ties go to the
-  // lower (j, i). NaN when no cell with data is that near. O(reach_cells^2).
+  // The bed over the data extended across its edge, where a shoreline contour or an open
+  // boundary runs up to a cell outside the last valid centres: elevation_at on the grid whose
+  // no-data cells within `reach_cells` rings (Chebyshev) of the data take, ring by ring, the
+  // mean of their 8 neighbours that have data or a value from an earlier ring; a point outside
+  // the centres' hull takes the value at the nearest point of the hull. So it is continuous
+  // wherever the four corners around a point have values: the nearest valid cell's value it
+  // replaced jumped by the two cells' depth difference halfway between them, a vertical cliff
+  // once z is stretched (on the Cyclades at z x 64: seabed triangles standing vertical at the
+  // shore and around the dropped islets). NaN where no corner is within reach of the data.
+  // O(8^reach_cells) at the data's edge, O(1) inside it.
   double elevation_near(double x, double y, int reach_cells) const;
 
   // The hull of the cell centres: the box where elevation_at can answer.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -280,50 +281,6 @@ class LayeringChooser {
   std::vector<bool> chosen_;
 };
 
-// The wall slope limit (CoastalSurfaceOptions::max_wall_slope): along every boundary loop, the
-// wall height H (true units) is lowered to min over the loop's nodes u of H(u) + slope x
-// path_length(u, v) / vertical_scale, i.e. the seabed at the boundary nodes is raised where
-// it falls along the shore faster than the slope in the meshing space. Exact for a cycle by
-// sweeping it twice in each direction (a shortest path runs at most once around). O(loop).
-struct SlopeLimit {
-  std::size_t nodes_raised = 0;
-  double largest_raise = 0.0;  // true units
-};
-
-SlopeLimit limit_wall_slopes(const plan::PlanMesh& plan, const CoastalSurfaceOptions& options,
-                             std::vector<Vec3>& points, std::size_t n) {
-  SlopeLimit result;
-  if (!(options.max_wall_slope > 0.0)) return result;
-  const double fs = options.free_surface;
-  const double per_length = options.max_wall_slope / options.vertical_scale;  // height per plan length
-  for (const plan::BoundaryLoop& loop : plan.loops) {
-    const std::size_t m = loop.nodes.size();
-    if (m < 2) continue;
-    std::vector<double> height(m);
-    for (std::size_t k = 0; k < m; ++k) height[k] = fs - points[loop.nodes[k] + n].z;
-    const std::vector<double> original = height;
-    const auto length = [&](std::size_t k, std::size_t next) {
-      const plan::Vec2 d = plan.points[loop.nodes[next]] - plan.points[loop.nodes[k]];
-      return std::sqrt(plan::dot(d, d));
-    };
-    for (std::size_t step = 1; step < 2 * m; ++step) {  // forward, twice around
-      const std::size_t k = step % m, before = (step - 1) % m;
-      height[k] = std::min(height[k], height[before] + per_length * length(before, k));
-    }
-    for (std::size_t step = 2 * m - 1; step-- > 0;) {  // backward, twice around
-      const std::size_t k = step % m, after = (step + 1) % m;
-      height[k] = std::min(height[k], height[after] + per_length * length(k, after));
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      if (height[k] >= original[k]) continue;
-      points[loop.nodes[k] + n].z = fs - height[k];
-      ++result.nodes_raised;
-      result.largest_raise = std::max(result.largest_raise, original[k] - height[k]);
-    }
-  }
-  return result;
-}
-
 // Shape of the walls in the meshing space (z x vertical_scale), where their triangles are
 // meant to be near the target: the smallest angle, and the fraction of the walls' distinct
 // edges within [1/1.5, 1.5] x the spacing at their midpoint. O(W log W).
@@ -372,21 +329,28 @@ std::string poor_strip_note(const SurfaceMesh& surface, const Column& a, const C
 
 }  // namespace
 
-double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
-  const double seabed = bathymetry.elevation_at(x, y);
-  if (std::isnan(seabed)) return min_depth;
-  return std::max(free_surface - seabed, min_depth);
-}
-
-double seabed_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
-  const double seabed = bathymetry.elevation_near(x, y, kDataEdgeReachCells);
-  if (std::isnan(seabed)) return min_depth;
-  return std::max(free_surface - seabed, min_depth);
+WallSlopeLimit wall_slope_limit(const CoastalSurfaceOptions& options) {
+  WallSlopeLimit limit;
+  limit.free_surface = options.free_surface;
+  limit.min_depth = options.min_depth;
+  limit.vertical_scale = options.vertical_scale;
+  limit.max_wall_slope = options.max_wall_slope;
+  limit.bed_raise_slope = options.bed_raise_slope;
+  return limit;
 }
 
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& bathymetry,
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report) {
+  // The seabed lives only through this call: it may borrow the grid.
+  const std::shared_ptr<const Bathymetry> borrowed(&bathymetry, [](const Bathymetry*) {});
+  return build_coastal_surface(plan, raise_bed_under_walls(plan, borrowed, wall_slope_limit(options)), spacing,
+                               options, report);
+}
+
+SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seabed, const SpacingAt& spacing,
+                                  const CoastalSurfaceOptions& options, StageReport& report) {
+  require_option(options.bed_raise_slope > 0.0, "coastal", "bed_raise_slope", options.bed_raise_slope, "(0, inf)");
   require_option(options.min_depth > 0.0, "coastal", "min_depth", options.min_depth, "(0, inf)");
   require_option(options.vertical_scale > 0.0, "coastal", "vertical_scale", options.vertical_scale, "(0, inf)");
   SurfaceMesh surface;
@@ -398,15 +362,15 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
   std::size_t without_data = 0, at_data_edge = 0, raised = 0;
   surface.points.reserve(2 * n);
   for (const plan::Vec2& p : plan.points) surface.points.push_back({p.x, p.y, fs});
+  const Bathymetry& bathymetry = seabed.bathymetry();
   for (const plan::Vec2& p : plan.points) {
-    const double seabed = bathymetry.elevation_near(p.x, p.y, kDataEdgeReachCells);
-    if (std::isnan(seabed)) ++without_data;
-    else if (seabed > fs - options.min_depth) ++raised;
-    if (!std::isnan(seabed) && std::isnan(bathymetry.elevation_at(p.x, p.y))) ++at_data_edge;
-    surface.points.push_back({p.x, p.y, fs - seabed_depth(bathymetry, p.x, p.y, fs, options.min_depth)});
+    const double bed = bathymetry.elevation_near(p.x, p.y, kDataEdgeReachCells);
+    if (std::isnan(bed)) ++without_data;
+    else if (bed > fs - options.min_depth) ++raised;
+    if (!std::isnan(bed) && std::isnan(bathymetry.elevation_at(p.x, p.y))) ++at_data_edge;
+    surface.points.push_back({p.x, p.y, seabed.z(p.x, p.y)});
   }
   const auto bottom_of = [n](Index v) { return static_cast<Index>(v + n); };
-  const SlopeLimit limited = limit_wall_slopes(plan, options, surface.points, n);
   for (const auto& t : plan.triangles) {
     surface.triangles.push_back({t[0], t[1], t[2]});
     surface.tags.push_back(tags.top);
@@ -474,8 +438,8 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
   report.add("seabed_nodes_raised_to_min_depth", static_cast<double>(raised));
   report.add("wall_triangles", static_cast<double>(wall_triangles));
   if (options.max_wall_slope > 0.0) {
-    report.add("wall_nodes_raised_by_slope_limit", static_cast<double>(limited.nodes_raised));
-    report.add("wall_largest_raise", limited.largest_raise);
+    report.add("wall_nodes_raised_by_slope_limit", static_cast<double>(seabed.raises().size()));
+    report.add("wall_largest_raise", seabed.largest_raise());
   }
   if (max_layers > 0) {
     report.add("wall_columns_relayered", static_cast<double>(relayered));

@@ -23,7 +23,9 @@
 //
 // Wall slope limit: along every boundary loop the seabed at the boundary nodes is raised where
 // it falls faster than max_wall_slope in the meshing space (figures "wall_nodes_raised_by_slope_
-// limit", "wall_largest_raise"); interior seabed nodes keep the bathymetry.
+// limit", "wall_largest_raise"), and the bed around each raised foot is lifted with it, falling
+// at bed_raise_slope in the meshing space (seabed.hpp): every seabed node, at the shore or not,
+// lies on the one bed that the seabed remesh and the refine stage use too.
 //
 // Top and bottom share the plan's boundary nodes with the walls and the walls share their
 // columns with each other, so the surface is closed and manifold by construction, with no
@@ -37,6 +39,7 @@
 #include <string>
 
 #include "coastal/bathymetry.hpp"
+#include "coastal/seabed.hpp"
 #include "core/stage_report.hpp"
 #include "geom/vec3.hpp"
 #include "mesh/surface_mesh.hpp"
@@ -56,6 +59,10 @@ struct CoastalSurfaceOptions {
   // triangles >= 25 deg on the example decks (1.5 left 22.4 deg on the archipelago, 2.14 left
   // 17 deg). 0 = off (the seabed as sampled). >= 0.
   double max_wall_slope = 1.0;
+  // How steeply the bed lifted around a raised wall foot falls back to the bathymetry, in the
+  // meshing space (seabed.hpp). Measured on the example decks at 1, 2 and 4: see docs/coastal.md.
+  // > 0.
+  double bed_raise_slope = 2.0;
   std::string top_tag = "free_surface";
   std::string bottom_tag = "seabed";
 };
@@ -76,27 +83,16 @@ inline constexpr Tag kTopTag = 1, kBottomTag = 2;
 // min_depth, wall layers min/max, wall triangles, and the walls' shape in the stretched space
 // (where the volume is meshed): "wall min angle deg", "wall edges within 1.5 of spacing" (the
 // fraction of their distinct edges within [1/1.5, 1.5] x the spacing at the edge's midpoint).
+// Every seabed node lies on `seabed` (raise_bed_under_walls of this plan and options).
+SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seabed, const SpacingAt& spacing,
+                                  const CoastalSurfaceOptions& options, StageReport& report);
+
+// The same on the bathymetry's bed raised under the walls by `options`' slope limit.
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& bathymetry,
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report);
 
-// How far outside the bathymetry's data a point may lie and still take the nearest valid cell's
-// value (Bathymetry::elevation_near): a shoreline contour runs half a cell outside the last wet
-// centres, an open boundary at the grid's edge half a cell outside the outermost ones, and a grid
-// projected from longitude/latitude has a ragged no-data border. Without this, a sea that reaches
-// the edge of its grid would end in a wall min_depth high, one element from the deep water.
-inline constexpr int kDataEdgeReachCells = 2;
-
-// Still-water depth at (x, y) as the sizing uses it: free_surface - min(seabed, free_surface -
-// min_depth), so >= min_depth; min_depth where the bathymetry has no data (dry land next to the
-// water keeps the shore's spacing fine).
-double water_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
-
-// The depth of the water at a point of the domain (the seabed's nodes, the depth limit of the
-// spacing at a point, a Courant node's depth): water_depth, but a point just outside the data
-// (within kDataEdgeReachCells) takes the nearest cell's value (Bathymetry::elevation_near), so
-// that the bed, and the spacing with it, keep the sea's depth to the edge of the water. The
-// spacing cap's samples at the cell centres keep water_depth: a dry centre is the shore.
-double seabed_depth(const Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
+// The wall slope limit's part of `options`.
+WallSlopeLimit wall_slope_limit(const CoastalSurfaceOptions& options);
 
 }  // namespace tetfront::coastal

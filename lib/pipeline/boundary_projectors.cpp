@@ -63,21 +63,20 @@ class SeabedProjector final : public refine::BoundaryProjector {
   // A face whose outward normal has |n_z| under this fraction of |n| is a wall, not the bed.
   static constexpr double kWallNormalZ = 1e-3;
 
-  SeabedProjector(std::shared_ptr<const coastal::Bathymetry> bathymetry, double free_surface, double min_depth,
-                  double scale)
-      : bathymetry_(std::move(bathymetry)), free_surface_(free_surface), min_depth_(min_depth), scale_(scale) {}
+  SeabedProjector(std::shared_ptr<const coastal::Seabed> seabed, double scale)
+      : seabed_(std::move(seabed)), scale_(scale) {}
 
   std::optional<Vec3> onto_surface(Tag, const Vec3& p, std::span<const BoundaryFaceView> faces) override {
     for (const BoundaryFaceView& f : faces) {
       const Vec3 n = cross(f.corners[1] - f.corners[0], f.corners[2] - f.corners[0]);
       if (!(n.z < -kWallNormalZ * norm(n))) return std::nullopt;  // a wall (or an overhang)
     }
-    return Vec3{p.x, p.y, scale_ * seabed_z(*bathymetry_, p.x, p.y, free_surface_, min_depth_)};
+    return Vec3{p.x, p.y, scale_ * seabed_->z(p.x, p.y)};
   }
 
  private:
-  std::shared_ptr<const coastal::Bathymetry> bathymetry_;
-  double free_surface_, min_depth_, scale_;
+  std::shared_ptr<const coastal::Seabed> seabed_;
+  double scale_;
 };
 
 // A remeshed surface's smooth geometry: see boundary_projectors.hpp.
@@ -124,7 +123,8 @@ class RemeshProjector final : public refine::BoundaryProjector {
 }  // namespace
 
 refine::BoundaryProjectors boundary_projectors(const deck::Deck& deck, const MeshingSpace& space,
-                                               const TagNames& mesh_tags, const SurfaceMesh* before_remesh) {
+                                               const TagNames& mesh_tags, const SurfaceMesh* before_remesh,
+                                               std::shared_ptr<const coastal::Seabed> seabed) {
   refine::BoundaryProjectors projectors;
   if (deck.domain.is_shapes()) {
     const std::vector<ShapeSpec> shapes = deck_shapes(domain_inputs(deck));
@@ -137,9 +137,7 @@ refine::BoundaryProjectors boundary_projectors(const deck::Deck& deck, const Mes
   } else if (deck.domain.is_coastal()) {
     const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
     const Tag tag = mesh_tag(mesh_tags, coastal.bottom_tag, tetfront::coastal::kBottomTag);
-    if (tag != 0 && space.bathymetry)
-      projectors[tag] = std::make_shared<SeabedProjector>(space.bathymetry, coastal.free_surface, coastal.min_depth,
-                                                          space.scale);
+    if (tag != 0 && seabed) projectors[tag] = std::make_shared<SeabedProjector>(std::move(seabed), space.scale);
   } else if (deck.domain.remesh.enabled && before_remesh) {
     auto projector = std::make_shared<RemeshProjector>(*before_remesh, remesh_options(deck), space.remesh_within);
     std::vector<Tag> tags = before_remesh->tags;
@@ -158,10 +156,16 @@ refine::BoundaryProjectors boundary_projectors_from_deck(const deck::Deck& deck,
   const bool remesh = deck.domain.is_surfaces() && deck.domain.remesh.enabled;
   if (!shapes && !remesh && !deck.domain.is_coastal()) return {};
   const MeshingSpace space = meshing_space(deck, scale);
-  if (!remesh) return boundary_projectors(deck, space, mesh_tags, nullptr);
-  // The run's surface and order stages up to the remeshing, for its input surface.
   DomainInputs inputs = domain_inputs(deck);
   StageReport ignored;
+  if (deck.domain.is_coastal()) {
+    // The bed is the bathymetry lifted where the plan's walls were shortened (coastal/seabed.hpp):
+    // the run's surface stage builds it; its seabed remesh does not change it and is skipped.
+    std::get<deck::CoastalOptions>(inputs.domain.source).remesh_seabed = false;
+    return boundary_projectors(deck, space, mesh_tags, nullptr, surface_stage(inputs, space, ignored).seabed);
+  }
+  if (!remesh) return boundary_projectors(deck, space, mesh_tags, nullptr);
+  // The run's surface and order stages up to the remeshing, for its input surface.
   const DomainSurface surface = surface_stage(inputs, space, ignored);
   inputs.domain.remesh.enabled = false;
   SurfaceMesh before_remesh;

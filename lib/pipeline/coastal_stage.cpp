@@ -126,7 +126,7 @@ void warn_if_bed_too_steep(const coastal::Bathymetry& bathymetry, const deck::Co
 
 }  // namespace
 
-SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
+CoastalSurface coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
   const deck::CoastalOptions& coastal = coastal_options(inputs);
   const coastal::Bathymetry& bathymetry = *space.bathymetry;
   const double vertical_scale = space.scale;
@@ -211,16 +211,18 @@ SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& spac
   options.top_tag = coastal.top_tag;
   options.bottom_tag = coastal.bottom_tag;
   const coastal::SpacingAt spacing = [&sizing](const Vec3& p) { return sizing.at(p); };
-  SurfaceMesh surface = coastal::build_coastal_surface(plan, bathymetry, spacing, options, report);
-  if (!coastal.remesh_seabed) return surface;
+  CoastalSurface built;
+  built.seabed = std::make_shared<const coastal::Seabed>(
+      coastal::raise_bed_under_walls(plan, space.bathymetry, coastal::wall_slope_limit(options)));
+  built.surface = coastal::build_coastal_surface(plan, *built.seabed, spacing, options, report);
+  if (!coastal.remesh_seabed) return built;
   // The seabed is the build's second block of plan triangles (build_coastal.hpp), remeshed in
   // the meshing space at the plan's spacing, its nodes exactly on the bed.
   SeabedRemeshOptions seabed;
-  seabed.free_surface = coastal.free_surface;
-  seabed.min_depth = coastal.min_depth;
   seabed.vertical_scale = vertical_scale;
-  return remesh_seabed(surface, plan.triangles.size(), plan.triangles.size(), coastal::kBottomTag, bathymetry,
-                       spacing, seabed, report);
+  built.surface = remesh_seabed(built.surface, plan.triangles.size(), plan.triangles.size(), coastal::kBottomTag,
+                                *built.seabed, spacing, seabed, report);
+  return built;
 }
 
 }  // namespace tetfront::stages

@@ -4,8 +4,11 @@
 // walls (coastal/build_coastal.hpp), in true coordinates.
 #pragma once
 
+#include <memory>
+
 #include "coastal/bathymetry.hpp"
 #include "coastal/georeference.hpp"
+#include "coastal/seabed.hpp"
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
 #include "pipeline/meshing_space.hpp"
@@ -61,7 +64,12 @@ class CoastalSpacing {
 // free surface in the meshing space (z x vertical_scale): the clustering nodes (Courant ones
 // take h from the bathymetry) interpolated by inverse powers together with the default spacing
 // at the four corners of the bathymetry grid, then the refinement regions and the clamps, then
-// the depth limit (CoastalSpacing). The walls' layers take the same spacing.
-SurfaceMesh coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report);
+// the depth limit (CoastalSpacing). The walls' layers take the same spacing. The seabed returned
+// is the bed every seabed node lies on (coastal/seabed.hpp), for the refine stage's projector.
+struct CoastalSurface {
+  SurfaceMesh surface;  // true coordinates
+  std::shared_ptr<const coastal::Seabed> seabed;
+};
+CoastalSurface coastal_surface(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report);
 
 }  // namespace tetfront::stages

@@ -196,7 +196,7 @@ RunResult run_deck(const deck::Deck& deck, const RunOptions& options) {
       inputs.vertical_scale = scale;
       inputs.sizing = &sizing;
       const refine::BoundaryProjectors projectors = stages::boundary_projectors(
-          deck, space, mesh.boundary_names, keep_before_remesh ? &before_remesh : nullptr);
+          deck, space, mesh.boundary_names, keep_before_remesh ? &before_remesh : nullptr, domain.seabed);
       return stages::refine_stage(deck, mesh, std::move(inputs), r, projectors);
     });
     bounding = boundary_surface(mesh);

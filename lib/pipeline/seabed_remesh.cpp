@@ -14,7 +14,6 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.hpp"
-#include "coastal/build_coastal.hpp"
 #include "geom/predicates.hpp"
 #include "plan/detail/grid_2d.hpp"
 #include "surface/check.hpp"
@@ -281,6 +280,60 @@ class SeabedLocator {
   plan::detail::BucketGrid2d grid_;
 };
 
+// The spacing near the seams of the regions kept as lifted: a kept region's border edges are
+// the lifted plan's, up to sqrt(1 + m^2) times the spacing on a bed of slope m in the meshing
+// space, and the remesher keeps them. At the spacing itself its first row of triangles fans out
+// of each long edge's ends into slivers (the Cyclades at z x 64: 17.2 deg remeshed with every
+// region free, 0.5 deg in the next round beside the 2 regions kept, and so on until every
+// region was kept). So the spacing rises towards each seam edge to the edge's own length,
+// max(spacing(p), L - kSeamGrading x distance to the edge's midpoint), and the remeshed side
+// grades from it. O(1) expected per query (a bucket grid of the edges' reaches).
+class SeamGrading {
+ public:
+  static constexpr double kSeamGrading = 0.4;  // spacing change per unit distance
+
+  SeamGrading(const SurfaceMesh& input, Tag kept, Tag remeshed, const SurfaceSpacing& spacing)
+      : spacing_(spacing), grid_({0.0, 0.0}, {1.0, 1.0}, 1.0, 1) {
+    for_each_edge_between(
+        input,
+        [&](Index s, Index t) {
+          return (input.tags[s] == kept && input.tags[t] == remeshed) || (input.tags[s] == remeshed && input.tags[t] == kept);
+        },
+        [&](Index s, Index t, double) {
+          // The shared edge: the two corners of s that t also has.
+          std::vector<Index> shared;
+          for (Index v : input.triangles[s])
+            if (std::find(input.triangles[t].begin(), input.triangles[t].end(), v) != input.triangles[t].end())
+              shared.push_back(v);
+          if (shared.size() != 2) return;
+          const Vec3 a = input.points[shared[0]], b = input.points[shared[1]];
+          const Vec3 mid = 0.5 * (a + b);
+          if (distance(a, b) > spacing(mid)) seams_.push_back({mid, distance(a, b)});
+        });
+    grid_ = plan::detail::grid_of_discs(seams_.size(), [this](std::size_t k) {
+      return std::pair{plan::Vec2{seams_[k].mid.x, seams_[k].mid.y}, seams_[k].length / kSeamGrading};
+    });
+  }
+
+  double operator()(const Vec3& p) const {
+    double h = spacing_(p);
+    if (seams_.empty()) return h;
+    grid_.for_each({p.x, p.y}, {p.x, p.y}, [&](Index k) {
+      h = std::max(h, seams_[k].length - kSeamGrading * distance(p, seams_[k].mid));
+    });
+    return h;
+  }
+
+ private:
+  struct Seam {
+    Vec3 mid;
+    double length;
+  };
+  const SurfaceSpacing& spacing_;
+  std::vector<Seam> seams_;
+  plan::detail::BucketGrid2d grid_;
+};
+
 bool is_power_of_two(double s) {
   int exponent = 0;
   return s > 0.0 && std::frexp(s, &exponent) == 0.5;
@@ -288,12 +341,8 @@ bool is_power_of_two(double s) {
 
 }  // namespace
 
-double seabed_z(const coastal::Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth) {
-  return free_surface - coastal::seabed_depth(bathymetry, x, y, free_surface, min_depth);
-}
-
 SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,
-                          Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,
+                          Tag bottom_tag, const coastal::Seabed& seabed, const SurfaceSpacing& spacing,
                           const SeabedRemeshOptions& options, StageReport& report, SeabedRemeshFigures* figures) {
   const double scale = options.vertical_scale;
   require_option(is_power_of_two(scale), "surface", "remesh_seabed vertical_scale", scale,
@@ -348,10 +397,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
       });
   for (const double fold : lifted_fold) f.sharpest_fold_deg_before = std::min(f.sharpest_fold_deg_before, fold);
 
-  const double fs = options.free_surface, min_depth = options.min_depth;
-  const auto onto_bed = [&bathymetry, fs, min_depth, scale](const Vec3& q) {
-    return Vec3{q.x, q.y, scale * seabed_z(bathymetry, q.x, q.y, fs, min_depth)};
-  };
+  const auto onto_bed = [&seabed, scale](const Vec3& q) { return Vec3{q.x, q.y, scale * seabed.z(q.x, q.y)}; };
   RemeshOptions remesh;
   remesh.feature_angle_deg = options.feature_angle_deg;
   remesh.min_angle_target_deg = options.min_angle_target_deg;
@@ -387,6 +433,8 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
     SurfaceMesh input = stretched;
     for (std::size_t t = 0; t < facet_count; ++t)
       if (kept[regions.of_facet[t]]) input.tags[first_facet + t] = seabed_kept;
+    const SeamGrading graded(input, seabed_kept, seabed_only, spacing);
+    const SurfaceSpacing round_spacing = [&graded](const Vec3& p) { return graded(p); };
     // The exact intersection test checks each attempt (the order stage runs it again on the
     // whole surface); on a crossing a stricter guard is tried, then the regions that cross are
     // kept.
@@ -395,7 +443,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
       ++f.attempts;
       remesh.max_normal_change_deg = guard;
       RemeshReport remeshed;
-      out = remesh_surface(input, spacing, remesh, region, remeshed);
+      out = remesh_surface(input, round_spacing, remesh, region, remeshed);
       f.rejected_operations =
           remeshed.rejected_splits + remeshed.rejected_collapses + remeshed.rejected_flips + remeshed.rejected_moves;
       f.height_field_refusals = remeshed.guard_refusals_height_field;
@@ -494,7 +542,7 @@ SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, s
   f.folds = folds_of_tag(out, seabed_only);
   for (Index v = 0; v < out.points.size(); ++v) {
     Vec3& p = out.points[v];
-    p.z = seabed_node[v] ? seabed_z(bathymetry, p.x, p.y, fs, min_depth) : p.z / scale;
+    p.z = seabed_node[v] ? seabed.z(p.x, p.y) : p.z / scale;
   }
   std::size_t count = 0;
   for (Tag& t : out.tags)

@@ -12,8 +12,8 @@
 // remeshes only them (RemeshRegion by that tag), keeping every other facet bit for bit and the
 // border edges with the walls, at the plan's spacing evaluated at the stretched point. Nodes are
 // placed by an exact projector (RemeshOptions::exact): vertical, (x, y) kept and
-// z = S x (free_surface - seabed_depth(x, y)), the very function and min_depth rule the build
-// uses at its seabed nodes, so that every node lies exactly where the build would have put a
+// z = S x seabed.z(x, y), the very function the build puts its seabed nodes on
+// (coastal/seabed.hpp), so that every node lies exactly where the build would have put a
 // seabed node at its (x, y). Vertical rather than closest-point: the bed is a height field,
 // vertical projection is exact, O(1), deterministic and never leaves the bed's domain of
 // definition; the remesher's moves are tangential and short (within a spacing), so the vertical
@@ -22,7 +22,7 @@
 // exact projector the bed needs no creases to keep its shape, and on a steep bed the
 // "creases" between sampled facets are artefacts of the sampling, which would pin the nodes to
 // the old plan edges. The result is mapped back to true coordinates (divided by S, exact) and
-// its seabed nodes get z = free_surface - seabed_depth(x, y) afresh (the same value).
+// its seabed nodes get z = seabed.z(x, y) afresh (the same value).
 //
 // Height field: the remesher runs with keep_normal_z_sign, so no facet tips past the vertical
 // on a cliff (an overhanging chord: 1 on the river, 9 on the archipelago without it).
@@ -50,7 +50,7 @@
 
 #include <cstddef>
 
-#include "coastal/bathymetry.hpp"
+#include "coastal/seabed.hpp"
 #include "core/stage_report.hpp"
 #include "mesh/surface_mesh.hpp"
 #include "surface/remesh.hpp"
@@ -58,8 +58,6 @@
 namespace tetfront::stages {
 
 struct SeabedRemeshOptions {
-  double free_surface = 0.0;   // z of the still water level (true units)
-  double min_depth = 1.0;      // > 0; the build's: the seabed lies at least this deep
   // The meshing space's z factor; a power of two (exact_vertical_scale), so that stretching and
   // mapping back are exact.
   double vertical_scale = 1.0;
@@ -130,7 +128,7 @@ struct SeabedRemeshFigures {
 };
 
 // The seabed facets are surface.triangles[first_facet, first_facet + facet_count) (the
-// bottom block of build_coastal_surface); `surface` in true coordinates, welded, closed,
+// bottom block of build_coastal_surface, built on `seabed`); `surface` in true coordinates, welded, closed,
 // oriented. `spacing` is the target edge length at a point of the meshing space. Returns the
 // surface in true coordinates with the seabed remeshed (tagged `bottom_tag`) and every other
 // facet and node unchanged; the output order is the remesher's (kept facets in their order).
@@ -142,12 +140,8 @@ struct SeabedRemeshFigures {
 // returned unchanged, with a warning (figure seabed_remesh_kept_plan). Throws InternalError (core/error.hpp) when vertical_scale is not a
 // power of two or the facet range is out of the surface, InputError for bad remesher options.
 SurfaceMesh remesh_seabed(const SurfaceMesh& surface, std::size_t first_facet, std::size_t facet_count,
-                          Tag bottom_tag, const coastal::Bathymetry& bathymetry, const SurfaceSpacing& spacing,
+                          Tag bottom_tag, const coastal::Seabed& seabed, const SurfaceSpacing& spacing,
                           const SeabedRemeshOptions& options, StageReport& report,
                           SeabedRemeshFigures* figures = nullptr);
-
-// The true z of the seabed at (x, y), as build_coastal_surface puts its seabed nodes before the
-// wall slope limit: free_surface - seabed_depth(x, y).
-double seabed_z(const coastal::Bathymetry& bathymetry, double x, double y, double free_surface, double min_depth);
 
 }  // namespace tetfront::stages

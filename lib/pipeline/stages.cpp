@@ -169,8 +169,8 @@ std::vector<ShapeSpec> deck_shapes(const DomainInputs& inputs) {
 
 DomainSurface surface_stage(const DomainInputs& inputs, const MeshingSpace& space, StageReport& report) {
   if (inputs.domain.is_coastal()) {
-    DomainSurface built{{}, space.bathymetry};
-    built.surface = coastal_surface(inputs, space, report);
+    CoastalSurface coast = coastal_surface(inputs, space, report);
+    DomainSurface built{std::move(coast.surface), std::move(coast.seabed)};
     add_surface_figures(built.surface, report);
     return built;
   }

@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "coastal/bathymetry.hpp"
+#include "coastal/seabed.hpp"
 
 #include "core/stage_report.hpp"
 #include "deck/deck.hpp"
@@ -30,7 +30,7 @@ namespace tetfront::stages {
 // The bounding surfaces as built, and what the later stages need from their source.
 struct DomainSurface {
   SurfaceMesh surface;                            // true coordinates
-  std::shared_ptr<const coastal::Bathymetry> bathymetry;  // coastal domains: the meshing space's
+  std::shared_ptr<const coastal::Seabed> seabed;  // coastal domains: the bed of the seabed facets
 };
 
 // surface: the deck's domain as triangulated bounding surfaces, each facet tagged with the

@@ -48,29 +48,32 @@ cli_test(run_coast_outline_elsewhere ${expect} 2 "the outline outline.csv .*no C
          -- ${exe} run ${decks}/coast_outline_elsewhere.yaml -o ${work}/coast_elsewhere)
 cli_test(run_coast_fjord_projected ${CMAKE_CURRENT_SOURCE_DIR}/coast_crs.sh ${exe} ${decks}/coast_fjord_coarse.yaml
          ${work}/coast_fjord EPSG:32632)
-# The seabed remesh never makes the bed worse than the lifted plan, per region: on the fjord at
-# z x 8 it would in three regions (0.7-11.3 deg remeshed there), which keep the plan lifted onto the
-# bed (19.3 deg); the others are remeshed.
-cli_test(run_coast_fjord_bed_never_worse
-         ${expect} 0 "seabed region 29 .*lifted plan kept, min angle 19.3 deg lifted, 3.9 deg remeshed"
+# The bed is continuous over the data's edge (Bathymetry::elevation_near): on the fjord at z x 8
+# the nearest-cell rule it replaced made steps at the shore, three regions of the remesh were
+# worse than the lifted plan there (0.7-11.3 deg) and kept it (19.3 deg); now every region is
+# remeshed, at 30.0 deg.
+cli_test(run_coast_fjord_bed_remeshed_everywhere
+         ${expect} 0 "seabed remeshed in the meshing space \\(z x 8\\): [0-9]+ facets -> [0-9]+, min angle 24.1 -> 30.0 deg, nodes on the bed. 0 of 58 region"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_bed)
 # Issue 12 point 5: at z x 128 the fjord's bed is a cliff in the meshing space (it falls ~10 km
 # within 200-400 m of the shore); the remesh is worse than the lifted plan in every region, and
 # the log names each with both minima, so the failure that follows is diagnosed at the surface.
 cli_test(run_coast_fjord_cliff_bed_named
-         ${expect} 0 "worse than the lifted plan in every one of its 6 region\\(s\\) \\(min angle 1.6 deg lifted, 0.1 deg remeshed\\)"
+         ${expect} 0 "worse than the lifted plan in every one of its 6 region\\(s\\) \\(min angle 3.8 deg lifted, 0.2 deg remeshed\\)"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_cliff
          --set domain.vertical_scale=128 --set sizing.min=1920 --set sizing.default=2400)
 cli_test(run_coast_fjord_cliff_bed_regions
-         ${expect} 0 "seabed region 2 \\(water body 1, 131 facets, centre \\(585745, 6635440\\)\\): lifted plan kept, min angle 1.6 deg lifted, 0.1 deg remeshed"
+         ${expect} 0 "seabed region 2 \\(water body 1, 131 facets, centre \\(585745, 6635440\\)\\): lifted plan kept, min angle 4.5 deg lifted, 0.3 deg remeshed"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_cliff_regions
          --set domain.vertical_scale=128 --set sizing.min=1920 --set sizing.default=2400)
-# A remeshed seabed region that folds the bed (two near-vertical facets back to back, 0.02 deg
-# apart, on the Cyclades at z x 32) is kept as lifted: before the fold rule it left a 0.015 deg
-# sliver the improvers could not open and OpenFOAM's checkMesh failed.
+# A remeshed seabed region that folds the bed sharper than its lifted facets and 20 deg is kept as
+# lifted: on the Cyclades at z x 32 two near-vertical facets back to back, 0.02 deg apart, left a
+# 0.015 deg sliver the improvers could not open and OpenFOAM's checkMesh failed. With the bed
+# continuous over the data's edge that deck no longer folds; at z x 64 one region does (12.9 deg).
 cli_test(run_coast_seabed_fold_kept_lifted
-         ${expect} 0 "seabed region 136 \\(water body 0, 128 facets, centre \\(517044, 4051109\\)\\): lifted plan kept, min angle 14.9 deg lifted, 16.9 deg remeshed. the remesh folded it to 0.02 deg at an edge \\(lifted: 79.3 deg\\)"
-         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml --until surface -o ${work}/cyclades_fold)
+         ${expect} 0 "seabed region 47 \\(water body 0, 131 facets, centre \\(261036, 4156236\\)\\): lifted plan kept, min angle 9.4 deg lifted, 32.2 deg remeshed. the remesh folded it to 12.87 deg at an edge \\(lifted: 52.3 deg\\)"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml --until surface -o ${work}/cyclades_fold
+         --set domain.vertical_scale=64 --set sizing.min=960)
 # The Cyclades at the real sea's scale (200 -> 256): the bed slopes 16.9 in the meshing space,
 # the front checks over 30 candidates per tet and stops at its own budget with exit 3 in well
 # under a minute (it ran 230 s, then closure 140 s, before the budget). No mesh is written.

@@ -48,4 +48,28 @@ class BucketGrid2d {
   ChunkedCellLists<Index, 7> lists_;
 };
 
+// A grid of n discs, disc(k) -> std::pair<Vec2 centre, double radius >= 0>, each inserted by
+// its box as id k, with cells about the mean diameter: a point query visits the few discs whose
+// box holds the point. For fields that are a max over discs of influence (a lift around raised
+// wall feet, a spacing graded from seam edges).
+template <class Disc>
+BucketGrid2d grid_of_discs(std::size_t n, Disc disc) {
+  if (n == 0) return BucketGrid2d({0.0, 0.0}, {1.0, 1.0}, 1.0, 1);
+  Vec2 lo{disc(0).first}, hi{lo};
+  double radius_sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto [c, r] = disc(k);
+    lo = {std::min(lo.x, c.x - r), std::min(lo.y, c.y - r)};
+    hi = {std::max(hi.x, c.x + r), std::max(hi.y, c.y + r)};
+    radius_sum += r;
+  }
+  const double cell = std::max(2.0 * radius_sum / static_cast<double>(n), 1e-9 * (hi.x - lo.x + hi.y - lo.y + 1.0));
+  BucketGrid2d grid(lo, hi, cell, 16 * n + 16);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto [c, r] = disc(k);
+    grid.insert(static_cast<Index>(k), {c.x - r, c.y - r}, {c.x + r, c.y + r});
+  }
+  return grid;
+}
+
 }  // namespace tetfront::plan::detail

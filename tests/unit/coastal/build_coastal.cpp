@@ -223,7 +223,7 @@ TEST_CASE("build_coastal_surface: walls zipped by the ladder with the largest sm
   CHECK(figure(report, "wall min angle deg") <= strip + 1e-9);
 }
 
-TEST_CASE("build_coastal_surface: the wall slope limit raises the seabed at boundary nodes only", "[coastal]") {
+TEST_CASE("build_coastal_surface: the wall slope limit raises the boundary nodes, the bed is lifted around them", "[coastal]") {
   // A 10 x 10 plan grid of nodes over [0, 90]^2 (spacing 10), the seabed falling steeply
   // eastwards: 1 m at x = 0 to 19 m at x = 90, a slope of 0.2, 1.6 in the meshing space (x 8).
   plan::PlanMesh plan;
@@ -263,15 +263,34 @@ TEST_CASE("build_coastal_surface: the wall slope limit raises the seabed at boun
   const std::size_t n = plan.points.size();
   std::vector<bool> boundary(n, false);
   for (Index v : loop.nodes) boundary[v] = true;
-  std::size_t raised = 0;
+  std::size_t raised = 0, lifted = 0;
+  std::vector<Index> feet;
+  double largest = 0.0;
   for (std::size_t v = 0; v < n; ++v) {
     const double before = off.points[n + v].z, after = on.points[n + v].z;
-    if (!boundary[v]) CHECK(after == before);  // interior seabed as sampled
-    CHECK(after >= before);                     // only raised
-    raised += after > before;
+    CHECK(after >= before);  // only raised
+    if (boundary[v] && after > before) ++raised, feet.push_back(static_cast<Index>(v)), largest = std::max(largest, after - before);
   }
+  // Around the raised feet the bed is lifted too, falling at bed_raise_slope (2) in the meshing
+  // space: within reach of a foot by at most its raise less 2 / 8 per unit distance, beyond it not.
+  const double taper = options.bed_raise_slope / options.vertical_scale;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (boundary[v]) continue;
+    double bound = 0.0;
+    for (const Index f : feet) {
+      const double d = std::hypot(plan.points[v].x - plan.points[f].x, plan.points[v].y - plan.points[f].y);
+      bound = std::max(bound, on.points[n + f].z - off.points[n + f].z - taper * d);
+    }
+    const double lift = on.points[n + v].z - off.points[n + v].z;
+    CHECK(lift <= bound + 1e-12);
+    if (bound == 0.0) CHECK(lift == 0.0);
+    lifted += lift > 0.0;
+  }
+  CHECK(lifted > 0);
+  CHECK(largest > 1.0);
   CHECK(raised > 0);
-  CHECK(figure(on_report, "wall_nodes_raised_by_slope_limit") == static_cast<double>(raised));
+  CHECK(figure(on_report, "wall_nodes_raised_by_slope_limit") <= static_cast<double>(raised));
+  CHECK(figure(on_report, "wall_largest_raise") == Approx(largest));
   // Along the loop the bottom edges now rise at most 1 in the meshing space.
   for (std::size_t k = 0; k < loop.nodes.size(); ++k) {
     const Index a = loop.nodes[k], b = loop.nodes[(k + 1) % loop.nodes.size()];

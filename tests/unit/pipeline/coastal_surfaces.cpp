@@ -106,7 +106,7 @@ TEST_CASE("coastal deck bay: a shoreline with two islands, volume from the grid"
   CHECK(bay.ordered.shells[0].genus == 2);  // the two islands are holes through the water
   CHECK(bay.ordered.facets_flipped == 0);   // built outward
   CHECK(tag_names_used(bay.domain.surface) == std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
-  const double expected = water_in_cells(*bay.domain.bathymetry, bay.min_depth);
+  const double expected = water_in_cells(bay.domain.seabed->bathymetry(), bay.min_depth);
   // The plan follows the shoreline through the cells it cuts, and samples the seabed at nodes
   // 50-150 m apart over 25 m cells: a few per cent.
   check_volume(TETFRONT_SOURCE_DIR "/decks/bay.yaml", bay, expected);
@@ -128,7 +128,7 @@ TEST_CASE("coastal deck river: an outline with inflow and outflow, volume by sam
   double expected = 0.0;
   for (double y = lo_y + 0.5 * step; y < hi_y; y += step)
     for (double x = lo_x + 0.5 * step; x < hi_x; x += step)
-      if (inside(ring, x, y)) expected += step * step * coastal::water_depth(*river.domain.bathymetry, x, y, 0.0, river.min_depth);
+      if (inside(ring, x, y)) expected += step * step * coastal::water_depth(river.domain.seabed->bathymetry(), x, y, 0.0, river.min_depth);
   // The bed is parabolic across the channel and the seabed linear between nodes 30 m apart, so
   // the surface holds less than the sampled bed: 1.9 % when this test was written.
   const double volume = check_volume(TETFRONT_SOURCE_DIR "/decks/river.yaml", river, expected);
@@ -144,7 +144,7 @@ TEST_CASE("coastal deck archipelago: several islands, narrow channels, NODATA la
   CHECK(archipelago.ordered.facets_flipped == 0);
   CHECK(tag_names_used(archipelago.domain.surface) ==
         std::set<std::string>{"free_surface", "seabed", "land", "open_sea"});
-  const double expected = water_in_cells(*archipelago.domain.bathymetry, archipelago.min_depth);
+  const double expected = water_in_cells(archipelago.domain.seabed->bathymetry(), archipelago.min_depth);
   check_volume(TETFRONT_SOURCE_DIR "/decks/archipelago.yaml", archipelago, expected);
 }
 

@@ -15,7 +15,7 @@
 #include "io/read_mesh.hpp"
 #include "pipeline/commands.hpp"
 #include "pipeline/meshing_space.hpp"
-#include "pipeline/seabed_remesh.hpp"
+#include "pipeline/stages.hpp"
 #include "pipeline/run.hpp"
 #include "quality/quality_stats.hpp"
 #include "quality/validate.hpp"
@@ -125,11 +125,15 @@ void check_same_domain(const TetMesh& mesh, const TetMesh& reference) {
 }
 
 // The new points of `mesh` (ids from first_new) on seabed faces only, and how many of them lie
-// exactly on the bed the surface stage builds (stages::seabed_z of the deck's bathymetry).
+// exactly on the bed the surface stage builds (its DomainSurface::seabed).
 std::pair<std::size_t, std::size_t> new_seabed_points_on_bed(const TetMesh& mesh, std::size_t first_new) {
   const deck::Deck deck = river_deck(false);
   const auto& coastal = std::get<deck::CoastalOptions>(deck.domain.source);
   const stages::MeshingSpace space = stages::meshing_space(deck, 1.0);
+  StageReport ignored;
+  const std::shared_ptr<const coastal::Seabed> bed =
+      stages::surface_stage(stages::domain_inputs(deck), space, ignored).seabed;
+  REQUIRE(bed);
   Tag seabed = 0;
   for (const auto& [tag, name] : mesh.boundary_names)
     if (name == coastal.bottom_tag) seabed = tag;
@@ -142,7 +146,7 @@ std::pair<std::size_t, std::size_t> new_seabed_points_on_bed(const TetMesh& mesh
     if (v < first_new || t.size() != 1 || *t.begin() != seabed) continue;
     ++points;
     const Vec3& p = mesh.points[v];
-    on_bed += p.z == stages::seabed_z(*space.bathymetry, p.x, p.y, coastal.free_surface, coastal.min_depth);
+    on_bed += p.z == bed->z(p.x, p.y);
   }
   return {points, on_bed};
 }

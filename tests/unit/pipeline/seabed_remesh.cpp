@@ -125,7 +125,7 @@ TEST_CASE("remesh_seabed: every seabed node lies exactly on the build's bed; wal
   const Built on = build("exact", "");
   const Built off = build("exact_off", "    remesh_seabed: false\n");
   const SurfaceMesh& s = on.domain.surface;
-  const coastal::Bathymetry& bed = *on.domain.bathymetry;
+  const coastal::Seabed& bed = *on.domain.seabed;
   std::vector<char> on_wall(s.points.size(), 0), on_seabed(s.points.size(), 0);
   for (Index t = 0; t < s.size(); ++t)
     for (Index v : s.triangles[t]) (s.tags[t] == coastal::kBottomTag ? on_seabed : on_wall)[v] = 1;
@@ -134,7 +134,7 @@ TEST_CASE("remesh_seabed: every seabed node lies exactly on the build's bed; wal
     if (!on_seabed[v] || on_wall[v]) continue;
     ++interior;
     const Vec3& p = s.points[v];
-    off_bed += p.z != stages::seabed_z(bed, p.x, p.y, 0.0, 2.0);  // bit for bit, not to a tolerance
+    off_bed += p.z != bed.z(p.x, p.y);  // bit for bit, not to a tolerance
   }
   CHECK(interior > 100);
   CHECK(off_bed == 0);
@@ -172,15 +172,14 @@ TEST_CASE("remesh_seabed: its preconditions", "[pipeline][coastal][seabed]") {
   const Built off = build("pre", "    remesh_seabed: false\n");
   StageReport report;
   stages::SeabedRemeshOptions options;
-  options.min_depth = 2.0;
   options.vertical_scale = 6.0;  // not a power of two: the mapping back would round
   const SurfaceSpacing spacing = [](const Vec3&) { return 50.0; };
-  CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, 0, 1, coastal::kBottomTag, *off.domain.bathymetry,
+  CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, 0, 1, coastal::kBottomTag, *off.domain.seabed,
                                         spacing, options, report),
                   InternalError);
   options.vertical_scale = 8.0;
   CHECK_THROWS_AS(stages::remesh_seabed(off.domain.surface, off.domain.surface.size(), 1, coastal::kBottomTag,
-                                        *off.domain.bathymetry, spacing, options, report),
+                                        *off.domain.seabed, spacing, options, report),
                   InternalError);
 }
 
@@ -194,14 +193,13 @@ TEST_CASE("remesh_seabed: the lifted plan is kept per region where the remesh is
   std::size_t top = 0;
   for (Tag t : lifted.tags) top += t == coastal::kTopTag;
   stages::SeabedRemeshOptions options;
-  options.min_depth = 2.0;
   options.vertical_scale = kScale;
   options.region_facets = 16;
   const SurfaceSpacing spacing = [](const Vec3& p) { return p.x > 800.0 && p.x < 830.0 ? 4.0 : 80.0; };
   StageReport report;
   stages::SeabedRemeshFigures f;
   const SurfaceMesh out =
-      stages::remesh_seabed(lifted, top, top, coastal::kBottomTag, *off.domain.bathymetry, spacing, options, report, &f);
+      stages::remesh_seabed(lifted, top, top, coastal::kBottomTag, *off.domain.seabed, spacing, options, report, &f);
   INFO("regions " << f.regions << ", kept " << f.regions_kept << ", rounds " << f.rounds << ", bed "
                   << f.min_angle_deg_before << " -> " << f.min_angle_deg_after << " deg (remeshed "
                   << f.remeshed_min_angle_deg << ")");
@@ -243,10 +241,9 @@ TEST_CASE("remesh_seabed: on a steeper cliff more regions keep the plan, and the
   const SurfaceSpacing spacing = [](const Vec3&) { return 80.0; };
   const auto remeshed_at = [&](double scale, StageReport& report) {
     stages::SeabedRemeshOptions options;
-    options.min_depth = 2.0;
-    options.vertical_scale = scale;
+      options.vertical_scale = scale;
     stages::SeabedRemeshFigures f;
-    stages::remesh_seabed(lifted, top, top, coastal::kBottomTag, *off.domain.bathymetry, spacing, options, report, &f);
+    stages::remesh_seabed(lifted, top, top, coastal::kBottomTag, *off.domain.seabed, spacing, options, report, &f);
     return f;
   };
   StageReport at_8, at_128;
