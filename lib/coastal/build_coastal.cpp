@@ -349,7 +349,9 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
 }
 
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seabed, const SpacingAt& spacing,
-                                  const CoastalSurfaceOptions& options, StageReport& report) {
+                                  const CoastalSurfaceOptions& options, StageReport& report,
+                                  std::vector<plan::EdgeToRefine>* strips_under_goal) {
+  if (strips_under_goal) strips_under_goal->clear();
   require_option(options.bed_raise_slope > 0.0, "coastal", "bed_raise_slope", options.bed_raise_slope, "(0, inf)");
   require_option(options.min_depth > 0.0, "coastal", "min_depth", options.min_depth, "(0, inf)");
   require_option(options.vertical_scale > 0.0, "coastal", "vertical_scale", options.vertical_scale, "(0, inf)");
@@ -421,6 +423,11 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seab
       const Column& b = column_of(loop.nodes[(k + 1) % m]);
       const Tag tag = tags.wall(loop.segment_tags[k]);
       const Ladder ladder = best_ladder(stretched_points(a), stretched_points(b));
+      if (ladder.min_angle_deg < kWallAngleGoal && strips_under_goal) {
+        const plan::Vec2 pa = plan.points[loop.nodes[k]], pb = plan.points[loop.nodes[(k + 1) % m]];
+        const plan::Vec2 d = pb - pa;
+        strips_under_goal->push_back({0.5 * (pa + pb), std::sqrt(plan::dot(d, d))});
+      }
       if (ladder.min_angle_deg < kWallAngleGoal && strips_reported++ < kStripsNamed)
         report.note(poor_strip_note(surface, a, b, ladder, options.vertical_scale));
       for (const std::array<Index, 3>& t : strip_triangles(a, b, ladder)) {

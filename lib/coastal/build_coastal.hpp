@@ -37,6 +37,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "coastal/bathymetry.hpp"
 #include "coastal/seabed.hpp"
@@ -84,8 +85,10 @@ inline constexpr Tag kTopTag = 1, kBottomTag = 2;
 // (where the volume is meshed): "wall min angle deg", "wall edges within 1.5 of spacing" (the
 // fraction of their distinct edges within [1/1.5, 1.5] x the spacing at the edge's midpoint).
 // Every seabed node lies on `seabed` (raise_bed_under_walls of this plan and options).
+// strips_under_goal (optional): set to the plan edges of the wall strips still under 25 deg.
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seabed, const SpacingAt& spacing,
-                                  const CoastalSurfaceOptions& options, StageReport& report);
+                                  const CoastalSurfaceOptions& options, StageReport& report,
+                                  std::vector<plan::EdgeToRefine>* strips_under_goal = nullptr);
 
 // The same on the bathymetry's bed raised under the walls by `options`' slope limit.
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& bathymetry,

@@ -111,6 +111,11 @@ constexpr double kSuggestedStretchedBed = 3.0;
 
 // A vertical scale that makes the seabed a cliff in the meshing space gets a warning that says
 // which scale would not (issue 12: a real sea at z x 200 ran 21 minutes and failed).
+// More wall strips under 25 deg than this and the plan is not made again near them: they are
+// not at a few places but everywhere (a floor above the depth limit, sizing.min), and a local
+// refinement is not the answer.
+constexpr std::size_t kMaxWallStripsRefined = 256;
+
 void warn_if_bed_too_steep(const coastal::Bathymetry& bathymetry, const deck::CoastalOptions& coastal,
                            double vertical_scale, StageReport& report) {
   const double slope = coastal::bed_slope_quantile(bathymetry, coastal.free_surface, coastal.min_depth, 0.95);
@@ -199,8 +204,6 @@ CoastalSurface coastal_surface(const DomainInputs& inputs, const MeshingSpace& s
       sizing.limit_passages(plan::PassageLimit(narrow.samples, inputs.sizing.growth - 1.0));
     }
   }
-  const plan::PlanMesh plan = plan::mesh_plan(domain, plan_spacing, plan::PlanMeshOptions{}, report);
-
   coastal::CoastalSurfaceOptions options;
   options.free_surface = coastal.free_surface;
   options.min_depth = coastal.min_depth;
@@ -211,10 +214,44 @@ CoastalSurface coastal_surface(const DomainInputs& inputs, const MeshingSpace& s
   options.top_tag = coastal.top_tag;
   options.bottom_tag = coastal.bottom_tag;
   const coastal::SpacingAt spacing = [&sizing](const Vec3& p) { return sizing.at(p); };
-  CoastalSurface built;
-  built.seabed = std::make_shared<const coastal::Seabed>(
-      coastal::raise_bed_under_walls(plan, space.bathymetry, coastal::wall_slope_limit(options)));
-  built.surface = coastal::build_coastal_surface(plan, *built.seabed, spacing, options, report);
+  // The plan at a spacing, its bed and its surface (the walls' layers keep the deck's spacing),
+  // each attempt with its own figures.
+  struct Attempt {
+    plan::PlanMesh plan;
+    CoastalSurface built;
+    StageReport report;
+    std::vector<plan::EdgeToRefine> poor_strips;
+  };
+  const auto attempt = [&](const plan::PlanSpacing& at) {
+    Attempt a;
+    a.plan = plan::mesh_plan(domain, at, plan::PlanMeshOptions{}, a.report);
+    a.built.seabed = std::make_shared<const coastal::Seabed>(
+        coastal::raise_bed_under_walls(a.plan, space.bathymetry, coastal::wall_slope_limit(options)));
+    a.built.surface = coastal::build_coastal_surface(a.plan, *a.built.seabed, spacing, options, a.report, &a.poor_strips);
+    return a;
+  };
+  Attempt chosen = attempt(plan_spacing);
+  // A wall strip under 25 deg where the wall is one layer high is a plan edge too long for it
+  // (a strip of height h over a plan edge L has atan(h / L), 25 deg needs L <= 2.14 h, and the
+  // plan's chains round edges up to 1.5 x the spacing): the plan is made again 30 % finer near
+  // those edges, and kept when its walls are better and its own smallest angle (away from sharp
+  // corners) stays at least min(25 deg, the first plan's).
+  std::size_t strips_refined = 0;
+  if (!chosen.poor_strips.empty() && chosen.poor_strips.size() <= kMaxWallStripsRefined) {
+    Attempt second = attempt(plan::finer_near_edges(plan_spacing, chosen.poor_strips));
+    const auto figure = [](const Attempt& a, const char* name) { return a.report.figure(name, 0.0); };
+    const double plan_floor = std::min(25.0, figure(chosen, "min angle away from sharp corners deg"));
+    if (figure(second, "wall min angle deg") > figure(chosen, "wall min angle deg") &&
+        figure(second, "min angle away from sharp corners deg") >= plan_floor) {
+      strips_refined = chosen.poor_strips.size();
+      chosen = std::move(second);
+    }
+  }
+  for (const auto& [name, value] : chosen.report.figures) report.add(name, value);
+  for (const std::string& note : chosen.report.notes) report.note(note);
+  report.add("wall_strips_refined", static_cast<double>(strips_refined));
+  const plan::PlanMesh& plan = chosen.plan;
+  CoastalSurface built = std::move(chosen.built);
   if (!coastal.remesh_seabed) return built;
   // The seabed is the build's second block of plan triangles (build_coastal.hpp), remeshed in
   // the meshing space at the plan's spacing, its nodes exactly on the bed.

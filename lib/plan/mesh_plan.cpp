@@ -179,13 +179,13 @@ std::vector<double> corner_angles_deg(const PlanMesh& mesh) {
 // fast inward (the depth limit near a shore) an interior node lands too close to one end of a
 // boundary edge; the edge's two ends are fixed, so no swap or smoothing opens the triangle.
 // Per edge: its midpoint and length.
-std::vector<std::pair<Vec2, double>> boundary_edges_of_thin_triangles(const PlanMesh& mesh) {
+std::vector<EdgeToRefine> boundary_edges_of_thin_triangles(const PlanMesh& mesh) {
   const std::vector<double> corner_angle = corner_angles_deg(mesh);
   std::set<std::pair<Index, Index>> boundary;
   for (const BoundaryLoop& loop : mesh.loops)
     for (std::size_t k = 0; k < loop.nodes.size(); ++k)
       boundary.insert(std::minmax(loop.nodes[k], loop.nodes[(k + 1) % loop.nodes.size()]));
-  std::vector<std::pair<Vec2, double>> edges;
+  std::vector<EdgeToRefine> edges;
   for (const auto& t : mesh.triangles) {
     const double angle =
         detail::min_angle(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]) * 180.0 / std::numbers::pi;
@@ -203,6 +203,18 @@ std::vector<std::pair<Vec2, double>> boundary_edges_of_thin_triangles(const Plan
 
 }  // namespace
 
+PlanSpacing finer_near_edges(PlanSpacing spacing, std::vector<EdgeToRefine> edges) {
+  return [spacing = std::move(spacing), edges = std::move(edges)](Vec2 x) {
+    double factor = 1.0;
+    for (const EdgeToRefine& e : edges) {
+      const Vec2 d = x - e.mid;
+      const double reach = std::sqrt(dot(d, d)) / (1.5 * e.length);
+      if (reach < 1.0) factor = std::min(factor, 0.7 + 0.3 * reach);
+    }
+    return factor * spacing(x);
+  };
+}
+
 PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
                    StageReport& report) {
   const auto start = std::chrono::steady_clock::now();
@@ -213,18 +225,10 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   // 1.5 edge lengths of each such edge (tapering to none), so that its chain and the nodes
   // inside it are placed afresh there; kept only when its smallest angle away from sharp
   // corners is better.
-  const std::vector<std::pair<Vec2, double>> thin_edges = boundary_edges_of_thin_triangles(attempt.mesh);
+  const std::vector<EdgeToRefine> thin_edges = boundary_edges_of_thin_triangles(attempt.mesh);
   std::size_t refined_edges = 0;
   if (!thin_edges.empty() && thin_edges.size() <= kMaxThinEdges) {
-    const PlanSpacing finer = [&spacing, &thin_edges](Vec2 x) {
-      double factor = 1.0;
-      for (const auto& [mid, length] : thin_edges) {
-        const Vec2 d = x - mid;
-        const double reach = std::sqrt(dot(d, d)) / (1.5 * length);
-        if (reach < 1.0) factor = std::min(factor, 0.7 + 0.3 * reach);
-      }
-      return factor * spacing(x);
-    };
+    const PlanSpacing finer = finer_near_edges(spacing, thin_edges);
     StageReport scratch;
     PlanAttempt second = mesh_once(domain, rings, finer, options, scratch);
     const PlanMeshQuality second_quality = measure_plan_mesh(second.mesh, spacing);

@@ -70,4 +70,16 @@ struct PlanMesh {
 PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const PlanMeshOptions& options,
                    StageReport& report);
 
+// A plan edge to mesh finer: its midpoint and length.
+struct EdgeToRefine {
+  Vec2 mid;
+  double length = 0.0;
+};
+
+// `spacing` made 30 % finer at each edge's midpoint, tapering to none at 1.5 edge lengths from
+// it: the spacing of mesh_plan's second plan at thin boundary triangles, and of the coastal
+// stage's second plan at wall strips under 25 deg (pipeline/coastal_stage.hpp). O(edges) per
+// query: for a few edges only.
+PlanSpacing finer_near_edges(PlanSpacing spacing, std::vector<EdgeToRefine> edges);
+
 }  // namespace tetfront::plan

@@ -89,6 +89,11 @@ set_tests_properties(cli.run_coast_front_budget_stops PROPERTIES LABELS "cli;slo
 cli_test(run_plan_thin_boundary_triangles_refined
          ${expect} 0 "min angle away from sharp corners deg=2[5-9][.].*plan_boundary_edges_of_thin_triangles_refined=[1-9]"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml --until surface -o ${work}/reservoir_plan)
+# A wall strip under 25 deg (the reservoir's 26.4 m plan edge under a one-layer 12 m wall:
+# 24.5 deg) gets a second plan with the spacing finer around that edge: the walls reach 25 deg.
+cli_test(run_coast_wall_strip_refined
+         ${expect} 0 "wall min angle deg=(2[5-9]|3[0-9])[.].*wall_strips_refined=1"
+         -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/reservoir.yaml --until surface -o ${work}/reservoir_walls)
 # Batches (issue 15): a broken deck does not stop the others with --keep-going; the summary
 # lists every deck; a summary file must be .json or .csv.
 cli_test(run_batch_keep_going ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh ${exe} ${decks} ${work}/batch)
