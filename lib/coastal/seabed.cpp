@@ -51,39 +51,68 @@ double Seabed::largest_raise() const {
   return largest;
 }
 
+namespace {
+
+// The wall slope limit along one loop: each height lowered to the min over the loop's nodes u of
+// height(u) + per_length x path_length(u, v). Exact for a cycle by sweeping it twice in each
+// direction (a shortest path runs at most once around). O(loop).
+std::vector<double> limit_along_loop(const plan::PlanMesh& plan, const plan::BoundaryLoop& loop,
+                                     std::vector<double> height, double per_length) {
+  const std::size_t m = loop.nodes.size();
+  const auto length = [&](std::size_t k, std::size_t next) {
+    const plan::Vec2 d = plan.points[loop.nodes[next]] - plan.points[loop.nodes[k]];
+    return std::sqrt(plan::dot(d, d));
+  };
+  for (std::size_t step = 1; step < 2 * m; ++step) {  // forward, twice around
+    const std::size_t k = step % m, before = (step - 1) % m;
+    height[k] = std::min(height[k], height[before] + per_length * length(before, k));
+  }
+  for (std::size_t step = 2 * m - 1; step-- > 0;) {  // backward, twice around
+    const std::size_t k = step % m, after = (step + 1) % m;
+    height[k] = std::min(height[k], height[after] + per_length * length(k, after));
+  }
+  return height;
+}
+
+}  // namespace
+
 Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const Bathymetry> bathymetry,
                              const WallSlopeLimit& limit) {
-  const double fs = limit.free_surface;
-  std::vector<BedRaise> raises;
-  if (limit.max_wall_slope > 0.0) {
-    const double per_length = limit.max_wall_slope / limit.vertical_scale;  // height per plan length
+  const double fs = limit.free_surface, taper = limit.bed_raise_slope / limit.vertical_scale;
+  // Per plan node: how much its foot is raised (0: not).
+  std::vector<double> raise(plan.points.size(), 0.0);
+  const auto bed_with = [&]() {
+    std::vector<BedRaise> raises;
+    for (std::size_t v = 0; v < raise.size(); ++v)
+      if (raise[v] > 0.0) raises.push_back({plan.points[v], raise[v]});
+    return Seabed(bathymetry, fs, limit.min_depth, std::move(raises), taper);
+  };
+  Seabed bed = bed_with();
+  if (!(limit.max_wall_slope > 0.0)) return bed;
+  const double per_length = limit.max_wall_slope / limit.vertical_scale;  // height per plan length
+  // The lift around one raised foot can raise the feet near it (across a channel, another
+  // island's) unevenly and break the limit there: the limit is applied again to the lifted
+  // feet, the feet it lowers raised further, until it holds (heights only fall, so this ends;
+  // kMaxRounds bounds it, after which the feet keep the bed's heights).
+  constexpr int kMaxRounds = 16;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    bool raised = false;
     for (const plan::BoundaryLoop& loop : plan.loops) {
-      const std::size_t m = loop.nodes.size();
-      if (m < 2) continue;
-      std::vector<double> height(m);
-      for (std::size_t k = 0; k < m; ++k) {
+      if (loop.nodes.size() < 2) continue;
+      std::vector<double> height;
+      for (const Index v : loop.nodes) height.push_back(fs - bed.z(plan.points[v].x, plan.points[v].y));
+      const std::vector<double> limited = limit_along_loop(plan, loop, height, per_length);
+      for (std::size_t k = 0; k < loop.nodes.size(); ++k) {
+        if (!(limited[k] < height[k] - 1e-9 * height[k])) continue;
         const plan::Vec2 p = plan.points[loop.nodes[k]];
-        height[k] = seabed_depth(*bathymetry, p.x, p.y, fs, limit.min_depth);
+        raise[loop.nodes[k]] = seabed_depth(*bathymetry, p.x, p.y, fs, limit.min_depth) - limited[k];
+        raised = true;
       }
-      const std::vector<double> original = height;
-      const auto length = [&](std::size_t k, std::size_t next) {
-        const plan::Vec2 d = plan.points[loop.nodes[next]] - plan.points[loop.nodes[k]];
-        return std::sqrt(plan::dot(d, d));
-      };
-      for (std::size_t step = 1; step < 2 * m; ++step) {  // forward, twice around
-        const std::size_t k = step % m, before = (step - 1) % m;
-        height[k] = std::min(height[k], height[before] + per_length * length(before, k));
-      }
-      for (std::size_t step = 2 * m - 1; step-- > 0;) {  // backward, twice around
-        const std::size_t k = step % m, after = (step + 1) % m;
-        height[k] = std::min(height[k], height[after] + per_length * length(k, after));
-      }
-      for (std::size_t k = 0; k < m; ++k)
-        if (height[k] < original[k]) raises.push_back({plan.points[loop.nodes[k]], original[k] - height[k]});
     }
+    if (!raised) break;
+    bed = bed_with();
   }
-  return Seabed(std::move(bathymetry), fs, limit.min_depth, std::move(raises),
-                limit.bed_raise_slope / limit.vertical_scale);
+  return bed;
 }
 
 }  // namespace tetfront::coastal

@@ -90,12 +90,12 @@ struct WallSlopeLimit {
 };
 
 // The wall slope limit (CoastalSurfaceOptions::max_wall_slope): along every boundary loop of
-// the plan, the wall height H (true units; the bathymetry's depth at the node) is lowered to the
+// the plan, the wall height H (true units; the depth of the bed at the node) is lowered to the
 // min over the loop's nodes u of H(u) + max_wall_slope x path_length(u, v) / vertical_scale,
 // i.e. the seabed at the boundary nodes is raised where it falls along the shore faster than
-// max_wall_slope in the meshing space. Exact for a cycle by sweeping it twice in each direction
-// (a shortest path runs at most once around). Returns the bed with those raises as lifts.
-// O(boundary nodes).
+// max_wall_slope in the meshing space. Returns the bed with those raises as lifts; since a lift
+// also raises the feet near it, the limit is applied again to the lifted bed until it holds.
+// O(rounds x (boundary nodes x lifts near each)), 1 or 2 rounds on the example decks.
 Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const Bathymetry> bathymetry,
                              const WallSlopeLimit& limit);
 
