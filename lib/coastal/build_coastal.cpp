@@ -462,7 +462,7 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seab
   if (at_data_edge > 0)
     report.note(fmt::format("{} seabed node(s) lie just outside the bathymetry's data (within {} cells of it, as a "
                             "shoreline contour or an open boundary at the grid's edge does): they take the depth of "
-                            "the nearest cell with data", at_data_edge, kDataEdgeReachCells));
+                            "the data extended over its edge", at_data_edge, kDataEdgeReachCells));
   if (without_data > 0)
     report.note(fmt::format("{} seabed node(s) lie where the bathymetry has no data; they are {} below the free "
                             "surface (min_depth)", without_data, options.min_depth));

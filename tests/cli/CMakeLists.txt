@@ -203,8 +203,9 @@ cli_test(openfoam_reservoir ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PRO
 # pass (repair/skew_pass.cpp) gives them other fourth vertices and checkMesh passes.
 cli_test(openfoam_cyclades ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml ${work}/openfoam_cyclades free_surface seabed open_sea land)
-# Issue 12 judges every real-coast deck by checkMesh too: the estuary, the fjord, the archipelago.
-foreach(coast chesapeake oslofjord zadar)
+# Issue 12 judges every real-coast deck by checkMesh too: the estuary, the fjord, the archipelago,
+# the many islands and the southern hemisphere's.
+foreach(coast chesapeake oslofjord zadar stockholm hauraki)
   cli_test(openfoam_coast_${coast} ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
            ${PROJECT_SOURCE_DIR}/decks/coast-${coast}.yaml ${work}/openfoam_coast_${coast} free_surface seabed open_sea land)
   set_tests_properties(cli.openfoam_coast_${coast} PROPERTIES LABELS "cli;slow")
