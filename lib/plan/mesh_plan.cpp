@@ -22,6 +22,8 @@ constexpr double kSharpCornerDeg = 50.0;  // measure_plan_mesh's default
 // More such boundary edges than this and the second plan is not tried: the thin triangles are
 // not at a few places but everywhere, and a local refinement is not the answer.
 constexpr std::size_t kMaxThinEdges = 256;
+// Plans made at most, the first included (see mesh_plan).
+constexpr int kPlanAttempts = 3;
 
 struct RingRef {
   const Ring* ring;
@@ -221,22 +223,24 @@ PlanMesh mesh_plan(const PlanDomain& domain, const PlanSpacing& spacing, const P
   const std::vector<RingRef> rings = rings_of(domain);
   PlanAttempt attempt = mesh_once(domain, rings, spacing, options, report);
   PlanMeshQuality quality = measure_plan_mesh(attempt.mesh, spacing);
-  // A second plan where a boundary edge carries a thin triangle: the spacing 30 % finer within
+  // Another plan where a boundary edge carries a thin triangle: the spacing 30 % finer within
   // 1.5 edge lengths of each such edge (tapering to none), so that its chain and the nodes
   // inside it are placed afresh there; kept only when its smallest angle away from sharp
-  // corners is better.
-  const std::vector<EdgeToRefine> thin_edges = boundary_edges_of_thin_triangles(attempt.mesh);
+  // corners is better. A plan made so may put a thin triangle on another boundary edge: up to
+  // kPlanAttempts plans, each refined near the edges of all the plans before it.
+  std::vector<EdgeToRefine> thin_edges = boundary_edges_of_thin_triangles(attempt.mesh);
   std::size_t refined_edges = 0;
-  if (!thin_edges.empty() && thin_edges.size() <= kMaxThinEdges) {
-    const PlanSpacing finer = finer_near_edges(spacing, thin_edges);
+  for (int made = 1; made < kPlanAttempts && !thin_edges.empty() && thin_edges.size() <= kMaxThinEdges; ++made) {
     StageReport scratch;
-    PlanAttempt second = mesh_once(domain, rings, finer, options, scratch);
-    const PlanMeshQuality second_quality = measure_plan_mesh(second.mesh, spacing);
-    if (second_quality.min_angle_away_from_sharp_corners_deg > quality.min_angle_away_from_sharp_corners_deg) {
-      attempt = std::move(second);
-      quality = second_quality;
+    PlanAttempt next = mesh_once(domain, rings, finer_near_edges(spacing, thin_edges), options, scratch);
+    const PlanMeshQuality next_quality = measure_plan_mesh(next.mesh, spacing);
+    const std::vector<EdgeToRefine> more = boundary_edges_of_thin_triangles(next.mesh);
+    if (next_quality.min_angle_away_from_sharp_corners_deg > quality.min_angle_away_from_sharp_corners_deg) {
+      attempt = std::move(next);
+      quality = next_quality;
       refined_edges = thin_edges.size();
     }
+    thin_edges.insert(thin_edges.end(), more.begin(), more.end());
   }
   PlanMesh& mesh = attempt.mesh;
   report.add("plan nodes", static_cast<double>(mesh.points.size()));
