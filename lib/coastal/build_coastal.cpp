@@ -365,12 +365,13 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Seabed& seab
   surface.points.reserve(2 * n);
   for (const plan::Vec2& p : plan.points) surface.points.push_back({p.x, p.y, fs});
   const Bathymetry& bathymetry = seabed.bathymetry();
-  for (const plan::Vec2& p : plan.points) {
+  for (Index v = 0; v < n; ++v) {
+    const plan::Vec2 p = plan.points[v];
     const double bed = bathymetry.elevation_near(p.x, p.y, kDataEdgeReachCells);
     if (std::isnan(bed)) ++without_data;
     else if (bed > fs - options.min_depth) ++raised;
     if (!std::isnan(bed) && std::isnan(bathymetry.elevation_at(p.x, p.y))) ++at_data_edge;
-    surface.points.push_back({p.x, p.y, seabed.z(p.x, p.y)});
+    surface.points.push_back({p.x, p.y, seabed.node_z(v)});
   }
   const auto bottom_of = [n](Index v) { return static_cast<Index>(v + n); };
   for (const auto& t : plan.triangles) {

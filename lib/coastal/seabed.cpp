@@ -20,7 +20,7 @@ double seabed_depth(const Bathymetry& bathymetry, double x, double y, double fre
 }
 
 Seabed::Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface, double min_depth,
-               std::vector<BedRaise> raises, double taper_per_length)
+               std::vector<BedRaise> raises, double taper_per_length, PlanNodes nodes)
     : bathymetry_(std::move(bathymetry)),
       free_surface_(free_surface),
       min_depth_(min_depth),
@@ -28,7 +28,13 @@ Seabed::Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface
       taper_(taper_per_length),
       lifts_(plan::detail::grid_of_discs(raises_.size(), [this](std::size_t k) {
         return std::pair{raises_[k].at, raises_[k].raise / taper_};
-      })) {}
+      })),
+      nodes_(std::move(nodes)) {}
+
+double Seabed::node_z(Index v) const {
+  const plan::Vec2 p = nodes_.at.at(v);
+  return nodes_.loop[v] == kNoLoop ? z(p.x, p.y) : foot_z(p.x, p.y, nodes_.loop[v], nodes_.raise[v]);
+}
 
 double Seabed::lift(double x, double y) const {
   double lift = 0.0;
@@ -38,6 +44,16 @@ double Seabed::lift(double x, double y) const {
     lift = std::max(lift, r.raise - taper_ * std::hypot(x - r.at.x, y - r.at.y));
   });
   return lift;
+}
+
+double Seabed::foot_z(double x, double y, std::size_t loop, double raise) const {
+  double lift = raise;
+  lifts_.for_each({x, y}, {x, y}, [&](Index k) {
+    const BedRaise& r = raises_[k];
+    if (r.loop != loop) lift = std::max(lift, r.raise - taper_ * std::hypot(x - r.at.x, y - r.at.y));
+  });
+  const double bed = free_surface_ - seabed_depth(*bathymetry_, x, y, free_surface_, min_depth_);
+  return std::min(bed + lift, free_surface_ - min_depth_);
 }
 
 double Seabed::z(double x, double y) const {
@@ -81,26 +97,30 @@ Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const B
   const double fs = limit.free_surface, taper = limit.bed_raise_slope / limit.vertical_scale;
   // Per plan node: how much its foot is raised (0: not).
   std::vector<double> raise(plan.points.size(), 0.0);
+  std::vector<std::size_t> loop_of(plan.points.size(), Seabed::kNoLoop);
+  for (std::size_t l = 0; l < plan.loops.size(); ++l)
+    for (const Index v : plan.loops[l].nodes) loop_of[v] = l;
   const auto bed_with = [&]() {
     std::vector<BedRaise> raises;
     for (std::size_t v = 0; v < raise.size(); ++v)
-      if (raise[v] > 0.0) raises.push_back({plan.points[v], raise[v]});
-    return Seabed(bathymetry, fs, limit.min_depth, std::move(raises), taper);
+      if (raise[v] > 0.0) raises.push_back({plan.points[v], raise[v], loop_of[v]});
+    return Seabed(bathymetry, fs, limit.min_depth, std::move(raises), taper, {plan.points, loop_of, raise});
   };
   Seabed bed = bed_with();
   if (!(limit.max_wall_slope > 0.0)) return bed;
   const double per_length = limit.max_wall_slope / limit.vertical_scale;  // height per plan length
-  // The lift around one raised foot can raise the feet near it (across a channel, another
-  // island's) unevenly and break the limit there: the limit is applied again to the lifted
-  // feet, the feet it lowers raised further, until it holds (heights only fall, so this ends;
-  // kMaxRounds bounds it, after which the feet keep the bed's heights).
+  // The lift around one loop's raised feet can raise another loop's feet near them (across a
+  // channel, an island's) unevenly and break the limit there: the limit is applied again to the
+  // feet so lifted, the feet it lowers raised further, until it holds (heights only fall, so
+  // this ends; kMaxRounds bounds it, after which the feet keep the bed's heights).
   constexpr int kMaxRounds = 16;
   for (int round = 0; round < kMaxRounds; ++round) {
     bool raised = false;
     for (const plan::BoundaryLoop& loop : plan.loops) {
       if (loop.nodes.size() < 2) continue;
       std::vector<double> height;
-      for (const Index v : loop.nodes) height.push_back(fs - bed.z(plan.points[v].x, plan.points[v].y));
+      for (const Index v : loop.nodes)
+        height.push_back(fs - bed.foot_z(plan.points[v].x, plan.points[v].y, loop_of[v], raise[v]));
       const std::vector<double> limited = limit_along_loop(plan, loop, height, per_length);
       for (std::size_t k = 0; k < loop.nodes.size(); ++k) {
         if (!(limited[k] < height[k] - 1e-9 * height[k])) continue;

@@ -53,19 +53,38 @@ double seabed_depth(const Bathymetry& bathymetry, double x, double y, double fre
 struct BedRaise {
   plan::Vec2 at;
   double raise = 0.0;
+  std::size_t loop = 0;  // the plan's boundary loop of the foot
 };
 
 class Seabed {
  public:
+  // The nodes of the plan the bed is raised under, for node_z: where, the boundary loop of each
+  // (kNoLoop inside) and its foot's raise (0: none).
+  static constexpr std::size_t kNoLoop = static_cast<std::size_t>(-1);
+  struct PlanNodes {
+    std::vector<plan::Vec2> at;
+    std::vector<std::size_t> loop;
+    std::vector<double> raise;
+  };
+
   // `taper_per_length` > 0 when `raises` is not empty: how fast a lift falls with plan distance
   // (true height per plan length).
   Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface, double min_depth,
-         std::vector<BedRaise> raises = {}, double taper_per_length = 1.0);
+         std::vector<BedRaise> raises = {}, double taper_per_length = 1.0, PlanNodes nodes = {});
 
   // The bed's true z at (x, y).
   double z(double x, double y) const;
   // The lift at (x, y): z minus the bathymetry's bed there (>= 0).
   double lift(double x, double y) const;
+  // The bed's true z at a wall foot of boundary loop `loop` raised by `raise` (0: not raised):
+  // its own raise, or the lift of another loop's feet if higher. The feet of its own loop do not
+  // lift it: along a loop the wall slope limit already keeps them consistent, and a lift there
+  // would feed back (a foot lifted by its neighbour forces the next one higher, and so on: on
+  // the Cyclades at z x 64 the whole open boundary went up to min_depth, 748 m).
+  double foot_z(double x, double y, std::size_t loop, double raise) const;
+  // The z of plan node v of the plan the bed was raised under (raise_bed_under_walls): foot_z
+  // at a boundary node, z elsewhere.
+  double node_z(Index v) const;
 
   const Bathymetry& bathymetry() const { return *bathymetry_; }
   double free_surface() const { return free_surface_; }
@@ -79,6 +98,7 @@ class Seabed {
   std::vector<BedRaise> raises_;
   double taper_;
   plan::detail::BucketGrid2d lifts_;  // each raise's disc of reach raise / taper, by its box
+  PlanNodes nodes_;
 };
 
 // What the wall slope limit needs (CoastalSurfaceOptions' keys of the same names).

@@ -56,10 +56,11 @@ cli_test(run_coast_fjord_bed_remeshed_everywhere
          ${expect} 0 "seabed remeshed in the meshing space \\(z x 8\\): [0-9]+ facets -> [0-9]+, min angle 24.1 -> 30.0 deg, nodes on the bed. 0 of 58 region"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_bed)
 # Issue 12 point 5: at z x 128 the fjord's bed is a cliff in the meshing space (it falls ~10 km
-# within 200-400 m of the shore); the remesh is worse than the lifted plan in every region, and
-# the log names each with both minima, so the failure that follows is diagnosed at the surface.
+# within 200-400 m of the shore); the remesh is worse than the lifted plan in most regions (under
+# 1 deg in some), and the log names each with both minima, so the failure that follows is
+# diagnosed at the surface.
 cli_test(run_coast_fjord_cliff_bed_named
-         ${expect} 0 "worse than the lifted plan in every one of its 6 region\\(s\\) \\(min angle [0-9.]+ deg lifted, 0[.][0-9] deg remeshed\\)"
+         ${expect} 0 "seabed region [0-9]+ \\(water body 1, [0-9]+ facets, centre \\([0-9]+, [0-9]+\\)\\): lifted plan kept, min angle [0-9.]+ deg lifted, 0[.][0-9] deg remeshed"
          -- ${exe} run ${PROJECT_SOURCE_DIR}/decks/coast-oslofjord.yaml --until surface -o ${work}/fjord_cliff
          --set domain.vertical_scale=128 --set sizing.min=1920 --set sizing.default=2400)
 cli_test(run_coast_fjord_cliff_bed_regions
