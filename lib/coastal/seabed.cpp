@@ -36,29 +36,28 @@ double Seabed::node_z(Index v) const {
   return nodes_.loop[v] == kNoLoop ? z(p.x, p.y) : foot_z(p.x, p.y, nodes_.loop[v], nodes_.raise[v]);
 }
 
-double Seabed::lift(double x, double y) const {
+double Seabed::bathymetry_z(double x, double y) const {
+  return free_surface_ - seabed_depth(*bathymetry_, x, y, free_surface_, min_depth_);
+}
+
+double Seabed::lift_from(double x, double y, std::size_t loop) const {
   double lift = 0.0;
   if (raises_.empty()) return lift;
   lifts_.for_each({x, y}, {x, y}, [&](Index k) {
     const BedRaise& r = raises_[k];
-    lift = std::max(lift, r.raise - taper_ * std::hypot(x - r.at.x, y - r.at.y));
+    if (loop == kNoLoop || r.loop != loop) lift = std::max(lift, r.raise - taper_ * std::hypot(x - r.at.x, y - r.at.y));
   });
   return lift;
 }
 
+double Seabed::lift(double x, double y) const { return lift_from(x, y, kNoLoop); }
+
 double Seabed::foot_z(double x, double y, std::size_t loop, double raise) const {
-  double lift = raise;
-  lifts_.for_each({x, y}, {x, y}, [&](Index k) {
-    const BedRaise& r = raises_[k];
-    if (r.loop != loop) lift = std::max(lift, r.raise - taper_ * std::hypot(x - r.at.x, y - r.at.y));
-  });
-  const double bed = free_surface_ - seabed_depth(*bathymetry_, x, y, free_surface_, min_depth_);
-  return std::min(bed + lift, free_surface_ - min_depth_);
+  return std::min(bathymetry_z(x, y) + std::max(raise, lift_from(x, y, loop)), free_surface_ - min_depth_);
 }
 
 double Seabed::z(double x, double y) const {
-  const double bed = free_surface_ - seabed_depth(*bathymetry_, x, y, free_surface_, min_depth_);
-  return std::min(bed + lift(x, y), free_surface_ - min_depth_);
+  return std::min(bathymetry_z(x, y) + lift(x, y), free_surface_ - min_depth_);
 }
 
 double Seabed::largest_raise() const {

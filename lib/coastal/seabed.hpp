@@ -15,7 +15,10 @@
 // only the wall's foot left a step between the foot and the seabed next to it: up to 545 m on
 // the Cyclades at z x 64, 35 km in the meshing space. There the seabed triangles next to the
 // shore stood vertical (0.2 deg) and the remesh was worse than the lifted plan in every region.
-// With the lift the bed meets every foot without a step.
+// With the lift the bed meets every foot at its own raise. A foot itself takes its raise and
+// the lifts of other loops' feet, not those of its own loop's (foot_z): where a neighbour along
+// the shore is raised more, the bed just inside rises above the foot by at most that excess
+// less the taper over their distance.
 //
 // Cost: O(raises) to build; z() visits the lifts whose disc holds the point, through a bucket
 // grid of their boxes, plus Bathymetry::elevation_near.
@@ -99,6 +102,11 @@ class Seabed {
   double taper_;
   plan::detail::BucketGrid2d lifts_;  // each raise's disc of reach raise / taper, by its box
   PlanNodes nodes_;
+
+  // The bathymetry's bed at (x, y), and the largest lift there of the raises not on `loop`
+  // (kNoLoop: of all).
+  double bathymetry_z(double x, double y) const;
+  double lift_from(double x, double y, std::size_t loop) const;
 };
 
 // What the wall slope limit needs (CoastalSurfaceOptions' keys of the same names).
@@ -114,7 +122,7 @@ struct WallSlopeLimit {
 // min over the loop's nodes u of H(u) + max_wall_slope x path_length(u, v) / vertical_scale,
 // i.e. the seabed at the boundary nodes is raised where it falls along the shore faster than
 // max_wall_slope in the meshing space. Returns the bed with those raises as lifts; since a lift
-// also raises the feet near it, the limit is applied again to the lifted bed until it holds.
+// also raises other loops' feet near it, the limit is applied again to the feet until it holds.
 // O(rounds x (boundary nodes x lifts near each)), 1 or 2 rounds on the example decks.
 Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const Bathymetry> bathymetry,
                              const WallSlopeLimit& limit);
