@@ -205,8 +205,8 @@ cli_test(openfoam_reservoir ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PRO
 cli_test(openfoam_cyclades ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
          ${PROJECT_SOURCE_DIR}/decks/coast-cyclades.yaml ${work}/openfoam_cyclades free_surface seabed open_sea land)
 # Issue 12 judges every real-coast deck by checkMesh too: the estuary, the fjord, the archipelago,
-# the many islands and the southern hemisphere's.
-foreach(coast chesapeake oslofjord zadar stockholm hauraki)
+# the many islands, the southern hemisphere's, the deep estuary and the shallow island sea.
+foreach(coast chesapeake oslofjord zadar stockholm hauraki puget hongkong)
   cli_test(openfoam_coast_${coast} ${CMAKE_CURRENT_SOURCE_DIR}/openfoam.sh ${exe} ${PROJECT_SOURCE_DIR}/scripts/foam-check
            ${PROJECT_SOURCE_DIR}/decks/coast-${coast}.yaml ${work}/openfoam_coast_${coast} free_surface seabed open_sea land)
   set_tests_properties(cli.openfoam_coast_${coast} PROPERTIES LABELS "cli;slow")
