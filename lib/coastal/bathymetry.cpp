@@ -55,10 +55,8 @@ double Bathymetry::elevation_at(double x, double y) const {
 
 namespace {
 
-// Cell (i, j)'s value in the grid extended over its data's edge (Bathymetry::elevation_near):
-// its own where it has data, else, within `reach` rings of the data, the mean of its
-// neighbours' values from the rings inside its own. The ring of a no-data cell is its
-// Chebyshev distance to the nearest cell with data. Recursive: reach is a few cells.
+// The ring of cell (i, j): 0 where it has data, else its Chebyshev distance to the nearest cell
+// with data, reach + 1 when that is beyond `reach`.
 int ring_of(const Bathymetry& grid, std::ptrdiff_t i, std::ptrdiff_t j, int reach) {
   const auto nx = static_cast<std::ptrdiff_t>(grid.nx), ny = static_cast<std::ptrdiff_t>(grid.ny);
   for (int r = 0; r <= reach; ++r)
@@ -68,6 +66,10 @@ int ring_of(const Bathymetry& grid, std::ptrdiff_t i, std::ptrdiff_t j, int reac
   return reach + 1;
 }
 
+// Cell (i, j)'s value in the grid extended over its data's edge (Bathymetry::elevation_near),
+// given its ring: its own where it has data, else, within `reach` rings of the data, the mean of
+// its 8 neighbours' values from the rings inside its own; NaN beyond. Recursive: reach is a few
+// cells, so a value costs O(8^reach) reads at most.
 double extended_value(const Bathymetry& grid, std::ptrdiff_t i, std::ptrdiff_t j, int ring, int reach) {
   if (ring == 0) return grid.at(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
   if (ring > reach) return std::nan("");

@@ -109,13 +109,13 @@ namespace {
 constexpr double kSteepestStretchedBed = 6.0;
 constexpr double kSuggestedStretchedBed = 3.0;
 
-// A vertical scale that makes the seabed a cliff in the meshing space gets a warning that says
-// which scale would not (issue 12: a real sea at z x 200 ran 21 minutes and failed).
 // More wall strips under 25 deg than this and the plan is not made again near them: they are
 // not at a few places but everywhere (a floor above the depth limit, sizing.min), and a local
 // refinement is not the answer.
 constexpr std::size_t kMaxWallStripsRefined = 256;
 
+// A vertical scale that makes the seabed a cliff in the meshing space gets a warning that says
+// which scale would not (issue 12: a real sea at z x 200 ran 21 minutes and failed).
 void warn_if_bed_too_steep(const coastal::Bathymetry& bathymetry, const deck::CoastalOptions& coastal,
                            double vertical_scale, StageReport& report) {
   const double slope = coastal::bed_slope_quantile(bathymetry, coastal.free_surface, coastal.min_depth, 0.95);
@@ -231,11 +231,11 @@ CoastalSurface coastal_surface(const DomainInputs& inputs, const MeshingSpace& s
     return a;
   };
   Attempt chosen = attempt(plan_spacing);
-  // A wall strip under 25 deg where the wall is one layer high is a plan edge too long for it
-  // (a strip of height h over a plan edge L has atan(h / L), 25 deg needs L <= 2.14 h, and the
-  // plan's chains round edges up to 1.5 x the spacing): the plan is made again 30 % finer near
-  // those edges, and kept when its walls are better and its own smallest angle (away from sharp
-  // corners) stays at least min(25 deg, the first plan's).
+  // A wall strip under 25 deg is often a plan edge too long for its wall: one layer of height h
+  // over a plan edge L has atan(h / L), 25 deg needs L <= 2.14 h, and the plan's chains round
+  // edges up to 1.5 x the spacing. So the plan is made again 30 % finer near those edges, and
+  // kept when its walls are better and its own smallest angle (away from sharp corners) stays
+  // at least min(25 deg, the first plan's).
   std::size_t strips_refined = 0;
   if (!chosen.poor_strips.empty() && chosen.poor_strips.size() <= kMaxWallStripsRefined) {
     Attempt second = attempt(plan::finer_near_edges(plan_spacing, chosen.poor_strips));
