@@ -329,22 +329,12 @@ std::string poor_strip_note(const SurfaceMesh& surface, const Column& a, const C
 
 }  // namespace
 
-WallSlopeLimit wall_slope_limit(const CoastalSurfaceOptions& options) {
-  WallSlopeLimit limit;
-  limit.free_surface = options.free_surface;
-  limit.min_depth = options.min_depth;
-  limit.vertical_scale = options.vertical_scale;
-  limit.max_wall_slope = options.max_wall_slope;
-  limit.bed_raise_slope = options.bed_raise_slope;
-  return limit;
-}
-
 SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& bathymetry,
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report) {
   // The seabed lives only through this call: it may borrow the grid.
   const std::shared_ptr<const Bathymetry> borrowed(&bathymetry, [](const Bathymetry*) {});
-  return build_coastal_surface(plan, raise_bed_under_walls(plan, borrowed, wall_slope_limit(options)), spacing,
+  return build_coastal_surface(plan, raise_bed_under_walls(plan, borrowed, options), spacing,
                                options, report);
 }
 

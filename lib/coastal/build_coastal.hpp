@@ -48,22 +48,9 @@
 
 namespace tetfront::coastal {
 
-struct CoastalSurfaceOptions {
-  double free_surface = 0.0;   // z of the still water level
-  double min_depth = 1.0;      // > 0
-  double vertical_scale = 1.0; // > 0; the wall layers are sized for the volume meshed with z x this
-  // Steepest fall of the seabed along the shore, in the meshing space (rise over run with z x
-  // vertical_scale), at the boundary nodes: where the seabed falls faster along a boundary loop,
-  // those nodes' seabed is raised (their wall shortened) to this slope. A wall strip whose
-  // bottom edge has slope s has a corner of atan(1 / s) at the foot of its taller column, and
-  // that foot fans over about s layers of the taller column: s = 1 (45 deg) keeps the fan's
-  // triangles >= 25 deg on the example decks (1.5 left 22.4 deg on the archipelago, 2.14 left
-  // 17 deg). 0 = off (the seabed as sampled). >= 0.
-  double max_wall_slope = 1.0;
-  // How steeply the bed lifted around a raised wall foot falls back to the bathymetry, in the
-  // meshing space (seabed.hpp). Measured on the example decks at 1, 2 and 4: see docs/coastal.md.
-  // > 0.
-  double bed_raise_slope = 2.0;
+// The bed's options (seabed.hpp: the water's level and least depth, the vertical scale, the
+// wall slope limit) and the tags of the free surface and the seabed.
+struct CoastalSurfaceOptions : BedOptions {
   std::string top_tag = "free_surface";
   std::string bottom_tag = "seabed";
 };
@@ -95,7 +82,5 @@ SurfaceMesh build_coastal_surface(const plan::PlanMesh& plan, const Bathymetry& 
                                   const SpacingAt& spacing, const CoastalSurfaceOptions& options,
                                   StageReport& report);
 
-// The wall slope limit's part of `options`.
-WallSlopeLimit wall_slope_limit(const CoastalSurfaceOptions& options);
 
 }  // namespace tetfront::coastal

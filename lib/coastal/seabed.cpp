@@ -19,17 +19,28 @@ double seabed_depth(const Bathymetry& bathymetry, double x, double y, double fre
   return std::max(free_surface - seabed, min_depth);
 }
 
-Seabed::Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface, double min_depth,
-               std::vector<BedRaise> raises, double taper_per_length, PlanNodes nodes)
+namespace {
+
+std::vector<BedRaise> raised_nodes(const Seabed::PlanNodes& nodes) {
+  std::vector<BedRaise> raises;
+  for (std::size_t v = 0; v < nodes.raise.size(); ++v)
+    if (nodes.raise[v] > 0.0) raises.push_back({nodes.at[v], nodes.raise[v], nodes.loop[v]});
+  return raises;
+}
+
+}  // namespace
+
+Seabed::Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface, double min_depth, PlanNodes nodes,
+               double taper_per_length)
     : bathymetry_(std::move(bathymetry)),
       free_surface_(free_surface),
       min_depth_(min_depth),
-      raises_(std::move(raises)),
+      nodes_(std::move(nodes)),
       taper_(taper_per_length),
+      raises_(raised_nodes(nodes_)),
       lifts_(plan::detail::grid_of_discs(raises_.size(), [this](std::size_t k) {
         return std::pair{raises_[k].at, raises_[k].raise / taper_};
-      })),
-      nodes_(std::move(nodes)) {}
+      })) {}
 
 double Seabed::node_z(Index v) const {
   const plan::Vec2 p = nodes_.at.at(v);
@@ -92,22 +103,17 @@ std::vector<double> limit_along_loop(const plan::PlanMesh& plan, const plan::Bou
 }  // namespace
 
 Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const Bathymetry> bathymetry,
-                             const WallSlopeLimit& limit) {
-  const double fs = limit.free_surface, taper = limit.bed_raise_slope / limit.vertical_scale;
+                             const BedOptions& options) {
+  const double fs = options.free_surface, taper = options.bed_raise_slope / options.vertical_scale;
   // Per plan node: how much its foot is raised (0: not).
   std::vector<double> raise(plan.points.size(), 0.0);
   std::vector<std::size_t> loop_of(plan.points.size(), Seabed::kNoLoop);
   for (std::size_t l = 0; l < plan.loops.size(); ++l)
     for (const Index v : plan.loops[l].nodes) loop_of[v] = l;
-  const auto bed_with = [&]() {
-    std::vector<BedRaise> raises;
-    for (std::size_t v = 0; v < raise.size(); ++v)
-      if (raise[v] > 0.0) raises.push_back({plan.points[v], raise[v], loop_of[v]});
-    return Seabed(bathymetry, fs, limit.min_depth, std::move(raises), taper, {plan.points, loop_of, raise});
-  };
+  const auto bed_with = [&]() { return Seabed(bathymetry, fs, options.min_depth, {plan.points, loop_of, raise}, taper); };
   Seabed bed = bed_with();
-  if (!(limit.max_wall_slope > 0.0)) return bed;
-  const double per_length = limit.max_wall_slope / limit.vertical_scale;  // height per plan length
+  if (!(options.max_wall_slope > 0.0)) return bed;
+  const double per_length = options.max_wall_slope / options.vertical_scale;  // height per plan length
   // The lift around one loop's raised feet can raise another loop's feet near them (across a
   // channel, an island's) unevenly and break the limit there: the limit is applied again to the
   // feet so lifted, the feet it lowers raised further, until it holds (heights only fall, so
@@ -124,7 +130,7 @@ Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const B
       for (std::size_t k = 0; k < loop.nodes.size(); ++k) {
         if (!(limited[k] < height[k] - 1e-9 * height[k])) continue;
         const plan::Vec2 p = plan.points[loop.nodes[k]];
-        raise[loop.nodes[k]] = seabed_depth(*bathymetry, p.x, p.y, fs, limit.min_depth) - limited[k];
+        raise[loop.nodes[k]] = seabed_depth(*bathymetry, p.x, p.y, fs, options.min_depth) - limited[k];
         raised = true;
       }
     }

@@ -61,8 +61,8 @@ struct BedRaise {
 
 class Seabed {
  public:
-  // The nodes of the plan the bed is raised under, for node_z: where, the boundary loop of each
-  // (kNoLoop inside) and its foot's raise (0: none).
+  // The nodes of the plan the bed is raised under: where, the boundary loop of each (kNoLoop
+  // inside) and its foot's raise (0: none). The raised ones are the lifts.
   static constexpr std::size_t kNoLoop = static_cast<std::size_t>(-1);
   struct PlanNodes {
     std::vector<plan::Vec2> at;
@@ -70,10 +70,10 @@ class Seabed {
     std::vector<double> raise;
   };
 
-  // `taper_per_length` > 0 when `raises` is not empty: how fast a lift falls with plan distance
+  // `taper_per_length` > 0 when a node is raised: how fast a lift falls with plan distance
   // (true height per plan length).
-  Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface, double min_depth,
-         std::vector<BedRaise> raises = {}, double taper_per_length = 1.0, PlanNodes nodes = {});
+  Seabed(std::shared_ptr<const Bathymetry> bathymetry, double free_surface, double min_depth, PlanNodes nodes = {},
+         double taper_per_length = 1.0);
 
   // The bed's true z at (x, y).
   double z(double x, double y) const;
@@ -98,10 +98,10 @@ class Seabed {
  private:
   std::shared_ptr<const Bathymetry> bathymetry_;
   double free_surface_, min_depth_;
-  std::vector<BedRaise> raises_;
-  double taper_;
-  plan::detail::BucketGrid2d lifts_;  // each raise's disc of reach raise / taper, by its box
   PlanNodes nodes_;
+  double taper_;
+  std::vector<BedRaise> raises_;      // the raised nodes, in node order
+  plan::detail::BucketGrid2d lifts_;  // each raise's disc of reach raise / taper, by its box
 
   // The bathymetry's bed at (x, y), and the largest lift there of the raises not on `loop`
   // (kNoLoop: of all).
@@ -109,15 +109,26 @@ class Seabed {
   double lift_from(double x, double y, std::size_t loop) const;
 };
 
-// What the wall slope limit needs (CoastalSurfaceOptions' keys of the same names).
-struct WallSlopeLimit {
-  double free_surface = 0.0, min_depth = 1.0;
-  double vertical_scale = 1.0;
-  double max_wall_slope = 1.0;   // 0 = off: no raise, no lift
-  double bed_raise_slope = 2.0;  // > 0
+// What the bed needs of a coastal surface's options (CoastalSurfaceOptions extends it).
+struct BedOptions {
+  double free_surface = 0.0;   // z of the still water level
+  double min_depth = 1.0;      // > 0
+  double vertical_scale = 1.0; // > 0; the wall layers are sized for the volume meshed with z x this
+  // Steepest fall of the seabed along the shore, in the meshing space (rise over run with z x
+  // vertical_scale), at the boundary nodes: where the seabed falls faster along a boundary loop,
+  // those nodes' seabed is raised (their wall shortened) to this slope. A wall strip whose
+  // bottom edge has slope s has a corner of atan(1 / s) at the foot of its taller column, and
+  // that foot fans over about s layers of the taller column: s = 1 (45 deg) keeps the fan's
+  // triangles >= 25 deg on the example decks (1.5 left 22.4 deg on the archipelago, 2.14 left
+  // 17 deg). 0 = off (the seabed as sampled). >= 0.
+  double max_wall_slope = 1.0;
+  // How steeply the bed lifted around a raised wall foot falls back to the bathymetry, in the
+  // meshing space (Seabed). Measured on the example decks at 1, 2 and 4: see docs/coastal.md.
+  // > 0.
+  double bed_raise_slope = 2.0;
 };
 
-// The wall slope limit (CoastalSurfaceOptions::max_wall_slope): along every boundary loop of
+// The wall slope limit (BedOptions::max_wall_slope): along every boundary loop of
 // the plan, the wall height H (true units; the depth of the bed at the node) is lowered to the
 // min over the loop's nodes u of H(u) + max_wall_slope x path_length(u, v) / vertical_scale,
 // i.e. the seabed at the boundary nodes is raised where it falls along the shore faster than
@@ -125,6 +136,6 @@ struct WallSlopeLimit {
 // also raises other loops' feet near it, the limit is applied again to the feet until it holds.
 // O(rounds x (boundary nodes x lifts near each)), 1 or 2 rounds on the example decks.
 Seabed raise_bed_under_walls(const plan::PlanMesh& plan, std::shared_ptr<const Bathymetry> bathymetry,
-                             const WallSlopeLimit& limit);
+                             const BedOptions& options);
 
 }  // namespace tetfront::coastal

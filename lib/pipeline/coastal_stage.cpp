@@ -226,7 +226,7 @@ CoastalSurface coastal_surface(const DomainInputs& inputs, const MeshingSpace& s
     Attempt a;
     a.plan = plan::mesh_plan(domain, at, plan::PlanMeshOptions{}, a.report);
     a.built.seabed = std::make_shared<const coastal::Seabed>(
-        coastal::raise_bed_under_walls(a.plan, space.bathymetry, coastal::wall_slope_limit(options)));
+        coastal::raise_bed_under_walls(a.plan, space.bathymetry, options));
     a.built.surface = coastal::build_coastal_surface(a.plan, *a.built.seabed, spacing, options, a.report, &a.poor_strips);
     return a;
   };

@@ -294,6 +294,8 @@ class SeamGrading {
 
   SeamGrading(const SurfaceMesh& input, Tag kept, Tag remeshed, const SurfaceSpacing& spacing)
       : spacing_(spacing), grid_({0.0, 0.0}, {1.0, 1.0}, 1.0, 1) {
+    // The first round keeps no region: no seam, and no walk over the whole surface's edges.
+    if (std::find(input.tags.begin(), input.tags.end(), kept) == input.tags.end()) return;
     for_each_edge_between(
         input,
         [&](Index s, Index t) {

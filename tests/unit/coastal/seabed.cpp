@@ -68,14 +68,14 @@ TEST_CASE("Seabed: a raised foot lifts the bed around it, tapering to the bathym
   flat.z.assign(flat.nx * flat.ny, -50.0);
   const auto grid = std::make_shared<const Bathymetry>(flat);
   // A foot at (20, 50) raised by 30, a taper of 1 per unit: the bed is lifted by 30 - d there.
-  const Seabed bed(grid, 0.0, 2.0, {{{20.0, 50.0}, 30.0, 0}}, 1.0);
+  const Seabed bed(grid, 0.0, 2.0, {{{20.0, 50.0}}, {0}, {30.0}}, 1.0);
   CHECK(bed.z(20.0, 50.0) == Approx(-20.0));
   CHECK(bed.z(30.0, 50.0) == Approx(-30.0));
   CHECK(bed.lift(20.0, 62.0) == Approx(18.0));
   CHECK(bed.z(60.0, 50.0) == Approx(-50.0));  // beyond the reach of 30
   CHECK(bed.largest_raise() == 30.0);
   // Never above the free surface less min_depth.
-  const Seabed high(grid, 0.0, 2.0, {{{20.0, 50.0}, 60.0, 0}}, 1.0);
+  const Seabed high(grid, 0.0, 2.0, {{{20.0, 50.0}}, {0}, {60.0}}, 1.0);
   CHECK(high.z(20.0, 50.0) == Approx(-2.0));
   // A foot of loop 1 near it takes loop 0's lift, a foot of loop 0 its own raise only.
   CHECK(bed.foot_z(25.0, 50.0, 1, 0.0) == Approx(-25.0));

@@ -107,6 +107,22 @@ void check_closed_slab(const FrontResult& r, const SurfaceMesh& s, const StageRe
   CHECK(report.figure("steiner_points") == static_cast<double>(r.steiner_points));
 }
 
+// The budget tests' slab of 10 x 10 cells of 15 (12 to 120 deep, `seed`), its nodes, and the
+// report of its front run with the default options, which must close: the reference the capped
+// run is measured against.
+struct ClosedSlab {
+  SurfaceMesh surface;
+  std::vector<Vec3> nodes;
+  StageReport report;
+};
+ClosedSlab closed_slab(std::uint32_t seed) {
+  ClosedSlab slab;
+  slab.surface = jagged_slab(10, 15.0, 12.0, 120.0, seed);
+  slab.nodes = slab_nodes(slab.surface, 10, 15.0, 15.0);
+  REQUIRE(run_simple(slab.surface, slab.nodes, 15.0, &slab.report).status == FrontStatus::Closed);
+  return slab;
+}
+
 }  // namespace
 
 TEST_CASE("run_front: a thin slab with a jagged steep seabed closes with bounded regeneration", "[front]") {
@@ -178,11 +194,10 @@ TEST_CASE("run_front: the hardest jagged slabs close within the dig budget", "[f
 TEST_CASE("run_front: a closure past its work budget stops at once and names what is left", "[front]") {
   // Seed 48 needs about 30 x its front's work in closure; with the budget at the front's own
   // (no floor) closure stops early: Unclosed, each region named, and the work barely past it.
-  const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, 48);
-  const std::vector<Vec3> nodes = slab_nodes(s, 10, 15.0, 15.0);
-  StageReport full_report;
-  const FrontResult full = run_simple(s, nodes, 15.0, &full_report);
-  REQUIRE(full.status == FrontStatus::Closed);
+  const ClosedSlab full = closed_slab(48);
+  const SurfaceMesh& s = full.surface;
+  const std::vector<Vec3>& nodes = full.nodes;
+  const StageReport& full_report = full.report;
   FrontOptions options;
   options.closure_min_work = 0;
   options.closure_work_factor = 1.0;
@@ -205,11 +220,10 @@ TEST_CASE("run_front: a front past its own work budget stops, skips closure and 
   // slab's work, has its own. With the floor removed and 1 per expected tet the front stops
   // part way: Unclosed, every face left in a named region, no closure work (no regeneration,
   // no Steiner point), and the figure says why.
-  const SurfaceMesh s = jagged_slab(10, 15.0, 12.0, 120.0, 8);
-  const std::vector<Vec3> nodes = slab_nodes(s, 10, 15.0, 15.0);
-  StageReport full_report;
-  const FrontResult full = run_simple(s, nodes, 15.0, &full_report);
-  REQUIRE(full.status == FrontStatus::Closed);
+  const ClosedSlab full = closed_slab(8);
+  const SurfaceMesh& s = full.surface;
+  const std::vector<Vec3>& nodes = full.nodes;
+  const StageReport& full_report = full.report;
   CHECK(full_report.figure("front_stopped_at_budget") == 0.0);
 
   FrontOptions options;
